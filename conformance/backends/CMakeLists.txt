@@ -1,0 +1,12 @@
+# Device backends. Each backend is one .cpp; the suite above sees only backend.h.
+add_library(brdfgen_backends STATIC vulkan_backend.cpp select.cpp)
+target_include_directories(brdfgen_backends PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt)
+# The GL backend resolves every GL function through eglGetProcAddress, so libEGL is all
+# it calls. FindOpenGL only defines OpenGL::EGL (which drags in OpenGL::OpenGL) when
+# libopengl-dev is there too; without it the backend is left out instead of failing.
+if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/opengl_backend.cpp)
+  target_sources(brdfgen_backends PRIVATE opengl_backend.cpp)
+  target_link_libraries(brdfgen_backends PUBLIC OpenGL::EGL)
+  target_compile_definitions(brdfgen_backends PUBLIC BRDFGEN_HAVE_OPENGL=1)
+endif()

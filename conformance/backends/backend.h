@@ -1,0 +1,68 @@
+// The device side of the suite: a Backend owns one device (a Vulkan physical device,
+// a GL context, or the CPU), loads compute programs onto it, and runs them over
+// flat float buffers. Everything above this header is backend-agnostic.
+//
+// Kernel ABI, shared by every backend and by the compute wrappers the generator emits:
+//   set 0, binding 0: readonly std430 buffer { float data[]; }  inputs
+//   set 0, binding 1: writeonly std430 buffer { float data[]; } outputs
+//   push constants (Vulkan) / uniforms at locations 0 and 1 (GL):
+//       uint count;  // invocations that do work; the rest of the last workgroup returns
+//       uint seed;   // free for the kernel (timing kernels hash it with the invocation)
+//       uint base;   // Vulkan, optional: the kernel's index is gl_GlobalInvocationID.x + base.
+//                    // Nonzero only when count needs more than maxComputeWorkGroupCount[0]
+//                    // groups and the backend splits the dispatch; a kernel whose push
+//                    // block stops at seed is refused (UserError) for such counts.
+//   local size (localSizeX, 1, 1); the backend dispatches ceil(count / localSizeX) groups.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace brdfgen::backends {
+
+struct DeviceInfo {
+  std::string backend;      // "vulkan", "opengl", "cpu"
+  uint32_t index = 0;       // position in that backend's device list
+  std::string name;         // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string type;         // "cpu", "integrated-gpu", "discrete-gpu", "virtual-gpu", "other"
+  std::string driver;       // e.g. "llvmpipe"
+  std::string driverInfo;   // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+  std::string apiVersion;   // e.g. "1.3.230" or "4.5 (Core Profile) Mesa 22.3.6"
+  bool shaderFloat16 = false;  // can run the fp16 variants
+};
+
+struct KernelSource {
+  std::vector<uint32_t> spirv;  // Vulkan: a validated compute module, entry point "main"
+  std::string glsl;             // OpenGL: a complete "#version 450" compute shader
+  uint32_t localSizeX = 64;
+  bool usesFloat16 = false;     // needs shaderFloat16 (Vulkan) — the GL backend refuses
+  std::string label;            // for error messages and the pipeline cache
+};
+
+class Program {
+ public:
+  virtual ~Program() = default;
+  // Runs `count` invocations over `input` and fills `output` (sizes are the kernel's
+  // business; both must stay alive for the call). Reuses device buffers between calls,
+  // growing them when needed. Returns the device time of the dispatch in nanoseconds
+  // (timestamp queries), or a negative value when the device cannot time.
+  virtual double run(std::span<const float> input, std::span<float> output, uint32_t count,
+                     uint32_t seed = 0) = 0;
+  // Dispatches `count` invocations `repeats` times with no host transfer between them
+  // (output buffer of `outputFloats` floats, input buffer left empty) and returns one
+  // device time in nanoseconds per dispatch. For compute-bound timing kernels.
+  virtual std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
+                                   uint32_t seed = 0) = 0;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual const DeviceInfo& device() const = 0;
+  // Throws brdfgen::UserError when the device cannot run it (e.g. fp16 unsupported).
+  virtual std::unique_ptr<Program> load(const KernelSource& kernel) = 0;
+};
+
+}  // namespace brdfgen::backends

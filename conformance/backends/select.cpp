@@ -1,0 +1,50 @@
+#include "conformance/backends/select.h"
+
+#include "conformance/backends/vulkan_backend.h"
+#include "gen/error.h"
+#ifdef BRDFGEN_HAVE_OPENGL
+#include "conformance/backends/opengl_backend.h"
+#endif
+
+namespace brdfgen::backends {
+
+std::vector<std::string> backendNames() {
+#ifdef BRDFGEN_HAVE_OPENGL
+  return {"vulkan", "opengl"};
+#else
+  return {"vulkan"};
+#endif
+}
+
+std::unique_ptr<Backend> openBackend(const std::string& backend, const std::string& device) {
+  if (backend == "vulkan") return openVulkan(device);
+#ifdef BRDFGEN_HAVE_OPENGL
+  if (backend == "opengl") return openOpenGL(device);
+#else
+  if (backend == "opengl")
+    throw UserError("this brdfgen was built without the opengl backend; install libegl-dev libgl-dev and rebuild");
+#endif
+  std::string names;
+  for (const auto& n : backendNames()) names += (names.empty() ? "" : ", ") + n;
+  throw UserError("unknown backend '" + backend + "'; backends are: " + names);
+}
+
+std::vector<DeviceListing> listAllDevices() {
+  std::vector<DeviceListing> out;
+  auto gather = [&](const std::string& name, auto list) {
+    DeviceListing d{name, {}, {}};
+    try {
+      d.devices = list();
+    } catch (const std::exception& e) {
+      d.unavailable = e.what();
+    }
+    out.push_back(std::move(d));
+  };
+  gather("vulkan", [] { return listVulkanDevices(); });
+#ifdef BRDFGEN_HAVE_OPENGL
+  gather("opengl", [] { return listOpenGLDevices(); });
+#endif
+  return out;
+}
+
+}  // namespace brdfgen::backends

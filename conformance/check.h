@@ -1,0 +1,62 @@
+// `check`: one variant, one language and precision, one device — every vector through
+// the device and the reference, judged and tallied per category.
+#pragma once
+#include <array>
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "conformance/backends/backend.h"
+#include "conformance/kernel.h"
+#include "conformance/verdict.h"
+#include "conformance/vectors/vectors.h"
+#include "gen/syntax.h"
+#include "gen/variant_key.h"
+
+namespace brdfgen::conformance {
+
+struct CheckRequest {
+  VariantKey key;
+  std::string label;        // preset name or "variant"
+  Language lang = Language::glsl;
+  Precision precision = Precision::fp32;
+  Api api = Api::vulkan;
+  std::string includeText;  // when empty: emitted from the key; else the user's own include
+  vectors::Selection selection = vectors::defaultSelection();
+  size_t chunk = 1 << 16;   // vectors per dispatch
+  size_t keepFailures = 8;  // first failures kept with their inputs
+};
+
+struct CategoryTally {
+  std::string category;
+  uint64_t vectors = 0, pass = 0, warn = 0, fail = 0;
+  uint64_t deviceNonFinite = 0;  // device NaN/inf (a failure where the spec forbids it)
+  uint64_t modelNonFinite = 0;   // the model itself is NaN/inf: a finding about the model
+  uint64_t unbounded = 0;        // vectors where the spec allows any result
+  double maxRelError = 0, sumRelError = 0, maxUlpError = 0;
+  double meanRelError() const { return vectors ? sumRelError / static_cast<double>(vectors) : 0; }
+};
+
+struct Failure {
+  std::string category;
+  uint64_t index = 0;
+  vectors::BrdfInput input{};
+  Judgement judgement;
+};
+
+struct CheckResult {
+  std::string label, key, lang, precision;
+  backends::DeviceInfo device;
+  std::vector<CategoryTally> categories;  // in selection order
+  CategoryTally total;
+  std::vector<Failure> failures;          // the first keepFailures, in order
+  double wallSeconds = 0, deviceSeconds = 0;
+  bool passed() const { return total.fail == 0; }
+};
+
+// Runs the check. `progress(done, total)` is called after each chunk when set.
+CheckResult runCheck(const CheckRequest& request, backends::Backend& backend,
+                     const std::function<void(uint64_t, uint64_t)>& progress = {});
+
+}  // namespace brdfgen::conformance

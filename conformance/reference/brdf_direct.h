@@ -1,0 +1,56 @@
+// The reference brdf_direct: templates/brdf_direct.tmpl in C++, for any scalar (double for
+// the model's value, Interval<F> for what a conforming device may return). The slot
+// expressions come from gen/terms.def, the same tokens the emitter writes into the shader.
+#pragma once
+#include <optional>
+
+#include "conformance/reference/math.h"
+#include "conformance/reference/terms/denom.h"
+#include "conformance/reference/terms/diffuse.h"
+#include "conformance/reference/terms/fresnel.h"
+#include "conformance/reference/terms/geometry.h"
+#include "conformance/reference/terms/ndf.h"
+#include "conformance/reference/terms/split.h"
+#include "gen/terms.h"
+
+namespace brdfgen::ref {
+
+template <class T>
+struct Inputs {
+  Vec3<T> n, v, l, albedo;
+  T roughness{}, metalness{};
+  Vec3<T> f0;
+};
+
+template <class T>
+Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
+  using real = T;
+  using real3 = Vec3<T>;
+  const real3 n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
+  const real roughness = in.roughness, metalness = in.metalness;
+  real3 h = normalize(v + l);
+  real NdotH = saturate(dot(n, h));
+  real NdotL = saturate(dot(n, l));
+  real VdotH = saturate(dot(v, h));
+  real NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
+  real3 F, spec, diffuse;
+  for (const TermRow* row : plan.rows) {
+    if (!row) continue;
+    [[maybe_unused]] const real param = real(key[row->axis].param.value_or(0.0));
+    switch (row->id) {
+#define BRDF_TERM(axis, value, tmpl, slot, expr) \
+  case __LINE__:                                 \
+    slot = expr;                                 \
+    break;
+#include "gen/terms.def"
+#undef BRDF_TERM
+      default:
+        break;
+    }
+  }
+  (void)real3{};
+  if (plan.has(Slot::diffuse)) return diffuse * albedo + spec;
+  return spec;
+}
+
+}  // namespace brdfgen::ref

@@ -1,0 +1,44 @@
+// Judging one device result against the reference: the model's value (double) and the
+// interval a conforming device may return (Interval<F>), tiered pass / warn / fail.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "conformance/reference/format.h"
+#include "gen/terms.h"
+#include "gen/variant_key.h"
+#include "conformance/vectors/vectors.h"
+
+namespace brdfgen::conformance {
+
+enum class Verdict : uint8_t { pass, warn, fail };
+
+// Looseness of the warn tier (see interval.h): every operation 3 ULPs further off than
+// the spec allows and every ULP allowance 4x. What reassociation or contraction of a few
+// operations by an optimizing driver produces; beyond it the shader computes another model.
+constexpr double kWarnLooseness = 3.0;
+
+struct Judgement {
+  Verdict verdict = Verdict::pass;
+  bool deviceNonFinite = false;  // the device returned NaN or inf in some channel
+  bool modelNonFinite = false;   // the model itself (double) is NaN or inf here: a finding
+  bool unbounded = false;        // the spec allows any result here (e.g. a divisor may be 0)
+  double relError = 0;           // max over channels |dev - ref| / max(max|ref|, min normal)
+  double ulpError = 0;           // max over channels, in format spacings
+  std::array<double, 3> reference{}, device{}, lo{}, hi{};
+};
+
+// Evaluates the reference for one input (already rounded to the format) and judges `device`.
+Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                const vectors::BrdfInput& input, const float device[3]);
+
+// The model's value alone.
+std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,
+                                     const vectors::BrdfInput& input);
+
+// Rounds every field of the record to the format, as the host does before upload.
+vectors::BrdfInput roundInput(const vectors::BrdfInput& in, ref::Format format);
+
+}  // namespace brdfgen::conformance

@@ -1,0 +1,25 @@
+# The generator library: variant keys, presets, the syntax table, the emitter, and the
+# glslang / SPIRV-Tools wrapper.
+file(GLOB_RECURSE BRDFGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${BRDFGEN_TEMPLATE_DIR}/*.tmpl)
+set(BRDFGEN_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp)
+add_custom_command(
+  OUTPUT ${BRDFGEN_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${BRDFGEN_TEMPLATE_DIR} -DOUT=${BRDFGEN_EMBEDDED}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  DEPENDS ${BRDFGEN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  COMMENT "Embedding shader templates")
+
+add_library(brdfgen_gen STATIC
+  compiler.cpp
+  emitter.cpp
+  io.cpp
+  presets.cpp
+  syntax.cpp
+  terms.cpp
+  variant_key.cpp
+  ${BRDFGEN_EMBEDDED})
+target_include_directories(brdfgen_gen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(brdfgen_gen
+  PUBLIC fmt::fmt
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          SPIRV-Tools-opt SPIRV-Tools-static)

@@ -1,0 +1,2 @@
+add_executable(brdfgen main.cpp options.cpp cmd_emit.cpp cmd_list.cpp cmd_check.cpp cmd_devices.cpp cmd_vectors.cpp)
+target_link_libraries(brdfgen PRIVATE brdfgen_conformance CLI11::CLI11)

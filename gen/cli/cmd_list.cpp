@@ -1,0 +1,49 @@
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "gen/cli/commands.h"
+#include "gen/presets.h"
+#include "gen/variant_key.h"
+
+namespace brdfgen::cli {
+
+void addList(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("list", "presets, axes with their values, and the number of valid keys");
+  auto json = std::make_shared<bool>(false);
+  auto keys = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "machine-readable, with valid_count (and keys with --keys)");
+  cmd->add_flag("--keys", *keys, "enumerate every valid key");
+  cmd->callback([&run, json, keys] {
+    run = [json, keys] {
+      if (*json) {
+        nlohmann::ordered_json j;
+        for (const auto& p : presets())
+          j["presets"].push_back({{"name", p.name}, {"key", p.key}, {"description", p.description},
+                                  {"source", p.source}});
+        for (const auto& a : axes())
+          j["axes"].push_back({{"name", a.name}, {"title", a.title}, {"values", axisValues(a.axis)}});
+        j["valid_count"] = countValidKeys();
+        if (*keys)
+          for (const auto& k : allValidKeys()) j["keys"].push_back(k.str());
+        fmt::print("{}\n", j.dump(2));
+        return 0;
+      }
+      if (*keys) {
+        for (const auto& k : allValidKeys()) fmt::print("{}\n", k.str());
+        return 0;
+      }
+      fmt::print("presets:\n");
+      for (const auto& p : presets()) fmt::print("  {:<16} {}\n", p.name, p.description);
+      fmt::print("axes:\n");
+      for (const auto& a : axes()) {
+        std::string values;
+        for (const auto& v : axisValues(a.axis)) values += (values.empty() ? "" : " ") + v;
+        fmt::print("  {:<8} {:<34} {}\n", a.name, a.title, values);
+      }
+      fmt::print("valid keys: {} (enumerate with --keys or --json --keys)\n", countValidKeys());
+      return 0;
+    };
+  });
+}
+
+}  // namespace brdfgen::cli

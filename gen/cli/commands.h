@@ -1,0 +1,16 @@
+// The brdfgen subcommands. Each registers its options on the app and returns a runner.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace brdfgen::cli {
+
+using Runner = std::function<int()>;
+
+void addEmit(CLI::App& app, Runner& run);
+void addList(CLI::App& app, Runner& run);
+void addCheck(CLI::App& app, Runner& run);
+void addDevices(CLI::App& app, Runner& run);
+void addVectors(CLI::App& app, Runner& run);
+
+}  // namespace brdfgen::cli

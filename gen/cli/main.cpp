@@ -1,0 +1,44 @@
+// brdfgen: generate, compile, run and check BRDF shader includes.
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "gen/cli/commands.h"
+#include "gen/error.h"
+#include "gen/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"brdfgen: BRDF shader includes for direct light, generated, compiled and checked"};
+  app.set_version_flag("--version", brdfgen::kVersion);
+  app.require_subcommand(1);
+  brdfgen::cli::Runner run;
+  brdfgen::cli::addEmit(app, run);
+  brdfgen::cli::addList(app, run);
+  brdfgen::cli::addCheck(app, run);
+  brdfgen::cli::addDevices(app, run);
+  brdfgen::cli::addVectors(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "brdfgen: error: {}; see brdfgen --help\n", e.what());
+    return 2;
+  }
+  try {
+    return run();
+  } catch (const brdfgen::UserError& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "brdfgen: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "brdfgen: internal error: {}\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,90 @@
+#include "gen/cli/options.h"
+
+#include "conformance/kernel.h"
+#include "gen/error.h"
+#include "gen/presets.h"
+
+namespace brdfgen::cli {
+
+void VariantOptions::add(CLI::App& cmd, bool multiple) {
+  if (multiple) {
+    cmd.add_option("--preset", presetNames, "preset name, repeatable, or 'all' (default: all)");
+    cmd.add_option("--variant", variants, "variant key, repeatable (see `brdfgen list`)");
+    cmd.add_option("--lang", langs, "glsl, hlsl or all (default: all)");
+    cmd.add_option("--precision", precisions, "fp32, fp16 or all (default: all)");
+  } else {
+    cmd.add_option("--preset", presetNames, "preset name (see `brdfgen list`)")->expected(1);
+    cmd.add_option("--variant", variants, "variant key (see `brdfgen list`)")->expected(1);
+    cmd.add_option("--lang", langs, "glsl or hlsl (default: glsl)")->expected(1);
+    cmd.add_option("--precision", precisions, "fp32 or fp16 (default: fp32)")->expected(1);
+  }
+}
+
+namespace {
+
+std::vector<Language> languages(const std::vector<std::string>& names, bool multiple) {
+  if (names.empty()) return multiple ? std::vector{Language::glsl, Language::hlsl} : std::vector{Language::glsl};
+  std::vector<Language> out;
+  for (const auto& n : names) {
+    if (n == "all" && multiple) return {Language::glsl, Language::hlsl};
+    out.push_back(parseLanguage(n));
+  }
+  return out;
+}
+
+std::vector<Precision> precisionsOf(const std::vector<std::string>& names, bool multiple) {
+  if (names.empty())
+    return multiple ? std::vector{Precision::fp32, Precision::fp16} : std::vector{Precision::fp32};
+  std::vector<Precision> out;
+  for (const auto& n : names) {
+    if (n == "all" && multiple) return {Precision::fp32, Precision::fp16};
+    out.push_back(parsePrecision(n));
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, VariantKey>> keysOf(const VariantOptions& o, bool multiple) {
+  std::vector<std::pair<std::string, VariantKey>> out;
+  std::vector<std::string> names = o.presetNames;
+  if (multiple && names.empty() && o.variants.empty()) names = {"all"};
+  for (const auto& n : names) {
+    if (n == "all" && multiple) {
+      for (const auto& p : presets()) out.emplace_back(std::string(p.name), presetKey(p.name));
+    } else {
+      out.emplace_back(n, presetKey(n));
+    }
+  }
+  for (const auto& v : o.variants) {
+    VariantKey key = VariantKey::parse(v);
+    requireValid(key);
+    out.emplace_back("", key);
+  }
+  return out;
+}
+
+}  // namespace
+
+Selected VariantOptions::single() const {
+  if (presetNames.empty() == variants.empty())
+    throw UserError("give exactly one of --preset NAME or --variant KEY (see `brdfgen list`)");
+  auto keys = keysOf(*this, false);
+  return {keys[0].second, keys[0].first, languages(langs, false)[0], precisionsOf(precisions, false)[0]};
+}
+
+std::vector<Selected> VariantOptions::expand() const {
+  std::vector<Selected> out;
+  const auto ls = languages(langs, true);
+  const auto ps = precisionsOf(precisions, true);
+  for (const auto& [name, key] : keysOf(*this, true))
+    for (Language l : ls)
+      for (Precision p : ps) out.push_back({key, name, l, p});
+  return out;
+}
+
+std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel) {
+  return conformance::buildCheckKernel(includeText, sel.lang, sel.precision, conformance::Api::vulkan,
+                                       sel.label() + "." + std::string(name(sel.lang)))
+      .spirv;
+}
+
+}  // namespace brdfgen::cli

@@ -1,0 +1,33 @@
+// Options every subcommand that takes variants shares: --preset, --variant, --lang,
+// --precision. Unknown names are UserErrors listing what is accepted.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "gen/syntax.h"
+#include "gen/variant_key.h"
+
+namespace brdfgen::cli {
+
+struct Selected {
+  VariantKey key;
+  std::string presetName;  // empty for --variant
+  Language lang = Language::glsl;
+  Precision precision = Precision::fp32;
+  std::string label() const { return presetName.empty() ? "variant" : presetName; }
+};
+
+struct VariantOptions {
+  std::vector<std::string> presetNames, variants, langs, precisions;
+  // multiple: --preset/--lang/--precision may repeat, and "all" is accepted; the
+  // defaults are then every preset, both languages, both precisions.
+  void add(CLI::App& cmd, bool multiple);
+  Selected single() const;               // exactly one (emit)
+  std::vector<Selected> expand() const;  // the cross product (check)
+};
+
+// Wraps the include in the check kernel and compiles + validates it (no device needed).
+std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
+
+}  // namespace brdfgen::cli

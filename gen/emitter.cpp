@@ -1,0 +1,227 @@
+#include "gen/emitter.h"
+
+#include <cctype>
+#include <set>
+#include <stdexcept>
+
+#include "gen/template_store.h"
+#include "gen/terms.h"
+#include "gen/version.h"
+
+namespace brdfgen {
+
+std::string floatLiteralNeutral(double value);
+
+namespace {
+
+bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+const std::set<std::string_view>& termFunctionNames() {
+  static const auto names = [] {
+    std::set<std::string_view> s;
+    for (const TermRow& row : termRows())
+      if (!row.templateName.empty()) s.insert(row.templateName);
+    return s;
+  }();
+  return names;
+}
+
+bool containsWord(std::string_view text, std::string_view word) {
+  for (size_t at = text.find(word); at != text.npos; at = text.find(word, at + 1)) {
+    const bool startOk = at == 0 || !isIdentChar(text[at - 1]);
+    const bool endOk = at + word.size() >= text.size() || !isIdentChar(text[at + word.size()]);
+    if (startOk && endOk) return true;
+  }
+  return false;
+}
+
+std::string templatePath(const TermRow& row) {
+  return std::string(info(row.axis).family) + "/" + std::string(row.templateName) + ".tmpl";
+}
+
+// Mustache-style sections on whole lines: {{#slot}} ... {{/slot}} keeps its lines when the
+// slot is computed, {{^slot}} ... {{/slot}} when it is not; {{slot}} is the slot's expression.
+std::string expandAssembly(std::string_view text, const TermPlan& plan, const VariantKey& key,
+                           const Syntax& syntax) {
+  auto slotByName = [](std::string_view n) -> Slot {
+    for (size_t i = 0; i < kSlotCount; ++i)
+      if (name(static_cast<Slot>(i)) == n) return static_cast<Slot>(i);
+    throw std::logic_error("brdf_direct.tmpl names unknown slot " + std::string(n));
+  };
+  std::string out;
+  std::vector<bool> keep{true};
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    std::string_view line = text.substr(pos, end == text.npos ? text.npos : end - pos + 1);
+    pos = end == text.npos ? text.size() : end + 1;
+    if (line.starts_with("{{#") || line.starts_with("{{^")) {
+      size_t close = line.find("}}");
+      bool has = plan.has(slotByName(line.substr(3, close - 3)));
+      keep.push_back(keep.back() && (line[2] == '#' ? has : !has));
+      continue;
+    }
+    if (line.starts_with("{{/")) {
+      keep.pop_back();
+      continue;
+    }
+    if (!keep.back()) continue;
+    std::string expanded;
+    size_t at = 0;
+    while (true) {
+      size_t open = line.find("{{", at);
+      if (open == line.npos) {
+        expanded += line.substr(at);
+        break;
+      }
+      size_t close = line.find("}}", open);
+      expanded += line.substr(at, open - at);
+      const Slot slot = slotByName(line.substr(open + 2, close - open - 2));
+      const TermRow* row = plan[slot];
+      if (!row)
+        throw std::logic_error("brdf_direct.tmpl uses slot " + std::string(name(slot)) +
+                               " outside its section");
+      std::string expr(row->expression);
+      // A parameterized value's number enters as the token `param`.
+      if (auto p = key[row->axis].param) {
+        std::string lit = "(" + floatLiteralNeutral(*p) + ")";
+        for (size_t i = expr.find("param"); i != expr.npos; i = expr.find("param", i + lit.size()))
+          expr.replace(i, 5, lit);
+      }
+      expanded += expr;
+      at = close + 2;
+    }
+    out += spell(expanded, syntax);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string spell(std::string_view text, const Syntax& syntax, bool typesOnly) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 4);
+  size_t i = 0;
+  bool lineStart = true;
+  while (i < text.size()) {
+    char c = text[i];
+    if (lineStart) {
+      size_t j = i;
+      while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+      if (j < text.size() && text[j] == '#') {  // preprocessor line: verbatim
+        size_t end = text.find('\n', j);
+        end = end == text.npos ? text.size() : end + 1;
+        out += text.substr(i, end - i);
+        i = end;
+        continue;
+      }
+    }
+    lineStart = false;
+    if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {  // comment: verbatim
+      size_t end = text.find('\n', i);
+      end = end == text.npos ? text.size() : end;
+      out += text.substr(i, end - i);
+      i = end;
+      continue;
+    }
+    if (isIdentStart(c)) {
+      size_t j = i;
+      while (j < text.size() && isIdentChar(text[j])) ++j;
+      std::string_view word = text.substr(i, j - i);
+      if (typesOnly && !word.starts_with("real"))
+        out += word;
+      else if (termFunctionNames().count(word))
+        out += "brdf_" + std::string(word);
+      else
+        out += syntax.identifier(word);
+      i = j;
+      continue;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) ||
+        (c == '.' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
+      size_t j = i;
+      bool isFloat = false;
+      while (j < text.size()) {
+        char d = text[j];
+        if (std::isdigit(static_cast<unsigned char>(d))) {
+          ++j;
+        } else if (d == '.') {
+          isFloat = true;
+          ++j;
+        } else if ((d == 'e' || d == 'E') && j + 1 < text.size()) {
+          isFloat = true;
+          ++j;
+          if (text[j] == '+' || text[j] == '-') ++j;
+        } else {
+          break;
+        }
+      }
+      std::string_view number = text.substr(i, j - i);
+      out += isFloat ? syntax.floatLiteral(number) : std::string(number);
+      i = j;
+      continue;
+    }
+    if (c == '\n') lineStart = true;
+    out += c;
+    ++i;
+  }
+  return out;
+}
+
+std::string floatLiteralNeutral(double value) {
+  std::string s = formatNumber(value);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string floatLiteral(double value, const Syntax& syntax) {
+  return syntax.floatLiteral(floatLiteralNeutral(value));
+}
+
+Emitted emitInclude(const VariantKey& key, const EmitOptions& options) {
+  const Syntax syntax(options.lang, options.precision);
+  const TermPlan plan = planFor(key);
+  Emitted result;
+  std::string& out = result.text;
+  out += "// Generated by brdfgen " + std::string(kVersion) + ". Do not edit: regenerate with\n";
+  out += "//   brdfgen emit " +
+         (options.presetName.empty() ? "--variant " + key.str() : "--preset " + options.presetName) +
+         " --lang " + std::string(name(options.lang)) + " --precision " +
+         std::string(name(options.precision)) + "\n";
+  out += "// variant: " + key.str() + "\n";
+  out += "// Entry point: brdf_direct(n, v, l, albedo, roughness, metalness, f0), all " +
+         std::string(options.precision == Precision::fp16 ? "16-bit" : "32-bit") + " floats.\n";
+  out += "#ifndef BRDF_DIRECT_INCLUDED\n#define BRDF_DIRECT_INCLUDED\n\n";
+  out += syntax.prelude();
+
+  std::string body;
+  std::set<std::string> emitted;
+  for (size_t s = 0; s < kSlotCount; ++s) {
+    const TermRow* row = plan.rows[s];
+    if (!row || row->templateName.empty()) continue;
+    const std::string path = templatePath(*row);
+    if (!emitted.insert(path).second) continue;
+    body += "\n" + spell(templateText(path), syntax);
+    result.templates.push_back(path);
+  }
+  body += "\n" + expandAssembly(templateText("brdf_direct.tmpl"), plan, key, syntax);
+  result.templates.push_back("brdf_direct.tmpl");
+
+  // Helpers the body calls, directly or through another helper (each calls only earlier ones).
+  const auto helpers = syntax.helpers();
+  std::vector<std::string> used(helpers.size());
+  std::string callers = body;
+  for (size_t i = helpers.size(); i-- > 0;) {
+    if (!containsWord(callers, helpers[i].name)) continue;
+    used[i] = spell(helpers[i].text, syntax, /*typesOnly=*/true);
+    callers += used[i];
+  }
+  for (const auto& text : used) out += text;
+  out += syntax.constant("real", "brdf_PI", syntax.floatLiteral("3.14159265358979")) + "\n";
+  out += body;
+  out += "\n#endif  // BRDF_DIRECT_INCLUDED\n";
+  return result;
+}
+
+}  // namespace brdfgen

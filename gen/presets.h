@@ -1,0 +1,23 @@
+// Named variants: the BRDF an engine (or the lecture) actually ships.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gen/variant_key.h"
+
+namespace brdfgen {
+
+struct Preset {
+  std::string_view name;
+  std::string_view key;          // canonical variant key
+  std::string_view description;
+  std::string_view source;       // the public document it reproduces
+};
+
+const std::vector<Preset>& presets();
+// Throws UserError listing the presets when the name is unknown.
+const Preset& findPreset(std::string_view name);
+VariantKey presetKey(std::string_view name);
+
+}  // namespace brdfgen

@@ -1,0 +1,51 @@
+// Everything that differs between the shading languages and precisions lives here,
+// in the spirit of MaterialX's Syntax classes: templates are written once, in a neutral
+// vocabulary (real, real3, saturate, mix, rsqrt, PI, plain float literals), and the
+// Syntax spells each word for the target.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace brdfgen {
+
+enum class Language { glsl, hlsl };
+enum class Precision { fp32, fp16 };
+
+std::string_view name(Language);
+std::string_view name(Precision);
+Language parseLanguage(std::string_view);    // throws UserError listing glsl, hlsl
+Precision parsePrecision(std::string_view);  // throws UserError listing fp32, fp16
+
+class Syntax {
+ public:
+  Syntax(Language lang, Precision prec) : lang_(lang), prec_(prec) {}
+  Language language() const { return lang_; }
+  Precision precision() const { return prec_; }
+
+  // The target spelling of a template word, or the word itself when it needs none.
+  std::string identifier(std::string_view word) const;
+  // A floating-point literal written as in the template ("1.0", "1e-7") in the target's
+  // precision: "1.0hf" for GLSL fp16, "1.0h" for HLSL fp16.
+  std::string floatLiteral(std::string_view literal) const;
+  // A global constant declaration: "const float brdf_PI = 3.14...;" / "static const ...".
+  std::string constant(std::string_view type, std::string_view name,
+                       std::string_view value) const;
+  // Lines the include needs before anything else (extensions).
+  std::string prelude() const;
+
+  // Helper functions the target needs to spell the vocabulary (GLSL's saturate; HLSL fp16's
+  // 16-bit intrinsics). A helper is emitted only when the include calls it.
+  struct Helper {
+    std::string name;  // e.g. "brdf_saturate"
+    std::string text;  // its definitions (all overloads), in neutral vocabulary
+  };
+  // In dependency order: a helper only calls helpers listed before it.
+  std::vector<Helper> helpers() const;
+
+ private:
+  Language lang_;
+  Precision prec_;
+};
+
+}  // namespace brdfgen

@@ -1,0 +1,34 @@
+// The rows of gen/terms.def as data, for the generator and for coverage checks.
+#pragma once
+#include <string_view>
+#include <vector>
+
+#include "gen/variant_key.h"
+
+namespace brdfgen {
+
+// The locals of brdf_direct that axis values compute, in evaluation order.
+enum class Slot { NdotV, r, alpha, a2, D, f90, F, G, V, spec, Fd, diffuse };
+constexpr size_t kSlotCount = 12;
+std::string_view name(Slot);
+
+struct TermRow {
+  int id;                      // line in terms.def
+  Axis axis;
+  std::string_view value;
+  std::string_view templateName;  // "" for an inline expression
+  Slot slot;
+  std::string_view expression;    // shader text, neutral vocabulary
+};
+const std::vector<TermRow>& termRows();
+
+// Which row computes each slot for a key (nullptr: the slot is not computed). Built once
+// per key; the emitter and the reference both walk it.
+struct TermPlan {
+  std::array<const TermRow*, kSlotCount> rows{};
+  const TermRow* operator[](Slot s) const { return rows[static_cast<size_t>(s)]; }
+  bool has(Slot s) const { return (*this)[s] != nullptr; }
+};
+TermPlan planFor(const VariantKey& key);  // key must be valid
+
+}  // namespace brdfgen
