@@ -1,0 +1,67 @@
+// The CLI's contract for bad input: one line naming the problem and the fix, exit 2, and
+// nothing half-written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "conformance/tests/cli_runner.h"
+
+namespace brdfgen {
+namespace {
+
+using testing::lineCount;
+using testing::runCli;
+
+void expectUserError(const std::string& args, const std::string& mentions) {
+  const auto r = runCli(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(mentions), std::string::npos) << args << "\n" << r.err;
+}
+
+TEST(Cli, UnknownPresetListsThePresets) { expectUserError("emit --preset nope", "presets are: lecture"); }
+TEST(Cli, UnknownLanguageListsTheLanguages) { expectUserError("emit --preset lecture --lang wgsl", "glsl, hlsl"); }
+TEST(Cli, UnknownPrecisionListsThem) { expectUserError("emit --preset lecture --precision fp64", "fp32, fp16"); }
+TEST(Cli, UnknownAxisValueListsTheValues) {
+  expectUserError("emit --variant ndf=nope,remap=squared", "unknown value 'nope' for axis ndf; accepted:");
+}
+TEST(Cli, UnknownSubcommandOrOption) { expectUserError("emit --preset lecture --frobnicate", "frobnicate"); }
+TEST(Cli, UnknownDeviceNamesTheFix) { expectUserError("check --preset lecture --device no-such-gpu", "brdfgen devices"); }
+TEST(Cli, UnknownCategoryListsThem) { expectUserError("vectors --category nope", "categories are: random"); }
+
+TEST(Cli, OutputIntoAMissingDirectoryWritesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / "brdfgen-no-such-dir";
+  std::filesystem::remove_all(dir);
+  expectUserError("emit --preset lecture -o " + (dir / "brdf.glsl").string(), "does not exist");
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(Cli, EmitWritesTheFileAndLeavesNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / ("brdfgen-emit-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto r = runCli("emit --preset lecture --lang hlsl -o " + (dir / "brdf.hlsl").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(testing::slurp((dir / "brdf.hlsl").string()).find("float3 brdf_direct("), std::string::npos);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, NoVulkanDriverIsAOneLineErrorNamingThePackage) {
+  // Hide every ICD from the loader, as on a machine without mesa-vulkan-drivers.
+  const auto r = runCli("check --preset lecture --lang glsl --precision fp32 --vectors 10",
+                        "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("mesa-vulkan-drivers"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SpirvDisassemblyOnRequest) {
+  const auto r = runCli("emit --preset lecture --spirv-dis");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("OpEntryPoint GLCompute"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace brdfgen
