@@ -1,9 +1,11 @@
 // Named variants: the BRDF an engine (or the lecture) actually ships.
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "gen/syntax.h"
 #include "gen/variant_key.h"
 
 namespace brdfgen {
@@ -13,6 +15,9 @@ struct Preset {
   std::string_view key;          // canonical variant key
   std::string_view description;
   std::string_view source;       // the public document it reproduces
+  // The precision the engine ships it in, when it has one (filament-mobile: fp16). A hint
+  // for front ends; every preset is still emitted and checked in every precision.
+  std::optional<Precision> preferredPrecision = std::nullopt;
 };
 
 const std::vector<Preset>& presets();

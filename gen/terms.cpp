@@ -1,6 +1,7 @@
 #include "gen/terms.h"
 
 #include <array>
+#include <stdexcept>
 
 namespace brdfgen {
 
@@ -18,16 +19,20 @@ const std::vector<TermRow>& termRows() {
   static const std::vector<TermRow> rows = {
 #define BRDF_TERM(axis, value, tmpl, slot, expr) \
   TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr},
+#define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false},
 #include "gen/terms.def"
+#undef BRDF_VALUE
 #undef BRDF_TERM
   };
   return rows;
 }
 
 TermPlan planFor(const VariantKey& key) {
+  if (!isResolved(key))
+    throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
   TermPlan plan;
   for (const TermRow& row : termRows()) {
-    if (key[row.axis].value != row.value) continue;
+    if (!row.computes || key[row.axis].value != row.value) continue;
     plan.rows[static_cast<size_t>(row.slot)] = &row;
   }
   // The denominator decides how G enters: folded into a visibility term V, or as G.

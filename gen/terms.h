@@ -19,6 +19,7 @@ struct TermRow {
   std::string_view templateName;  // "" for an inline expression
   Slot slot;
   std::string_view expression;    // shader text, neutral vocabulary
+  bool computes = true;           // false for BRDF_VALUE rows: the value computes no local
 };
 const std::vector<TermRow>& termRows();
 
@@ -29,6 +30,9 @@ struct TermPlan {
   const TermRow* operator[](Slot s) const { return rows[static_cast<size_t>(s)]; }
   bool has(Slot s) const { return (*this)[s] != nullptr; }
 };
-TermPlan planFor(const VariantKey& key);  // key must be valid
+// The key must be valid, and resolved (resolvedFor) when it has a derived parameter
+// (clamp=auto): planFor throws std::logic_error otherwise, so an unresolved key cannot
+// silently reach the emitter or the reference.
+TermPlan planFor(const VariantKey& key);
 
 }  // namespace brdfgen

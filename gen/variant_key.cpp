@@ -49,15 +49,18 @@ const std::vector<std::string>& axisValues(Axis axis) {
 
 namespace {
 
-// Values that carry a number. A value listed here without a default needs its number.
+// Values that carry a number. A value listed here without a default needs its number,
+// unless the number is derived (resolvedFor): then the user gives none.
 struct ParamSpec {
   Axis axis;
   std::string_view value;
   std::optional<double> defaultParam;
   std::string_view meaning;
+  bool derived = false;
 };
 constexpr ParamSpec kParams[] = {
     {Axis::clamp, "perceptual", 0.045, "minimum perceptual roughness"},
+    {Axis::clamp, "auto", std::nullopt, "minimum perceptual roughness, derived per NDF, remap and precision", true},
     {Axis::denom, "clamped", 1e-4, "epsilon of max(4 NdotV NdotL, eps)"},
     {Axis::ndotv, "abs-eps", 1e-5, "epsilon of |n.v| + eps"},
 };
@@ -117,7 +120,12 @@ VariantKey VariantKey::parse(std::string_view text) {
     AxisValue& av = key.values_[i];
     av.value = std::string(value);
     const ParamSpec* spec = paramSpec(*axis, value);
-    if (colon != std::string_view::npos) {
+    if (spec && spec->derived) {
+      if (colon != std::string_view::npos)
+        throw UserError(std::string(axisName) + "=" + std::string(value) +
+                        " takes no parameter: brdfgen derives it (" + std::string(spec->meaning) +
+                        "); to fix the number yourself use clamp=perceptual:<value>");
+    } else if (colon != std::string_view::npos) {
       if (!spec)
         throw UserError(std::string(axisName) + "=" + std::string(value) + " takes no parameter");
       std::string_view num = valueText.substr(colon + 1);
@@ -149,19 +157,46 @@ std::string VariantKey::str() const {
     const AxisValue& v = (*this)[a.axis];
     if (!out.empty()) out += ',';
     out += std::string(a.name) + "=" + v.value;
-    if (v.param) out += ":" + formatNumber(*v.param);
+    if (v.param && !hasDerivedParam(a.axis, v.value)) out += ":" + formatNumber(*v.param);
   }
   return out;
 }
 
+bool hasDerivedParam(Axis axis, std::string_view value) {
+  const ParamSpec* spec = paramSpec(axis, value);
+  return spec && spec->derived;
+}
+
+bool isResolved(const VariantKey& key) {
+  for (const auto& a : axes())
+    if (hasDerivedParam(a.axis, key[a.axis].value) && !key[a.axis].param) return false;
+  return true;
+}
+
 std::optional<std::string> invalidReason(const VariantKey& k) {
   // Validity predicates: each names a combination that is not a meaningful BRDF.
+  //
+  // Combinations considered and kept valid (each is a BRDF some code base could ship):
+  // - denom=visibility with any g: every g value has a V row (G / (4 n.v n.l) folded).
+  // - g=kelemen with a G-form denominator: Kelemen's G = n.v n.l / (v.h)^2 never exceeds 1
+  //   for v, l above the surface ((v.h)^2 = (1 + v.l) / 2 >= n.v n.l), so it is a
+  //   shadowing-masking term like the others (roughness-free in both forms).
+  // - g=implicit (no roughness at all) with any NDF: the "implicit" Cook-Torrance of older
+  //   engines, crude but a BRDF.
+  // - Smith-GGX G with ndf=beckmann or blinn-phong: mismatched, but the mismatch is what
+  //   many engines shipped (Blinn-Phong D with Schlick G); flagging it would hide variants.
+  // - ndf=ggx-lagrange with clamp=lecture: the lecture clamp guards a2, which D_GGXLagrange
+  //   does not read (it reads alpha, as Filament does), but the G terms that read a2 still
+  //   see it: not a duplicate of clamp=none, so not invalid (docs/variants.md says so).
+  // - diffuse=lambert-lecture (no 1/pi) with split=gltf: mixes conventions, still a BRDF.
+  // - fresnel=dielectric-exact with metals' f0: the model treats every f0 as a dielectric
+  //   IOR (finite up to f0 = 1); a choice, documented, not a meaningless key.
   const bool noDiffuse = k.is(Axis::diffuse, "none");
   if (noDiffuse != k.is(Axis::split, "none"))
     return std::string(noDiffuse
                            ? "diffuse=none has no diffuse lobe to balance; use split=none"
                            : "split=none leaves the diffuse lobe unbalanced only when diffuse=none; "
-                             "use split=lecture or split=gltf");
+                             "use split=lecture, split=gltf or split=metalness");
   if (k.is(Axis::fresnel, "dielectric-exact") && !k.is(Axis::f90, "one"))
     return std::string("fresnel=dielectric-exact derives grazing reflectance from the IOR; use f90=one");
   return std::nullopt;

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "gen/syntax.h"
+
 namespace brdfgen {
 
 enum class Axis { ndf, remap, clamp, g, denom, ndotv, fresnel, f90, diffuse, split };
@@ -48,6 +50,21 @@ class VariantKey {
  private:
   std::array<AxisValue, kAxisCount> values_;
 };
+
+// ---- derived parameters ---------------------------------------------------------------
+// clamp=auto takes no number from the user: its minimum perceptual roughness is derived
+// for the key's NDF and remap and for the target precision (gen/auto_clamp.cpp). A parsed
+// key carries no number for it; resolvedFor fills it in. str() never prints a derived
+// number, so a resolved key prints (and reparses) as the key the user wrote.
+bool hasDerivedParam(Axis axis, std::string_view value);
+// True when no value of the key still waits for its derived number.
+bool isResolved(const VariantKey& key);
+// The key with every derived number filled in for `precision` (other keys unchanged).
+// The emitter and the reference must both see the resolved key.
+VariantKey resolvedFor(const VariantKey& key, Precision precision);
+// Comment lines (without "// ") explaining each derived number of a resolved key: the
+// value, and why. Empty when the key has none.
+std::vector<std::string> derivationNotes(const VariantKey& resolved, Precision precision);
 
 // Why a key is not a meaningful BRDF, or nullopt when it is valid.
 std::optional<std::string> invalidReason(const VariantKey& key);

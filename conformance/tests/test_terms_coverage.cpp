@@ -1,0 +1,344 @@
+// The term table (gen/terms.def) against the templates and the reference (issue 3): every
+// term template is reachable from a valid key, every axis value has rows, G and V come in
+// pairs, each value compiles in every target, and a few reference terms are checked
+// against closed forms they must satisfy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "conformance/kernel.h"
+#include "conformance/reference/brdf_direct.h"
+#include "gen/emitter.h"
+#include "gen/error.h"
+#include "gen/presets.h"
+#include "gen/template_store.h"
+#include "gen/terms.h"
+#include "gen/variant_key.h"
+
+namespace brdfgen {
+namespace {
+
+std::string templatePath(const TermRow& row) {
+  return std::string(info(row.axis).family) + "/" + std::string(row.templateName) + ".tmpl";
+}
+
+// The folders that hold term templates (the axes' families); other folders (kernels,
+// lights, ...) belong to other parts of the generator.
+std::set<std::string> termFamilies() {
+  std::set<std::string> out;
+  for (const auto& a : axes()) out.insert(std::string(a.family));
+  return out;
+}
+
+VariantKey keyFrom(const std::map<std::string, std::string>& items) {
+  std::string text;
+  for (const auto& a : axes()) text += (text.empty() ? "" : ",") + std::string(a.name) + "=" + items.at(std::string(a.name));
+  return VariantKey::parse(text);
+}
+
+std::map<std::string, std::string> lectureItems() {
+  std::map<std::string, std::string> items;
+  const VariantKey k = presetKey("lecture");
+  for (const auto& a : axes()) items[std::string(a.name)] = k[a.axis].value;
+  return items;
+}
+
+// One valid key per axis value: the lecture with that value, with its partner where a
+// validity predicate asks for one. g values come twice, with a G-form and a V-form denom.
+std::vector<VariantKey> valueKeys() {
+  std::vector<VariantKey> out;
+  for (const auto& a : axes())
+    for (const std::string& v : axisValues(a.axis)) {
+      auto items = lectureItems();
+      items[std::string(a.name)] = v;
+      if (a.axis == Axis::diffuse && v == "none") items["split"] = "none";
+      if (a.axis == Axis::split && v == "none") items["diffuse"] = "none";
+      VariantKey key = keyFrom(items);
+      EXPECT_FALSE(invalidReason(key).has_value()) << key.str() << ": " << invalidReason(key).value_or("");
+      out.push_back(key);
+      if (a.axis == Axis::g) {
+        items["denom"] = "visibility";
+        out.push_back(keyFrom(items));
+      }
+    }
+  return out;
+}
+
+TEST(TermsCoverage, EveryAxisValueOfTheCatalogueIsInTheTable) {
+  // docs/variants.md is the catalogue; the table must offer exactly these values, in order.
+  const std::map<Axis, std::vector<std::string>> expected = {
+      {Axis::ndf, {"ggx", "ggx-lagrange", "beckmann", "blinn-phong"}},
+      {Axis::remap, {"linear", "squared"}},
+      {Axis::clamp, {"none", "lecture", "perceptual", "auto"}},
+      {Axis::g,
+       {"schlick-ggx-direct", "schlick-ggx-ibl", "smith-separable", "smith-correlated", "smith-correlated-fast",
+        "kelemen", "implicit"}},
+      {Axis::denom, {"max-ndotv-ndotl", "clamped", "visibility"}},
+      {Axis::ndotv, {"saturate", "clamp-min", "abs-eps"}},
+      {Axis::fresnel, {"schlick", "schlick-sg", "dielectric-exact"}},
+      {Axis::f90, {"one", "from-f0"}},
+      {Axis::diffuse, {"lambert", "lambert-lecture", "burley", "oren-nayar", "none"}},
+      {Axis::split, {"lecture", "gltf", "metalness", "none"}},
+  };
+  for (const auto& a : axes()) EXPECT_EQ(axisValues(a.axis), expected.at(a.axis)) << a.name;
+}
+
+TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
+  // The slots each axis is responsible for (none for the values that compute nothing).
+  const std::map<Axis, std::set<Slot>> owns = {
+      {Axis::ndotv, {Slot::NdotV}}, {Axis::clamp, {Slot::r, Slot::a2}}, {Axis::remap, {Slot::alpha}},
+      {Axis::ndf, {Slot::D}},       {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
+      {Axis::g, {Slot::G, Slot::V}}, {Axis::denom, {Slot::spec}},       {Axis::diffuse, {Slot::Fd}},
+      {Axis::split, {Slot::diffuse}},
+  };
+  for (const auto& a : axes())
+    for (const std::string& v : axisValues(a.axis)) {
+      std::set<Slot> slots;
+      size_t rows = 0;
+      for (const TermRow& row : termRows()) {
+        if (row.axis != a.axis || row.value != v) continue;
+        ++rows;
+        if (row.computes) {
+          EXPECT_TRUE(slots.insert(row.slot).second) << a.name << "=" << v << " computes " << name(row.slot) << " twice";
+          EXPECT_FALSE(row.expression.empty());
+        }
+      }
+      EXPECT_GE(rows, 1u) << a.name << "=" << v;
+      if (v == "none" && (a.axis == Axis::diffuse || a.axis == Axis::split))
+        EXPECT_TRUE(slots.empty()) << a.name << "=none computes nothing";
+      else
+        EXPECT_EQ(slots, owns.at(a.axis)) << a.name << "=" << v;
+    }
+}
+
+TEST(TermsCoverage, EveryGRowHasAVSibling) {
+  std::map<std::string, std::set<Slot>> byValue;
+  for (const TermRow& row : termRows())
+    if (row.axis == Axis::g) byValue[std::string(row.value)].insert(row.slot);
+  for (const auto& [value, slots] : byValue) {
+    EXPECT_TRUE(slots.count(Slot::G)) << "g=" << value << " has no G row";
+    EXPECT_TRUE(slots.count(Slot::V)) << "g=" << value << " has no V row";
+  }
+  for (const std::string& v : axisValues(Axis::g)) EXPECT_TRUE(byValue.count(v)) << v;
+}
+
+TEST(TermsCoverage, EveryRowWithATemplateHasItsFileNamingItsSource) {
+  for (const TermRow& row : termRows()) {
+    if (row.templateName.empty()) continue;
+    const std::string path = templatePath(row);
+    std::string_view text;
+    ASSERT_NO_THROW(text = templateText(path)) << path;
+    const std::string first(text.substr(0, text.find('\n')));
+    EXPECT_EQ(first.rfind("// " + std::string(row.templateName) + ": ", 0), 0u) << path << ": " << first;
+    EXPECT_NE(first.find('['), std::string::npos) << path << " names no source: " << first;
+    // The function the row calls is the one the template defines.
+    EXPECT_NE(text.find(" " + std::string(row.templateName) + "("), std::string_view::npos) << path;
+    // The expression calls it.
+    EXPECT_NE(row.expression.find(std::string(row.templateName) + "("), std::string_view::npos) << row.expression;
+  }
+}
+
+TEST(TermsCoverage, TemplatesHaveNoDataDependentBranches) {
+  const std::regex branch(R"(\b(if|else|for|while|switch)\b|\?)");
+  const std::set<std::string> families = termFamilies();
+  for (std::string_view name : templateNames()) {
+    const std::string n(name);
+    if (!families.count(n.substr(0, n.find('/')))) continue;
+    std::istringstream lines{std::string(templateText(name))};
+    for (std::string line; std::getline(lines, line);) {
+      const std::string code = line.substr(0, line.find("//"));
+      EXPECT_FALSE(std::regex_search(code, branch)) << n << ": " << line;
+    }
+  }
+}
+
+TEST(TermsCoverage, EveryTermTemplateIsUsedByAValidKey) {
+  // Which templates the valid keys reach: a row's template is reached when some valid key
+  // has the row's value and planFor keeps the row's slot (G or V, by the denominator).
+  std::set<std::string> used;
+  for (const VariantKey& key : allValidKeys()) {
+    // Which rows a key plans does not depend on clamp=auto's number: give it any.
+    VariantKey k = key;
+    if (!isResolved(k)) k[Axis::clamp].param = 0.5;
+    const TermPlan plan = planFor(k);
+    for (const TermRow* row : plan.rows)
+      if (row && !row->templateName.empty()) used.insert(templatePath(*row));
+  }
+  const std::set<std::string> families = termFamilies();
+  size_t termTemplates = 0;
+  for (std::string_view name : templateNames()) {
+    const std::string n(name);
+    if (n == "brdf_direct.tmpl" || !families.count(n.substr(0, n.find('/')))) continue;
+    ++termTemplates;
+    EXPECT_TRUE(used.count(n)) << n << " is used by no valid key";
+  }
+  EXPECT_GE(termTemplates, 30u);
+}
+
+// Every global identifier of an include starts with brdf_ / BRDF_ (docs/architecture.md).
+void expectPrefixedGlobals(const std::string& inc, const std::string& what) {
+  const std::regex global(R"(^(?:static )?(?:const )?\w+ (\w+)\s*(?:\(|=))");
+  const std::regex macro(R"(^#(?:define|ifndef) (\w+))");
+  std::istringstream lines(inc);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, global) || std::regex_search(line, m, macro)) {
+      const std::string id = m[1];
+      EXPECT_TRUE(id.rfind("brdf_", 0) == 0 || id.rfind("BRDF_", 0) == 0) << id << " in " << what;
+    }
+  }
+}
+
+TEST(TermsCoverage, EveryAxisValueCompilesAndValidatesInEveryTarget) {
+  for (const VariantKey& key : valueKeys())
+    for (Language lang : {Language::glsl, Language::hlsl})
+      for (Precision p : {Precision::fp32, Precision::fp16}) {
+        const std::string what = key.str() + " [" + std::string(name(lang)) + ", " + std::string(name(p)) + "]";
+        const std::string inc = emitInclude(key, {lang, p, ""}).text;
+        expectPrefixedGlobals(inc, what);
+        try {
+          const auto k = conformance::buildCheckKernel(inc, lang, p, conformance::Api::vulkan, what);
+          EXPECT_GT(k.spirv.size(), 100u) << what;
+        } catch (const UserError& e) {
+          ADD_FAILURE() << what << ": " << e.what() << "\n" << inc;
+        }
+      }
+}
+
+TEST(TermsCoverage, EveryPresetCompilesInEveryTarget) {
+  for (const Preset& preset : presets())
+    for (Language lang : {Language::glsl, Language::hlsl})
+      for (Precision p : {Precision::fp32, Precision::fp16}) {
+        const std::string what = std::string(preset.name) + " [" + std::string(name(lang)) + ", " + std::string(name(p)) + "]";
+        const std::string inc = emitInclude(presetKey(preset.name), {lang, p, std::string(preset.name)}).text;
+        EXPECT_NO_THROW(conformance::buildCheckKernel(inc, lang, p, conformance::Api::vulkan, what)) << what;
+      }
+}
+
+// ---- the reference against closed forms ------------------------------------------------
+ref::Inputs<double> inputs(double thetaV, double thetaL, double phi, double roughness) {
+  ref::Inputs<double> in;
+  in.n = {0, 0, 1};
+  in.v = {std::sin(thetaV), 0, std::cos(thetaV)};
+  in.l = {std::sin(thetaL) * std::cos(phi), std::sin(thetaL) * std::sin(phi), std::cos(thetaL)};
+  in.albedo = {0.8, 0.5, 0.2};
+  in.f0 = {0.04, 0.5, 0.95};
+  in.roughness = roughness;
+  in.metalness = 0.25;
+  return in;
+}
+
+// V is G / (4 n.v n.l): for every g value, the visibility form D V F n.l equals the G form
+// D F G / max(4 n.v n.l, 0) n.l wherever n.v, n.l > 0.
+TEST(TermsReference, EveryVRowIsItsGRowOverFourNdotVNdotL) {
+  for (const std::string& g : axisValues(Axis::g)) {
+    auto items = lectureItems();
+    items["g"] = g;
+    items["diffuse"] = "none";
+    items["split"] = "none";
+    items["denom"] = "visibility";
+    const VariantKey vis = keyFrom(items);
+    items["denom"] = "clamped:0";
+    const VariantKey gForm = keyFrom(items);
+    for (double tv : {0.1, 0.7, 1.3})
+      for (double tl : {0.2, 0.9, 1.4})
+        for (double r : {0.05, 0.4, 1.0}) {
+          const auto in = inputs(tv, tl, 2.0, r);
+          const auto a = ref::brdf_direct(planFor(vis), vis, in);
+          const auto b = ref::brdf_direct(planFor(gForm), gForm, in);
+          EXPECT_NEAR(a.x, b.x, 1e-12 * std::fmax(1.0, std::fabs(b.x))) << g << " tv=" << tv << " tl=" << tl << " r=" << r;
+          EXPECT_NEAR(a.z, b.z, 1e-12 * std::fmax(1.0, std::fabs(b.z))) << g;
+        }
+  }
+}
+
+// Every NDF is normalized: the projected area of the microfacets is the macro surface,
+// integral of D(h) (n.h) over the hemisphere = 1.
+TEST(TermsReference, EveryNdfIsNormalized) {
+  const ref::Vec3<double> n(0, 0, 1);
+  for (double alpha : {0.2, 0.5, 1.0}) {
+    const double a2 = alpha * alpha;
+    auto integrate = [&](auto D) {
+      const int steps = 200000;
+      double sum = 0;
+      for (int i = 0; i < steps; ++i) {
+        const double t = (i + 0.5) / steps * (M_PI / 2);
+        sum += D(std::cos(t), std::sin(t)) * std::cos(t) * std::sin(t);
+      }
+      return sum * (M_PI / 2) / steps * 2 * M_PI;
+    };
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_GGX(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double s) {
+                  return ref::D_GGXLagrange(n, ref::Vec3<double>(s, 0, c), c, alpha);
+                }),
+                1.0, 1e-3)
+        << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_Beckmann(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_BlinnPhong(c, a2); }), 1.0, 1e-3) << alpha;
+    // The Lagrange form is GGX itself.
+    for (double c : {0.1, 0.5, 0.9, 0.999})
+      EXPECT_NEAR(ref::D_GGXLagrange(n, ref::Vec3<double>(std::sqrt(1 - c * c), 0, c), c, alpha), ref::D_GGX(c, a2),
+                  1e-9 * ref::D_GGX(c, a2));
+  }
+}
+
+// F_DielectricExact is the textbook formula in eta, and finite up to f0 = 1.
+TEST(TermsReference, DielectricExactMatchesTheTextbookForm) {
+  auto textbook = [](double c, double f0) {
+    const double s = std::sqrt(f0), eta = (1 + s) / (1 - s), g = std::sqrt(eta * eta - 1 + c * c);
+    const double a = (g - c) / (g + c), b = (c * (g + c) - 1) / (c * (g - c) + 1);
+    return 0.5 * a * a * (1 + b * b);
+  };
+  for (double f0 : {0.0, 0.02, 0.04, 0.17, 0.5, 0.9})
+    for (double c : {0.01, 0.3, 0.7, 1.0}) {
+      const auto F = ref::F_DielectricExact(c, ref::Vec3<double>(f0, f0, f0));
+      EXPECT_NEAR(F.x, f0 == 0 ? 0.0 : textbook(c, f0), 1e-12) << "f0=" << f0 << " c=" << c;
+    }
+  for (double c : {0.01, 0.5, 1.0}) {
+    EXPECT_NEAR(ref::F_DielectricExact(1.0, ref::Vec3<double>(0.3, 0.3, 0.3)).x, 0.3, 1e-12);
+    const auto one = ref::F_DielectricExact(c, ref::Vec3<double>(1, 1, 1));
+    EXPECT_DOUBLE_EQ(one.x, 1.0) << c;
+  }
+}
+
+// The Fresnel fits stay close to the exact curve they approximate.
+TEST(TermsReference, SchlickFitsAgree) {
+  const ref::Vec3<double> f0(0.04, 0.04, 0.04);
+  for (double c = 0.0; c <= 1.0; c += 0.05) {
+    const double schlick = ref::F_Schlick(c, f0, 1.0).x, sg = ref::F_SchlickSG(c, f0, 1.0).x;
+    EXPECT_NEAR(sg, schlick, 0.01) << c;
+  }
+  EXPECT_DOUBLE_EQ(ref::F90_FromF0(ref::Vec3<double>(0.04, 0.04, 0.04)), 1.0);
+  EXPECT_NEAR(ref::F90_FromF0(ref::Vec3<double>(0.005, 0.005, 0.005)), 50 * 0.33 * 0.015, 1e-12);
+}
+
+// Diffuse lobes: Burley and Oren-Nayar reduce to Lambert where their papers say they do.
+TEST(TermsReference, DiffuseLobesReduceToLambert) {
+  for (double nl : {0.1, 0.5, 1.0})
+    for (double nv : {0.2, 0.8}) {
+      // Oren-Nayar with sigma = 0 is Lambert.
+      EXPECT_NEAR(ref::Fd_OrenNayar(0.3, nv, nl, 0.0), ref::Fd_Lambert(nl), 1e-12);
+    }
+  // Burley at normal incidence and view is Lambert for any roughness (fd90 does not enter).
+  for (double r : {0.0, 0.5, 1.0}) EXPECT_NEAR(ref::Fd_Burley(1.0, 1.0, 1.0, r), ref::Fd_Lambert(1.0), 1e-12);
+  // The lecture's Lambert lacks the 1/pi.
+  EXPECT_NEAR(ref::Fd_LambertLecture(0.5), M_PI * ref::Fd_Lambert(0.5), 1e-12);
+}
+
+// The glTF split is Appendix B's mix: (1 - F_dielectric(ior 1.5)) (1 - metallic) on the
+// diffuse; the metalness split drops the Fresnel weight.
+TEST(TermsReference, SplitsFollowTheirSources) {
+  const double c = 0.6, Fd = 0.3, m = 0.25;
+  const double Fdiel = 0.04 + 0.96 * std::pow(1 - c, 5);
+  EXPECT_NEAR(ref::DiffuseGltf(Fd, c, m).y, Fd * (1 - Fdiel) * (1 - m), 1e-12);
+  EXPECT_NEAR(ref::DiffuseMetalness(Fd, m).z, Fd * (1 - m), 1e-12);
+}
+
+}  // namespace
+}  // namespace brdfgen

@@ -1,0 +1,139 @@
+// `brdfgen compile`: emit and compile + validate many variants at once (issue 3), in parallel:
+// the pairwise covering set (default), every preset and axis value, every valid key, or the
+// first / a seeded sample of N valid keys. Prints failures with their key and message, the
+// rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.
+#include <fmt/core.h>
+
+#include <random>
+
+#include "conformance/compile_matrix.h"
+#include "gen/cli/commands.h"
+#include "gen/cli/progress.h"
+#include "gen/error.h"
+#include "gen/pairwise.h"
+
+namespace brdfgen::cli {
+
+namespace {
+
+struct CompileOptions {
+  bool pairwise = false, allValues = false, full = false;
+  size_t limit = 0;
+  std::optional<uint64_t> seed;
+  std::vector<std::string> langs, precisions;
+  unsigned jobs = 0;
+  size_t failures = 20;
+};
+
+std::string duration(double s) {
+  if (s < 120) return fmt::format("{:.1f} s", s);
+  if (s < 2 * 3600) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
+}
+
+// --lang x --precision ("all" or nothing: both), in allTargets() order.
+std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
+  auto wanted = [](const std::vector<std::string>& names, auto parse, auto value) {
+    if (names.empty()) return true;
+    for (const auto& n : names)
+      if (n == "all" || parse(n) == value) return true;
+    return false;
+  };
+  std::vector<conformance::CompileTarget> out;
+  for (const auto& t : conformance::allTargets())
+    if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision))
+      out.push_back(t);
+  return out;
+}
+
+// N valid keys drawn uniformly without replacement (selection sampling, Knuth's algorithm S),
+// in key order; the same seed gives the same keys.
+std::vector<VariantKey> sample(std::vector<VariantKey> all, size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);  // the engine's sequence is fixed by the standard
+  std::vector<VariantKey> out;
+  for (size_t i = 0; i < all.size() && out.size() < n; ++i)
+    if (rng() % (all.size() - i) < n - out.size()) out.push_back(std::move(all[i]));
+  return out;
+}
+
+}  // namespace
+
+void addCompile(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "compile", "compile and validate many variants in parallel: pairwise set, every value, or every key");
+  auto o = std::make_shared<CompileOptions>();
+  auto* pairwise = cmd->add_flag("--pairwise", o->pairwise,
+                                 "the pairwise covering set: every allowed pair of axis values in some key "
+                                 "(default)");
+  auto* allValues = cmd->add_flag("--all-values", o->allValues,
+                                  "every preset, and for every axis value a valid key with it");
+  auto* full = cmd->add_flag("--full", o->full, "every valid key (see `brdfgen list` for how many)");
+  auto* limit = cmd->add_option("--limit", o->limit, "the first N valid keys (with --seed: N drawn at random)")
+                    ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
+  pairwise->excludes(allValues, full, limit);
+  allValues->excludes(full, limit);
+  full->excludes(limit);
+  cmd->add_option("--lang", o->langs, "glsl, hlsl or all, repeatable (default: all)");
+  cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
+  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)");
+  cmd->add_option("--failures", o->failures, "failures to print (default: 20)");
+  cmd->callback([&run, o] {
+    run = [o] {
+      const auto targets = targetsOf(*o);
+      std::vector<VariantKey> keys;
+      std::string what;
+      const bool projects = o->full || o->limit > 0;
+      if (o->full) {
+        keys = allValidKeys();
+        what = "every valid key";
+      } else if (o->limit > 0) {
+        auto all = allValidKeys();
+        const size_t n = std::min(o->limit, all.size());
+        if (o->seed) {
+          keys = sample(std::move(all), n, *o->seed);
+          what = fmt::format("{} valid keys drawn with seed {}", n, *o->seed);
+        } else {
+          all.resize(n);
+          keys = std::move(all);
+          what = fmt::format("the first {} valid keys", n);
+        }
+      } else if (o->allValues) {
+        keys = presetAndValueKeys();
+        what = "every preset and axis value";
+      } else {
+        const PairwiseSet set = pairwiseKeys();
+        keys = set.keys;
+        what = fmt::format("pairwise covering set of {} allowed value pairs", set.allowedPairs);
+      }
+      std::string targetNames;
+      for (const auto& t : targets)
+        targetNames += fmt::format("{}{} {}", targetNames.empty() ? "" : ", ", name(t.lang), name(t.precision));
+      const size_t validCount = countValidKeys();
+      fmt::print("compile: {} keys ({}; {} valid keys in all) x {} targets ({})\n", keys.size(), what, validCount,
+                 targets.size(), targetNames);
+      std::fflush(stdout);
+
+      Progress bar("compile");
+      const auto s = conformance::compileKeys(keys, targets, o->jobs,
+                                              [&](size_t done, size_t total) { bar.update(done, total); });
+      bar.finish();
+      for (size_t i = 0; i < s.failures.size() && i < o->failures; ++i) {
+        const auto& f = s.failures[i];
+        fmt::print("FAIL {} {} {}: {}\n", name(f.target.lang), name(f.target.precision), f.key.str(), f.message);
+      }
+      if (s.failures.size() > o->failures)
+        fmt::print("... and {} more failures (--failures N prints more)\n", s.failures.size() - o->failures);
+      const double keysPerSecond = s.seconds > 0 ? keys.size() / s.seconds : 0;
+      fmt::print("compiled {} shaders ({} keys) on {} threads in {:.2f} s: {:.1f} shaders/s, {:.1f} keys/s; {} failed\n",
+                 s.shaders, keys.size(), s.threads, s.seconds, s.seconds > 0 ? s.shaders / s.seconds : 0,
+                 keysPerSecond, s.failures.size());
+      if (projects && keysPerSecond > 0)
+        fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
+                   targets.size(), duration(validCount / keysPerSecond));
+      return s.failures.empty() ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace brdfgen::cli

@@ -1,0 +1,256 @@
+#include "gen/pairwise.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "gen/presets.h"
+
+namespace brdfgen {
+namespace {
+
+// splitmix64: the same sequence on every platform and standard library (std::
+// distributions are not), so the covering set is the same everywhere.
+struct SplitMix64 {
+  uint64_t state;
+  uint64_t next() {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
+};
+
+// Candidate keys built per greedy step (the first in column order, the others in shuffled
+// column orders); the one covering the most new pairs is kept.
+constexpr int kCandidates = 8;
+
+// Pairs of values as flags in a V x V table (V = values over all columns), lower id first.
+class PairFlags {
+ public:
+  explicit PairFlags(size_t values) : v_(values), flags_(values * values, 0) {}
+  uint8_t& at(size_t g, size_t h) { return g < h ? flags_[g * v_ + h] : flags_[h * v_ + g]; }
+  uint8_t at(size_t g, size_t h) const { return g < h ? flags_[g * v_ + h] : flags_[h * v_ + g]; }
+
+ private:
+  size_t v_;
+  std::vector<uint8_t> flags_;
+};
+
+// The valid keys as value indices, found once.
+struct KeySpace {
+  std::vector<size_t> sizes;                          // values per axis, in axes() order
+  std::array<std::vector<AxisValue>, kAxisCount> values;  // with their default parameter
+  std::vector<ValueCode> valid;                       // allValidKeys() order
+
+  VariantKey key(const ValueCode& code) const {
+    VariantKey k;
+    for (size_t c = 0; c < kAxisCount; ++c) k[axes()[c].axis] = values[c][code[c]];
+    return k;
+  }
+};
+
+// A value as VariantKey::parse spells it out, default parameter included: parse a key that
+// has it (other axes at their first value; parse does not check validity).
+AxisValue parsedValue(size_t axis, size_t value) {
+  std::string text;
+  for (size_t c = 0; c < kAxisCount; ++c) {
+    const auto& list = axisValues(axes()[c].axis);
+    text += (text.empty() ? "" : ",") + std::string(axes()[c].name) + "=" + list[c == axis ? value : 0];
+  }
+  try {
+    return VariantKey::parse(text)[axes()[axis].axis];
+  } catch (const std::exception&) {
+    // A value that needs a parameter and has no default (allValidKeys leaves it unset too).
+    return {axisValues(axes()[axis].axis)[value], std::nullopt};
+  }
+}
+
+KeySpace enumerateKeySpace() {
+  KeySpace space;
+  for (size_t c = 0; c < kAxisCount; ++c) {
+    const auto& list = axisValues(axes()[c].axis);
+    if (list.size() > 255) throw std::logic_error("pairwise: more than 255 values on one axis");
+    space.sizes.push_back(list.size());
+    for (size_t v = 0; v < list.size(); ++v) space.values[c].push_back(parsedValue(c, v));
+  }
+  if (std::find(space.sizes.begin(), space.sizes.end(), 0u) != space.sizes.end()) return space;
+  // Odometer over the axes, last axis fastest (as allValidKeys), updating only the axes that change.
+  VariantKey key;
+  ValueCode code{};
+  for (size_t c = 0; c < kAxisCount; ++c) key[axes()[c].axis] = space.values[c][0];
+  for (;;) {
+    if (!invalidReason(key)) space.valid.push_back(code);
+    size_t c = kAxisCount;
+    for (;;) {
+      if (c == 0) return space;
+      --c;
+      const Axis axis = axes()[c].axis;
+      if (++code[c] < space.sizes[c]) {
+        key[axis] = space.values[c][code[c]];
+        break;
+      }
+      code[c] = 0;
+      key[axis] = space.values[c][0];
+    }
+  }
+}
+
+void appendUnique(std::vector<VariantKey>& keys, const VariantKey& k) {
+  if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+}
+
+}  // namespace
+
+PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_t>& sizes) {
+  const size_t columns = sizes.size();
+  std::vector<size_t> offset(columns + 1, 0);
+  for (size_t c = 0; c < columns; ++c) offset[c + 1] = offset[c] + sizes[c];
+  const size_t values = offset[columns];
+  auto id = [&](size_t c, size_t v) { return offset[c] + v; };
+
+  // Every allowed pair starts uncovered; pending[g] counts the uncovered pairs of value g.
+  PairCover result;
+  PairFlags uncovered(values);
+  std::vector<size_t> pending(values, 0);
+  for (const ValueCode& row : rows)
+    for (size_t i = 0; i < columns; ++i)
+      for (size_t j = i + 1; j < columns; ++j) {
+        uint8_t& f = uncovered.at(id(i, row[i]), id(j, row[j]));
+        if (f) continue;
+        f = 1;
+        ++pending[id(i, row[i])];
+        ++pending[id(j, row[j])];
+        ++result.allowedPairs;
+      }
+  size_t remaining = result.allowedPairs;
+
+  std::vector<size_t> columnOf(values);
+  for (size_t c = 0; c < columns; ++c)
+    for (size_t v = 0; v < sizes[c]; ++v) columnOf[id(c, v)] = c;
+
+  SplitMix64 rng{0x62726466'67656e33ull};  // "brdfgen3"
+  std::vector<uint32_t> seedRows, candidate;
+  std::vector<size_t> order, fixed;
+  std::vector<uint8_t> present;
+  while (remaining > 0) {
+    // Seed pair, as AETG: the value with the most uncovered pairs, and among its uncovered
+    // partners the one with the most uncovered pairs itself (ties: lowest id).
+    const size_t g = static_cast<size_t>(std::max_element(pending.begin(), pending.end()) - pending.begin());
+    size_t h = values;
+    for (size_t k = 0; k < values; ++k)
+      if (columnOf[k] != columnOf[g] && uncovered.at(g, k) && (h == values || pending[k] > pending[h])) h = k;
+    const size_t cg = columnOf[g], ch = columnOf[h];
+    const size_t vg = g - offset[cg], vh = h - offset[ch];
+    seedRows.clear();
+    for (size_t r = 0; r < rows.size(); ++r)
+      if (rows[r][cg] == vg && rows[r][ch] == vh) seedRows.push_back(static_cast<uint32_t>(r));
+
+    size_t bestRow = seedRows.front(), bestGain = 0;
+    for (int cand = 0; cand < kCandidates; ++cand) {
+      order.clear();
+      for (size_t c = 0; c < columns; ++c)
+        if (c != cg && c != ch) order.push_back(c);
+      if (cand > 0)
+        for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+      // Fix one column at a time to the value, among the rows still possible, that covers the
+      // most uncovered pairs with the columns fixed so far (ties: the value with the fewest
+      // uncovered pairs overall, which has the fewest rows left to cover them in; then the
+      // lowest index: on three binary columns this finds the optimum of four rows, where
+      // preferring the most finds six). Rows stay valid by construction.
+      candidate = seedRows;
+      fixed = {g, h};
+      size_t gain = 1;
+      for (size_t c : order) {
+        present.assign(sizes[c], 0);
+        for (uint32_t r : candidate) present[rows[r][c]] = 1;
+        size_t best = sizes[c], bestNew = 0;
+        for (size_t v = 0; v < sizes[c]; ++v) {
+          if (!present[v]) continue;
+          size_t n = 0;
+          for (size_t f : fixed) n += uncovered.at(f, id(c, v));
+          if (best == sizes[c] || n > bestNew || (n == bestNew && pending[id(c, v)] < pending[id(c, best)])) {
+            best = v;
+            bestNew = n;
+          }
+        }
+        gain += bestNew;
+        fixed.push_back(id(c, best));
+        std::erase_if(candidate, [&](uint32_t r) { return rows[r][c] != best; });
+      }
+      if (gain > bestGain) {
+        bestGain = gain;
+        bestRow = candidate.front();
+      }
+    }
+
+    const ValueCode& row = rows[bestRow];
+    for (size_t i = 0; i < columns; ++i)
+      for (size_t j = i + 1; j < columns; ++j) {
+        uint8_t& f = uncovered.at(id(i, row[i]), id(j, row[j]));
+        if (!f) continue;
+        f = 0;
+        --pending[id(i, row[i])];
+        --pending[id(j, row[j])];
+        --remaining;
+      }
+    result.rows.push_back(bestRow);
+  }
+  return result;
+}
+
+PairwiseSet pairwiseKeys() {
+  const KeySpace space = enumerateKeySpace();
+  const PairCover cover = coverPairs(space.valid, space.sizes);
+  PairwiseSet out;
+  out.allowedPairs = cover.allowedPairs;
+  out.validKeys = space.valid.size();
+  for (size_t r : cover.rows) out.keys.push_back(space.key(space.valid[r]));
+  return out;
+}
+
+std::vector<VariantKey> valueCoveringKeys(const VariantKey& base) {
+  const KeySpace space = enumerateKeySpace();
+  // base as value indices (a value not in the table cannot occur: parse rejects it).
+  ValueCode baseCode{};
+  for (size_t c = 0; c < kAxisCount; ++c) {
+    const auto& list = axisValues(axes()[c].axis);
+    baseCode[c] = static_cast<uint8_t>(std::find(list.begin(), list.end(), base[axes()[c].axis].value) - list.begin());
+  }
+  std::vector<VariantKey> out{base};
+  for (size_t c = 0; c < kAxisCount; ++c) {
+    for (size_t v = 0; v < space.sizes[c]; ++v) {
+      VariantKey k = base;
+      k[axes()[c].axis] = space.values[c][v];
+      if (!invalidReason(k)) {
+        appendUnique(out, k);
+        continue;
+      }
+      const ValueCode* nearest = nullptr;
+      int nearestDistance = 0;
+      for (const ValueCode& code : space.valid) {
+        if (code[c] != v) continue;
+        int d = 0;
+        for (size_t i = 0; i < kAxisCount; ++i) d += code[i] != baseCode[i];
+        if (!nearest || d < nearestDistance) {
+          nearest = &code;
+          nearestDistance = d;
+        }
+      }
+      if (nearest) appendUnique(out, space.key(*nearest));  // none: the value is in no valid key
+    }
+  }
+  return out;
+}
+
+std::vector<VariantKey> presetAndValueKeys() {
+  std::vector<VariantKey> out;
+  for (const Preset& p : presets()) appendUnique(out, presetKey(p.name));
+  if (!presets().empty())
+    for (const VariantKey& k : valueCoveringKeys(presetKey(presets().front().name))) appendUnique(out, k);
+  return out;
+}
+
+}  // namespace brdfgen
