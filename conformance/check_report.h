@@ -11,4 +11,9 @@ std::string formatCheckTable(const CheckResult& r);
 std::string formatFailures(const CheckResult& r);
 nlohmann::json toJson(const CheckResult& r);
 
+// `check --backend all`: the paths side by side, per category, and how far apart they land.
+// `pathNames[i]` names cross.paths[i]; `skipped` lines say which paths did not run and why.
+std::string formatCrossTable(const std::string& title, const CrossResult& cross,
+                             const std::vector<std::string>& pathNames, const std::vector<std::string>& skipped);
+
 }  // namespace brdfgen::conformance

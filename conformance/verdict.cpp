@@ -48,6 +48,7 @@ Judgement judgeIn(const TermPlan& plan, const VariantKey& key, const vectors::Br
     j.device[c] = d[c];
     j.lo[c] = iv[c].lo;
     j.hi[c] = iv[c].hi;
+    j.admitsNan[c] = iv[c].nan;
     if (!std::isfinite(j.reference[c])) j.modelNonFinite = true;
     if (!std::isfinite(d[c])) j.deviceNonFinite = true;
     if (iv[c].anything()) j.unbounded = true;

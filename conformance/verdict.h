@@ -28,6 +28,7 @@ struct Judgement {
   double relError = 0;           // max over channels |dev - ref| / max(max|ref|, min normal)
   double ulpError = 0;           // max over channels, in format spacings
   std::array<double, 3> reference{}, device{}, lo{}, hi{};
+  std::array<bool, 3> admitsNan{};  // per channel: the spec allows NaN here
 };
 
 // Evaluates the reference for one input (already rounded to the format) and judges `device`.

@@ -2,6 +2,7 @@
 // them (every fp32 and fp16 value is a double, so rounding is exact arithmetic on the
 // double's exponent).
 #pragma once
+#include <cfenv>
 #include <cmath>
 #include <limits>
 
@@ -54,9 +55,11 @@ inline double roundUp(double x, Format f) {
   return std::ceil(x / q) * q;
 }
 
-// Round to nearest, ties to even: what the host does when it stores an input.
+// Round to nearest, ties to even: what the host does when it stores an input. Exact
+// arithmetic on the double, so it holds whatever the host's rounding mode is (a float
+// cast would follow fesetround).
 inline double roundNearest(double x, Format f) {
-  if (f == Format::fp32) return static_cast<double>(static_cast<float>(x));
+  if (f == Format::fp32 && std::fegetround() == FE_TONEAREST) return static_cast<double>(static_cast<float>(x));
   if (std::isnan(x) || std::isinf(x)) return x;
   const double lo = roundDown(x, f), hi = roundUp(x, f);
   if (std::isinf(hi) && !std::isinf(lo)) {

@@ -13,6 +13,10 @@
 //   dot, length, normalize, mix : inherited from their expansion (math.h)
 // Denormals may be flushed: any result touching the subnormal range also admits zero.
 // NaN is tracked as a flag: the interval says whether a conforming device may return NaN.
+// A "k ULP" bound admits the format values within k ULPs of the exact result (the ULP of
+// the exact result's binade), no further (withinUlps); infinities follow IEEE 754
+// (exp2(-inf) = 0, log2(0) = -inf, inversesqrt(0) = +inf exactly). docs/tolerance.md
+// explains the model.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -60,18 +64,65 @@ struct Interval {
   // outward, so double rounding can never pull it inward.
   static Interval rounded(double a, double b, bool maybeNan, bool aExact = false,
                           bool bExact = false) {
+    return roundedSigned(a, aExact ? 0 : -1, b, bExact ? 0 : 1, maybeNan);
+  }
+  // The same where the direction of each bound's double rounding is known: aErr and bErr
+  // are the sign of (exact value - double value), e.g. from TwoSum or an fma. A bound is
+  // nudged only when the exact value lies outward of it, so a correctly rounded operation
+  // on format values admits exactly the two format neighbours of its exact result.
+  static Interval roundedSigned(double a, int aErr, double b, int bErr, bool maybeNan) {
     Interval r;
     r.nan = maybeNan || std::isnan(a) || std::isnan(b);
-    if (std::isnan(a)) a = -kInf;
-    if (std::isnan(b)) b = kInf;
-    r.lo = roundDown(aExact ? a : std::nextafter(a, -kInf), F);
-    r.hi = roundUp(bExact ? b : std::nextafter(b, kInf), F);
+    if (std::isnan(a)) { a = -kInf; aErr = 0; }
+    if (std::isnan(b)) { b = kInf; bErr = 0; }
+    r.lo = roundDown(aErr < 0 ? std::nextafter(a, -kInf) : a, F);
+    r.hi = roundUp(bErr > 0 ? std::nextafter(b, kInf) : b, F);
     if (tLooseness > 0) {
       if (std::isfinite(r.lo)) r.lo -= tLooseness * quantum(r.lo, F);
       if (std::isfinite(r.hi)) r.hi += tLooseness * quantum(r.hi, F);
     }
     r.flushable();
     return r;
+  }
+  // The format values within k ULPs of [a, b], for the functions the spec bounds in ULPs:
+  // a bound's ULP is that of the exact value's binade, and a format value farther than k
+  // of them is rejected. a and b approximate the exact bounds in double; aErr/bErr as in
+  // roundedSigned (a bound whose exact value lies outward is nudged a few double ULPs, as
+  // library functions may round more than once; pass -1/+1 when the direction is
+  // unknown). An exact value beyond the format's range admits infinity (round to nearest)
+  // and max (toward zero); an infinite bound that is exact (aErr/bErr 0) is an IEEE
+  // infinity and stays one.
+  static Interval withinUlps(double a, int aErr, double b, int bErr, double k, bool maybeNan) {
+    Interval r;
+    r.nan = maybeNan || std::isnan(a) || std::isnan(b);
+    if (std::isnan(a)) { a = -kInf; aErr = 0; }
+    if (std::isnan(b)) { b = kInf; bErr = 0; }
+    const double kk = k * (1.0 + tLooseness) + tLooseness;
+    r.lo = lowerWithin(a, aErr < 0, kk);
+    r.hi = upperWithin(b, bErr > 0, kk);
+    r.flushable();
+    return r;
+  }
+  // Smallest format value >= x - k ULP(x) (-inf past the range). The ULP is taken at x
+  // before the nudge: a nudge across a power of two must not halve it.
+  static double lowerWithin(double x, bool nudge, double k) {
+    const double mx = traits(F).maxFinite;
+    double y = x;
+    for (int i = 0; nudge && i < 4; ++i) y = std::nextafter(y, -kInf);
+    if (std::isinf(y)) return y;
+    if (y > mx) return mx;
+    y -= k * quantum(x, F);
+    return y < -mx ? -kInf : roundUp(y, F);
+  }
+  // Largest format value <= x + k ULP(x) (+inf past the range).
+  static double upperWithin(double x, bool nudge, double k) {
+    const double mx = traits(F).maxFinite;
+    double y = x;
+    for (int i = 0; nudge && i < 4; ++i) y = std::nextafter(y, kInf);
+    if (std::isinf(y)) return y;
+    if (y < -mx) return -mx;
+    y += k * quantum(x, F);
+    return y > mx ? kInf : roundDown(y, F);
   }
   void flushable() {
     const double mn = traits(F).minNormal();
@@ -88,28 +139,55 @@ struct Interval {
 namespace interval_detail {
 // Bounds of x*y over the corners of two intervals, NaN-aware, with whether each chosen
 // bound is exact in double (fma recovers the product's rounding error).
+// loErr/hiErr: the sign of (exact - double) of the chosen bound (see roundedSigned).
 struct Bounds {
   double lo = kInf, hi = -kInf;
-  bool loExact = true, hiExact = true, nan = false;
+  int loErr = 0, hiErr = 0;
+  bool nan = false;
+  bool loExact() const { return loErr == 0; }
+  bool hiExact() const { return hiErr == 0; }
+  void take(double p, int err) {
+    if (std::isnan(p)) { nan = true; return; }
+    if (p < lo || (p == lo && err < loErr)) { lo = p; loErr = err; }
+    if (p > hi || (p == hi && err > hiErr)) { hi = p; hiErr = err; }
+  }
+  void finish() {
+    if (lo > hi) { lo = -kInf; hi = kInf; loErr = hiErr = 0; }
+  }
 };
+inline int sign(double x) { return (x > 0) - (x < 0); }
 inline Bounds productCorners(double a, double b, double c, double d) {
   Bounds r;
   const double xs[4][2] = {{a, c}, {a, d}, {b, c}, {b, d}};
   for (const auto& xy : xs) {
     const double p = xy[0] * xy[1];
-    if (std::isnan(p)) { r.nan = true; continue; }
-    const bool exact = std::isinf(p) || std::fma(xy[0], xy[1], -p) == 0.0;
-    if (p < r.lo || (p == r.lo && !exact)) { r.lo = p; r.loExact = exact; }
-    if (p > r.hi || (p == r.hi && !exact)) { r.hi = p; r.hiExact = exact; }
+    // fma recovers the product's rounding error exactly (no double underflow at format magnitudes)
+    r.take(p, std::isfinite(p) ? sign(std::fma(xy[0], xy[1], -p)) : 0);
   }
-  if (r.lo > r.hi) { r.lo = -kInf; r.hi = kInf; }
+  r.finish();
   return r;
 }
-// Exact iff the double sum has no rounding error (Knuth's TwoSum).
-inline bool sumExact(double a, double b, double s) {
-  if (!std::isfinite(s)) return true;
+// The sign of the double sum's rounding error, (a + b) - s exactly (Knuth's TwoSum).
+inline int sumError(double a, double b, double s) {
+  if (!std::isfinite(s)) return 0;
   const double bb = s - a;
-  return (a - (s - bb)) + (b - bb) == 0.0;
+  return sign((a - (s - bb)) + (b - bb));
+}
+inline bool sumExact(double a, double b, double s) { return sumError(a, b, s) == 0; }
+// Quotient corners, with the sign of each quotient's error from its remainder.
+inline Bounds quotientCorners(double a, double b, double c, double d) {
+  Bounds r;
+  const double xs[4][2] = {{a, c}, {a, d}, {b, c}, {b, d}};
+  for (const auto& xy : xs) {
+    const double q = xy[0] / xy[1];
+    // x / y - q = -(q y - x) / y
+    const int err = std::isfinite(q) && std::isfinite(xy[0]) && std::isfinite(xy[1])
+                        ? -sign(std::fma(q, xy[1], -xy[0])) * sign(xy[1])
+                        : 0;
+    r.take(q, err);
+  }
+  r.finish();
+  return r;
 }
 template <class Fn>
 void corners(double a, double b, double c, double d, Fn f, double& lo, double& hi, bool& nan) {
@@ -137,8 +215,8 @@ template <Format F> Interval<F> operator+(const Interval<F>& a, const Interval<F
   double lo = a.lo + b.lo, hi = a.hi + b.hi;
   if (std::isnan(lo)) lo = -kInf;
   if (std::isnan(hi)) hi = kInf;
-  return Interval<F>::rounded(lo, hi, nan, interval_detail::sumExact(a.lo, b.lo, lo),
-                              interval_detail::sumExact(a.hi, b.hi, hi));
+  return Interval<F>::roundedSigned(lo, interval_detail::sumError(a.lo, b.lo, lo), hi,
+                                    interval_detail::sumError(a.hi, b.hi, hi), nan);
 }
 template <Format F> Interval<F> operator-(const Interval<F>& a, const Interval<F>& b) { return a + (-b); }
 
@@ -149,32 +227,30 @@ template <Format F> Interval<F> operator*(const Interval<F>& a, const Interval<F
   if ((a.contains(0) && (std::isinf(b.lo) || std::isinf(b.hi))) ||
       (b.contains(0) && (std::isinf(a.lo) || std::isinf(a.hi))))
     nan = true;
-  return Interval<F>::rounded(p.lo, p.hi, nan, p.loExact, p.hiExact);
+  return Interval<F>::roundedSigned(p.lo, p.loErr, p.hi, p.hiErr, nan);
 }
 
 template <Format F> Interval<F> operator/(const Interval<F>& a, const Interval<F>& b) {
   bool nan = a.nan || b.nan;
-  double lo, hi;
   if (b.lo <= 0 && b.hi >= 0) {
-    // The divisor may be zero (or flushed to it): the quotient may be anything, and 0/0 NaN.
-    if (a.contains(0) || b.lo == 0 || b.hi == 0) nan = nan || a.contains(0);
-    lo = -kInf; hi = kInf;
+    // The divisor may be zero (or flushed to it): outside the divisor range below, so the
+    // quotient may be anything; 0/0 may be NaN (x/0 for x != 0 is an infinity, not NaN).
+    nan = nan || a.contains(0);
+    double lo = -kInf, hi = kInf;
     if (b.lo == 0 && b.hi > 0 && a.lo >= 0) lo = 0;       // [+, +] / [0, +]
     if (b.lo == 0 && b.hi > 0 && a.hi <= 0) hi = 0;
     if (b.hi == 0 && b.lo < 0 && a.lo >= 0) hi = 0;
     if (b.hi == 0 && b.lo < 0 && a.hi <= 0) lo = 0;
-    if (b.lo == 0 && b.hi == 0) { lo = -kInf; hi = kInf; nan = true; }
+    if (b.lo == 0 && b.hi == 0) { lo = -kInf; hi = kInf; }  // the sign of the zero is not tracked
     return Interval<F>::exact(lo, hi, nan);
   }
-  interval_detail::corners(a.lo, a.hi, b.lo, b.hi, [](double x, double y) { return x / y; }, lo, hi, nan);
-  Interval<F> r = Interval<F>::rounded(lo, hi, nan);
+  const interval_detail::Bounds q = interval_detail::quotientCorners(a.lo, a.hi, b.lo, b.hi);
+  nan = nan || q.nan;
   // 2.5 ULP inside the divisor's specified range; outside it the spec gives no bound.
   const double range = F == Format::fp32 ? 0x1p126 : 0x1p14;
   const double bmin = std::min(std::fabs(b.lo), std::fabs(b.hi)), bmax = std::max(std::fabs(b.lo), std::fabs(b.hi));
-  if (bmin < 1.0 / range || bmax > range) return Interval<F>::exact(-kInf, kInf, r.nan);
-  interval_detail::widenUlps(r.lo, r.hi, 2.5, F);
-  r.flushable();
-  return r;
+  if (bmin < 1.0 / range || bmax > range) return Interval<F>::exact(-kInf, kInf, nan);
+  return Interval<F>::withinUlps(q.lo, q.loErr, q.hi, q.hiErr, 2.5, nan);
 }
 
 // Mixed with literals: the literal is rounded to the format first, as the compiler does.
@@ -215,13 +291,17 @@ template <Format F> Interval<F> abs(const Interval<F>& x) {
 }
 
 // ---- transcendental functions ----------------------------------------------------------
+// inversesqrt: 2 ULP; IEEE at the ends: inversesqrt(0) = +inf, inversesqrt(+inf) = 0.
 template <Format F> Interval<F> inversesqrtSpec(const Interval<F>& x) {
-  bool nan = x.nan || x.lo < 0;
-  double lo = x.hi <= 0 ? kInf : 1.0 / std::sqrt(x.hi);
-  double hi = x.lo <= 0 ? kInf : 1.0 / std::sqrt(x.lo);
   if (x.hi < 0) return Interval<F>::exact(-kInf, kInf, true);
-  Interval<F> r = Interval<F>::rounded(lo, hi, nan);
-  interval_detail::widenUlps(r.lo, r.hi, 2.0, F);
+  const bool nan = x.nan || x.lo < 0;
+  auto at = [](double t, int& err) {
+    err = (t <= 0 || std::isinf(t)) ? 0 : 1;  // 1: two double roundings, direction unknown
+    return t <= 0 ? kInf : std::isinf(t) ? 0.0 : 1.0 / std::sqrt(t);
+  };
+  int loErr, hiErr;
+  const double lo = at(x.hi, loErr), hi = at(std::max(x.lo, 0.0), hiErr);
+  Interval<F> r = Interval<F>::withinUlps(lo, -loErr, hi, hiErr, 2.0, nan);
   r.lo = std::max(r.lo, 0.0);
   return r;
 }
@@ -233,44 +313,75 @@ template <Format F> Interval<F> sqrt(const Interval<F>& x) {
   return r;
 }
 
-template <Format F> Interval<F> exp2(const Interval<F>& x) {
-  Interval<F> r = Interval<F>::rounded(std::exp2(x.lo), std::exp2(x.hi), x.nan);
-  const double ax = std::max(std::fabs(x.lo), std::fabs(x.hi));
-  const double ulps = (F == Format::fp32 ? 3.0 : 1.0) + 2.0 * ax;
-  interval_detail::widenUlps(r.lo, r.hi, std::isfinite(ulps) ? ulps : 0, F);
-  if (!std::isfinite(ulps)) { r.lo = 0; r.hi = kInf; }
-  r.lo = std::max(r.lo, 0.0);
+namespace interval_detail {
+// exp2, exp: (3 + 2|x|) ULP (fp32), (1 + 2|x|) ULP (fp16), the allowance taken at each x:
+// the lower bound is reached at x.lo; the upper at x.hi, or at x.lo where the result
+// underflows (near 0 an ULP is the subnormal spacing, while 2|x| keeps growing).
+// exp(-inf) = 0 and exp(+inf) = +inf exactly (IEEE); an interval reaching -inf also holds
+// every finite x down to -max, whose allowance is (3 + 2 max) subnormal spacings.
+template <Format F, class Exp>
+Interval<F> expSpec(const Interval<F>& x, Exp f) {
+  const double mx = traits(F).maxFinite;
+  auto ulps = [](double t) { return (F == Format::fp32 ? 3.0 : 1.0) + 2.0 * std::fabs(t); };
+  auto lowerAt = [&](double t) {
+    if (t == -kInf) return 0.0;
+    if (t == kInf) return kInf;
+    return Interval<F>::withinUlps(f(t), -1, f(t), 1, ulps(t), false).lo;
+  };
+  auto upperAt = [&](double t) {
+    if (t == -kInf) return 0.0;
+    if (t == kInf) return kInf;
+    return Interval<F>::withinUlps(f(t), -1, f(t), 1, ulps(t), false).hi;
+  };
+  Interval<F> r;
+  r.nan = x.nan;
+  r.lo = std::max(lowerAt(x.lo), 0.0);
+  r.hi = std::max(upperAt(x.hi), upperAt(x.lo == -kInf && x.hi > -kInf ? -mx : x.lo));
   r.flushable();
   return r;
 }
+}  // namespace interval_detail
+
+template <Format F> Interval<F> exp2(const Interval<F>& x) {
+  return interval_detail::expSpec(x, [](double t) { return std::exp2(t); });
+}
 template <Format F> Interval<F> exp(const Interval<F>& x) {
-  Interval<F> r = Interval<F>::rounded(std::exp(x.lo), std::exp(x.hi), x.nan);
-  const double ax = std::max(std::fabs(x.lo), std::fabs(x.hi));
-  interval_detail::widenUlps(r.lo, r.hi, (F == Format::fp32 ? 3.0 : 1.0) + 2.0 * ax, F);
-  r.lo = std::max(r.lo, 0.0);
-  r.flushable();
-  return r;
+  return interval_detail::expSpec(x, [](double t) { return std::exp(t); });
 }
 
 namespace interval_detail {
+// log2, log: 3 ULP outside [0.5, 2]; absolute error 2^-21 (fp32) / 2^-7 (fp16) inside
+// (the spec states the same absolute bound for log and log2; `scale` multiplies it).
+// The allowance jumps at 0.5 and 2 (the absolute bound is the wider), so the lower
+// bound is the lesser of its values at x.lo and at 0.5, the upper the greater of its
+// values at x.hi and at 2. IEEE at the ends: log(0) = -inf, log(+inf) = +inf exactly.
 template <Format F, class Log>
 Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
   if (x.hi < 0) return Interval<F>::exact(-kInf, kInf, true);
-  bool nan = x.nan || x.lo < 0;
-  const double a = std::max(x.lo, 0.0), b = x.hi;
-  double lo = a == 0 ? -kInf : f(a), hi = b == 0 ? -kInf : f(b);
-  Interval<F> r = Interval<F>::rounded(lo, hi, nan);
-  // Near 1 the spec bounds the absolute error (2^-21 fp32, 2^-7 fp16) for log2; log's
-  // absolute bound is the same scaled by ln 2 — we take log2's, which is the larger.
+  const bool nan = x.nan || x.lo < 0;
   const double absErr = (F == Format::fp32 ? 0x1p-21 : 0x1p-7) * scale * (1.0 + tLooseness);
-  auto widen = [&](double& bound, double at, double dir) {
-    if (!std::isfinite(bound)) return;
-    if (at >= 0.5 && at <= 2.0) bound += dir * absErr;
-    else bound += dir * 3.0 * (1.0 + tLooseness) * quantum(bound, F);
+  auto inside = [](double t) { return t >= 0.5 && t <= 2.0; };
+  auto lowerAt = [&](double t) {
+    if (t <= 0) return -kInf;
+    if (std::isinf(t)) return kInf;
+    if (!inside(t)) return Interval<F>::withinUlps(f(t), -1, f(t), 1, 3.0, false).lo;
+    const double y = std::nextafter(std::nextafter(f(t), -kInf), -kInf) - absErr;
+    return roundUp(y - tLooseness * quantum(y, F), F);
   };
-  widen(r.lo, a, -1.0);
-  widen(r.hi, b, +1.0);
-  // An interval spanning [0.5, 2] keeps the larger of both bounds at each end.
+  auto upperAt = [&](double t) {
+    if (t <= 0) return -kInf;
+    if (std::isinf(t)) return kInf;
+    if (!inside(t)) return Interval<F>::withinUlps(f(t), -1, f(t), 1, 3.0, false).hi;
+    const double y = std::nextafter(std::nextafter(f(t), kInf), kInf) + absErr;
+    return roundDown(y + tLooseness * quantum(y, F), F);
+  };
+  const double a = std::max(x.lo, 0.0), b = x.hi;
+  Interval<F> r;
+  r.nan = nan;
+  r.lo = lowerAt(a);
+  if (a < 0.5 && b >= 0.5) r.lo = std::min(r.lo, lowerAt(0.5));
+  r.hi = upperAt(b);
+  if (a <= 2.0 && b > 2.0) r.hi = std::max(r.hi, upperAt(2.0));
   r.flushable();
   return r;
 }
@@ -294,25 +405,38 @@ template <Format F> Interval<F> mix(const Interval<F>& a, const Interval<F>& b, 
 
 // dot: products and sums in any order, possibly fused. Bound it as the exact sum widened
 // by the worst-case rounding of a 3-term sum in either rounding direction:
-// |error| <= 3 u sum|a_i b_i| with u = 2^(1 - digits), plus flush-to-zero of each product.
+// |error| <= 3 u sum|a_i b_i| with u = 2^(1 - digits); plus, for flush-to-zero, the
+// magnitude (at most the smallest normal) of each product and of the one partial sum
+// (of some two products) whose range reaches the subnormal range, and a subnormal spacing
+// for each of the five roundings (where the relative bound does not hold).
 template <Format F> Interval<F> dot(const Vec3<Interval<F>>& a, const Vec3<Interval<F>>& b) {
-  Interval<F> p[3];
   const Interval<F>* ax[3] = {&a.x, &a.y, &a.z};
   const Interval<F>* bx[3] = {&b.x, &b.y, &b.z};
-  double lo = 0, hi = 0, mag = 0;
+  double lo = 0, hi = 0, mag = 0, plo[3], phi[3];
   bool nan = false;
   for (int i = 0; i < 3; ++i) {
-    double plo, phi;
-    bool pn = ax[i]->nan || bx[i]->nan;
+    bool pn = ax[i]->nan || bx[i]->nan ||
+              (ax[i]->contains(0) && (std::isinf(bx[i]->lo) || std::isinf(bx[i]->hi))) ||
+              (bx[i]->contains(0) && (std::isinf(ax[i]->lo) || std::isinf(ax[i]->hi)));
     interval_detail::corners(ax[i]->lo, ax[i]->hi, bx[i]->lo, bx[i]->hi,
-                             [](double x, double y) { return x * y; }, plo, phi, pn);
+                             [](double x, double y) { return x * y; }, plo[i], phi[i], pn);
     nan = nan || pn;
-    lo += plo; hi += phi;
-    mag += std::max(std::fabs(plo), std::fabs(phi));
+    lo += plo[i]; hi += phi[i];
+    mag += std::max(std::fabs(plo[i]), std::fabs(phi[i]));
   }
   if (std::isnan(lo) || std::isnan(hi)) return Interval<F>::exact(-kInf, kInf, true);
+  // a value in [l, h] that may be flushed loses at most min(mn, its magnitude)
+  const double mn = traits(F).minNormal();
+  auto flushLoss = [mn](double l, double h) {
+    return l < mn && h > -mn ? std::min(mn, std::max(std::fabs(l), std::fabs(h))) : 0.0;
+  };
+  double flush = 0, pair = 0;
+  for (int i = 0; i < 3; ++i) {
+    flush += flushLoss(plo[i], phi[i]);
+    pair = std::max(pair, flushLoss(plo[i] + plo[(i + 1) % 3], phi[i] + phi[(i + 1) % 3]));
+  }
   const double u = std::ldexp(1.0, 1 - traits(F).digits);
-  const double err = (3.0 * u * mag + 3.0 * traits(F).minNormal()) * (1.0 + tLooseness);
+  const double err = (3.0 * u * mag + flush + pair + 5.0 * traits(F).minSubnormal()) * (1.0 + tLooseness);
   return Interval<F>::rounded(lo - err, hi + err, nan);
 }
 

@@ -11,6 +11,48 @@ const std::vector<Category>& categories() {
   static const std::vector<Category> list = {
       {"random", "n over the sphere; v, l stratified over its hemisphere; r, m, albedo, f0 in [0,1]",
        0, makeRandom},
+      {"roughness-zero",
+       "r in {0, 1e-4, 0.045, 0.0469, 0.089} x n.h in {1, 1-2^-11, 1-2^-24} (l fitted to hit n.h): D's peak, "
+       "where the a2 clamp is all that keeps 1/(pi a2) finite",
+       roughnessZeroCount(), makeRoughnessZero},
+      {"alpha2-underflow",
+       "r^4 below fp16's smallest normal 2^-14 (r <= 0.088) near the peak: a2 = r^4 is subnormal or 0 in fp16, "
+       "and only the 1e-7 clamp (itself subnormal in fp16) is left",
+       alpha2UnderflowCount(), makeAlpha2Underflow},
+      {"cancellation",
+       "n.h within a few ULPs of 1 in fp32 and fp16, r 0.02..0.7: n.h^2 (a2 - 1) + 1 cancels to a few "
+       "surviving digits, which D then squares",
+       cancellationCount(), makeCancellation},
+      {"grazing",
+       "n.v and/or n.l in {0, 1e-7, 1e-4, 1e-2} (exact, axis frames), and both 0 together: the G terms' "
+       "limits and the lecture's 4 max(n.v, n.l) = 0, i.e. 0/0",
+       grazingCount(), makeGrazing},
+      {"backfacing",
+       "n.v < 0 or n.l < 0 (or both) as normal maps produce, and |n.v|, n.l or |n| slightly above 1 from "
+       "unnormalized inputs: the saturates and the raw dots of the denominator",
+       backfacingCount(), makeBackfacing},
+      {"opposite",
+       "l = -v exactly (v + l = 0, h = normalize(0)) and l within 2^-23..0.1 rad of -v: the half vector's "
+       "0/0 and its near-singular normalize",
+       oppositeCount(), makeOpposite},
+      {"mirror",
+       "l = reflect(-v, n): h = n, so n.h = 1 and v.h = n.v; n.v 0.01..1, r 0..1, axis and sphere frames: "
+       "D at its peak for every roughness",
+       mirrorCount(), makeMirror},
+      {"retro", "l = v: h = v, v.h = 1, so pow(1 - v.h, 5) = pow(0, 5) and F = f0; n.v 0..1, r 0..1",
+       retroCount(), makeRetro},
+      {"fresnel-edges",
+       "f0 in {0, 1, (0, 0.5, 1)} with v.h in {1e-7 .. 0.1} (v, l nearly opposite) and v.h at or rounding "
+       "above 1 (|v| = |l| slightly > 1, l one float step from v): Schlick's ends",
+       fresnelEdgesCount(), makeFresnelEdges},
+      {"subnormal",
+       "fp32 subnormals (2^-149 .. 2^-127) in roughness, metalness, albedo, f0, direction components and dots: "
+       "flush-to-zero on either side; in fp16 runs they round to 0 on the host",
+       subnormalCount(), makeSubnormal},
+      {"huge",
+       "HDR albedo and f0 of 1e4 .. FLT_MAX (the entry point has no light intensity, so albedo and f0 may "
+       "exceed 1 here): overflow to inf; in fp16 runs >= 65520 rounds to inf on the host",
+       hugeCount(), makeHuge},
   };
   return list;
 }
