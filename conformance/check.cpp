@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
 #include "gen/terms.h"
 
@@ -44,71 +45,140 @@ void merge(CategoryTally& into, const CategoryTally& t) {
 
 }  // namespace
 
-CheckResult runCheck(const CheckRequest& req, backends::Backend& backend,
-                     const std::function<void(uint64_t, uint64_t)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+struct PathRun::State {
+  CheckRequest req;
+  backends::Backend* backend;
+  std::unique_ptr<backends::Program> program;
+  TermPlan plan;
+  ref::Format format;
   CheckResult result;
-  result.label = req.label;
-  result.key = req.key.str();
-  result.lang = std::string(name(req.lang));
-  result.precision = std::string(name(req.precision));
-  result.device = backend.device();
+  std::vector<CategoryTally> tallies;
+  std::vector<uint64_t> indexInCategory;
+  std::vector<Judgement> judgements;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+};
 
+PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::make_unique<State>()) {
+  State& s = *s_;
+  s.req = req;
+  s.req.key = resolvedFor(req.key, req.precision);  // clamp=auto's number for this precision
+  s.backend = &backend;
+  s.result.label = req.label;
+  s.result.key = req.key.str();
+  s.result.lang = std::string(name(req.lang));
+  s.result.precision = std::string(name(req.precision));
+  s.result.device = backend.device();
   const std::string include =
-      req.includeText.empty() ? emitInclude(req.key, {req.lang, req.precision, req.label}).text
-                              : req.includeText;
+      req.includeText.empty() ? emitInclude(req.key, {req.lang, req.precision, req.label}).text : req.includeText;
   const std::string kernelLabel =
-      fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, result.lang, result.precision);
-  auto program = backend.load(buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
-
-  const TermPlan plan = planFor(req.key);
-  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+      fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, s.result.lang, s.result.precision);
+  s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
+                                               : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
+  s.plan = planFor(s.req.key);
+  s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
   const auto& cats = vectors::categories();
-  std::vector<CategoryTally> tallies(cats.size());
-  for (size_t c = 0; c < cats.size(); ++c) tallies[c].category = std::string(cats[c].name);
-  std::vector<uint64_t> indexInCategory(cats.size(), 0);
+  s.tallies.resize(cats.size());
+  for (size_t c = 0; c < cats.size(); ++c) s.tallies[c].category = std::string(cats[c].name);
+  s.indexInCategory.assign(cats.size(), 0);
+}
 
+PathRun::~PathRun() = default;
+PathRun::PathRun(PathRun&&) noexcept = default;
+
+void PathRun::process(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> category,
+                      std::span<float> outputs) {
+  State& s = *s_;
+  const size_t n = inputs.size();
+  const double ns = s.program->run(std::span<const float>(&inputs[0].n[0], n * vectors::kInputFloats),
+                                   outputs.first(n * vectors::kOutputFloats), static_cast<uint32_t>(n));
+  if (ns > 0) s.result.deviceSeconds += ns * 1e-9;
+  // The reference is the expensive part (two interval evaluations per miss): share it.
+  s.judgements.resize(n);
+  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  auto work = [&](unsigned w) {
+    for (size_t i = w; i < n; i += workers)
+      s.judgements[i] = judge(s.plan, s.req.key, s.format, inputs[i], &outputs[i * vectors::kOutputFloats]);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t c = category[i];
+    add(s.tallies[c], s.judgements[i]);
+    const uint64_t index = s.indexInCategory[c]++;
+    if (s.judgements[i].verdict == Verdict::fail && s.result.failures.size() < s.req.keepFailures)
+      s.result.failures.push_back({s.tallies[c].category, index, inputs[i], s.judgements[i]});
+  }
+}
+
+CheckResult PathRun::finish() {
+  State& s = *s_;
+  for (size_t c : s.req.selection.categories) {
+    s.result.categories.push_back(s.tallies[c]);
+    merge(s.result.total, s.tallies[c]);
+  }
+  s.result.total.category = "all";
+  s.result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.t0).count();
+  return std::move(s.result);
+}
+
+namespace {
+
+// Rounds a chunk to the format and hands it to every path.
+template <class Each>
+void streamChunks(const CheckRequest& req, const ProgressFn& progress, Each&& each) {
+  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
   vectors::VectorStream stream(req.selection);
   std::vector<vectors::BrdfInput> inputs(req.chunk);
   std::vector<uint8_t> category(req.chunk);
-  std::vector<float> outputs(req.chunk * vectors::kOutputFloats);
-  std::vector<Judgement> judgements(req.chunk);
-  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   uint64_t done = 0;
-
   while (size_t n = stream.next(inputs, category)) {
     for (size_t i = 0; i < n; ++i) inputs[i] = roundInput(inputs[i], format);
-    const double ns = program->run(
-        std::span<const float>(&inputs[0].n[0], n * vectors::kInputFloats),
-        std::span<float>(outputs.data(), n * vectors::kOutputFloats), static_cast<uint32_t>(n));
-    if (ns > 0) result.deviceSeconds += ns * 1e-9;
-    // The reference is the expensive part (two interval evaluations per miss): share it.
-    auto work = [&](unsigned w) {
-      for (size_t i = w; i < n; i += workers)
-        judgements[i] = judge(plan, req.key, format, inputs[i], &outputs[i * vectors::kOutputFloats]);
-    };
-    std::vector<std::thread> pool;
-    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (auto& t : pool) t.join();
-    for (size_t i = 0; i < n; ++i) {
-      const uint8_t c = category[i];
-      add(tallies[c], judgements[i]);
-      const uint64_t index = indexInCategory[c]++;
-      if (judgements[i].verdict == Verdict::fail && result.failures.size() < req.keepFailures)
-        result.failures.push_back({tallies[c].category, index, inputs[i], judgements[i]});
-    }
+    each(std::span<const vectors::BrdfInput>(inputs.data(), n), std::span<const uint8_t>(category.data(), n));
     done += n;
     if (progress) progress(done, stream.total());
   }
-  for (size_t c : req.selection.categories) {
-    result.categories.push_back(tallies[c]);
-    merge(result.total, tallies[c]);
+}
+
+}  // namespace
+
+CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const ProgressFn& progress) {
+  PathRun path(req, backend);
+  std::vector<float> outputs(req.chunk * vectors::kOutputFloats);
+  streamChunks(req, progress, [&](auto inputs, auto categories) { path.process(inputs, categories, outputs); });
+  return path.finish();
+}
+
+CrossResult runCross(const std::vector<CheckRequest>& requests, const std::vector<backends::Backend*>& backends,
+                     const ProgressFn& progress) {
+  CrossResult out;
+  if (requests.empty()) return out;
+  const CheckRequest& first = requests.front();
+  const ref::Format format = first.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  std::vector<PathRun> paths;
+  for (size_t p = 0; p < requests.size(); ++p) paths.emplace_back(requests[p], *backends[p]);
+  std::vector<std::vector<float>> outputs(paths.size(), std::vector<float>(first.chunk * vectors::kOutputFloats));
+  std::vector<double> worst(vectors::categories().size(), 0.0);
+  streamChunks(first, progress, [&](auto inputs, auto categories) {
+    for (size_t p = 0; p < paths.size(); ++p) paths[p].process(inputs, categories, outputs[p]);
+    for (size_t i = 0; i < inputs.size(); ++i)
+      for (size_t a = 0; a < paths.size(); ++a)
+        for (size_t b = a + 1; b < paths.size(); ++b)
+          for (uint32_t c = 0; c < vectors::kOutputFloats; ++c) {
+            const float x = outputs[a][i * 3 + c], y = outputs[b][i * 3 + c];
+            if (!std::isfinite(x) || !std::isfinite(y)) continue;
+            worst[categories[i]] = std::max(worst[categories[i]], ref::ulpDistance(x, y, format));
+          }
+  });
+  double all = 0;
+  for (size_t c : first.selection.categories) {
+    out.maxDisagreementUlps.emplace_back(std::string(vectors::categories()[c].name), worst[c]);
+    all = std::max(all, worst[c]);
   }
-  result.total.category = "all";
-  result.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return result;
+  out.maxDisagreementUlps.emplace_back("all", all);
+  for (auto& p : paths) out.paths.push_back(p.finish());
+  return out;
 }
 
 }  // namespace brdfgen::conformance

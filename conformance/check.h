@@ -4,6 +4,8 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,8 +57,36 @@ struct CheckResult {
   bool passed() const { return total.fail == 0; }
 };
 
+using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;
+
 // Runs the check. `progress(done, total)` is called after each chunk when set.
-CheckResult runCheck(const CheckRequest& request, backends::Backend& backend,
-                     const std::function<void(uint64_t, uint64_t)>& progress = {});
+CheckResult runCheck(const CheckRequest& request, backends::Backend& backend, const ProgressFn& progress = {});
+
+// One path through the suite (include -> kernel -> device), fed chunk by chunk, so several
+// paths can run in lockstep over one vector stream and be compared vector by vector.
+class PathRun {
+ public:
+  PathRun(const CheckRequest& request, backends::Backend& backend);
+  ~PathRun();
+  PathRun(PathRun&&) noexcept;
+  // `inputs` are already rounded to the request's precision; fills `outputs` (3 per vector).
+  void process(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> categories,
+               std::span<float> outputs);
+  CheckResult finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+// Several paths (same precision) over one stream, plus how far apart the paths land.
+struct CrossResult {
+  std::vector<CheckResult> paths;
+  // Per category (selection order, then "all"): the largest difference between any two
+  // paths on one vector, in format spacings, and where both were finite.
+  std::vector<std::pair<std::string, double>> maxDisagreementUlps;
+};
+CrossResult runCross(const std::vector<CheckRequest>& requests, const std::vector<backends::Backend*>& backends,
+                     const ProgressFn& progress = {});
 
 }  // namespace brdfgen::conformance

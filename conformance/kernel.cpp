@@ -70,6 +70,12 @@ void main(uint3 id : SV_DispatchThreadID)
                      fmt::arg("r", r));
 }
 
+Api apiOf(const std::string& backend) {
+  if (backend == "opengl") return Api::opengl;
+  if (backend == "cpu") return Api::cpu;
+  return Api::vulkan;
+}
+
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
                                         Api api, const std::string& label) {
   const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";

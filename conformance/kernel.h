@@ -9,7 +9,8 @@
 
 namespace brdfgen::conformance {
 
-enum class Api { vulkan, opengl };
+enum class Api { vulkan, opengl, cpu };
+Api apiOf(const std::string& backendName);
 
 constexpr uint32_t kLocalSize = 64;
 

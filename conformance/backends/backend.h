@@ -15,6 +15,7 @@
 //   local size (localSizeX, 1, 1); the backend dispatches ceil(count / localSizeX) groups.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -39,6 +40,8 @@ struct KernelSource {
   uint32_t localSizeX = 64;
   bool usesFloat16 = false;     // needs shaderFloat16 (Vulkan) — the GL backend refuses
   std::string label;            // for error messages and the pipeline cache
+  // CPU backend: the computation itself, on the host (inputs, outputs, count).
+  std::function<void(std::span<const float>, std::span<float>, uint32_t)> host;
 };
 
 class Program {

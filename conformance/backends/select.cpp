@@ -1,5 +1,6 @@
 #include "conformance/backends/select.h"
 
+#include "conformance/backends/cpu_backend.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "gen/error.h"
 #ifdef BRDFGEN_HAVE_OPENGL
@@ -10,14 +11,15 @@ namespace brdfgen::backends {
 
 std::vector<std::string> backendNames() {
 #ifdef BRDFGEN_HAVE_OPENGL
-  return {"vulkan", "opengl"};
+  return {"vulkan", "opengl", "cpu"};
 #else
-  return {"vulkan"};
+  return {"vulkan", "cpu"};
 #endif
 }
 
 std::unique_ptr<Backend> openBackend(const std::string& backend, const std::string& device) {
   if (backend == "vulkan") return openVulkan(device);
+  if (backend == "cpu") return openCpu();
 #ifdef BRDFGEN_HAVE_OPENGL
   if (backend == "opengl") return openOpenGL(device);
 #else
@@ -44,6 +46,7 @@ std::vector<DeviceListing> listAllDevices() {
 #ifdef BRDFGEN_HAVE_OPENGL
   gather("opengl", [] { return listOpenGLDevices(); });
 #endif
+  gather("cpu", [] { return listCpuDevices(); });
   return out;
 }
 

@@ -6,5 +6,14 @@ target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BRDFGEN_GOLDEN_DIR="${BRDFGEN_GOLDEN_DIR}"
   BRDFGEN_CLI="$<TARGET_FILE:brdfgen>")
-include(GoogleTest)
-gtest_discover_tests(brdfgen_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+add_dependencies(brdfgen_tests brdfgen)
+
+# CTest runs one process per GoogleTest *suite* (not per case): the device suites share a
+# Vulkan instance and their device runs between cases, which a process per case would
+# repeat hundreds of times. Per-case results are still in --gtest_output=xml.
+set(BRDFGEN_CTEST_FILE ${CMAKE_CURRENT_BINARY_DIR}/brdfgen_suites.cmake)
+add_custom_command(TARGET brdfgen_tests POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DTEST_EXE=$<TARGET_FILE:brdfgen_tests> -DOUT=${BRDFGEN_CTEST_FILE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/discover_suites.cmake
+  COMMENT "Listing GoogleTest suites for CTest")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${BRDFGEN_CTEST_FILE})

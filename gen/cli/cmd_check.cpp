@@ -1,6 +1,8 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "conformance/backends/select.h"
@@ -30,13 +32,153 @@ std::string readFile(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+vectors::Selection selectionOf(const CheckOptions& o) {
+  vectors::Selection sel = vectors::defaultSelection();
+  sel.randomCount = o.count;
+  sel.seed = o.seed;
+  if (!o.categories.empty()) {
+    sel.categories.clear();
+    for (const auto& c : o.categories) sel.categories.push_back(vectors::categoryIndex(c));
+  }
+  return sel;
+}
+
+conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, conformance::Api api,
+                                     const std::string& include) {
+  conformance::CheckRequest req;
+  req.key = s.key;
+  req.label = s.label();
+  req.lang = s.lang;
+  req.precision = s.precision;
+  req.api = api;
+  req.includeText = include;
+  req.selection = selectionOf(o);
+  req.keepFailures = o.failures;
+  return req;
+}
+
+// Why a path cannot run a selection here, or "" when it can.
+std::string whyNot(const std::string& backend, const backends::Backend& b, const Selected& s) {
+  if (backend == "opengl" && s.lang == Language::hlsl) return "the opengl backend takes GLSL only";
+  if (backend == "opengl" && s.precision == Precision::fp16)
+    return "the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic";
+  if (s.precision == Precision::fp16 && !b.device().shaderFloat16)
+    return b.device().name + " has no 16-bit arithmetic (shaderFloat16)";
+  return "";
+}
+
+// One backend: a table per preset x language x precision.
+int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& selections, const std::string& include) {
+  auto backend = backends::openBackend(o.backend, o.device);
+  const auto api = conformance::apiOf(o.backend);
+  bool allPassed = true;
+  nlohmann::json report = nlohmann::json::array();
+  for (const auto& s : selections) {
+    if (const std::string why = whyNot(o.backend, *backend, s); !why.empty()) {
+      fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
+      continue;
+    }
+    Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
+    const auto result = conformance::runCheck(requestFor(o, s, api, include), *backend,
+                                              [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    bar.finish();
+    fmt::print("{}", conformance::formatCheckTable(result));
+    if (!result.passed()) fmt::print("{}", conformance::formatFailures(result));
+    fmt::print("\n");
+    allPassed = allPassed && result.passed();
+    report.push_back(conformance::toJson(result));
+  }
+  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  return allPassed ? 0 : 1;
+}
+
+// --backend all: every path side by side, per preset x precision.
+int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& selections) {
+  struct Path {
+    std::string backend;
+    Language lang;
+    std::string name;
+  };
+  const std::vector<Path> allPaths = {{"vulkan", Language::glsl, "glsl -> glslang -> vulkan"},
+                                      {"vulkan", Language::hlsl, "hlsl -> glslang -> vulkan"},
+                                      {"opengl", Language::glsl, "glsl -> GL driver"},
+                                      {"cpu", Language::glsl, "cpu reference"}};
+  std::map<std::string, std::unique_ptr<backends::Backend>> opened;
+  std::map<std::string, std::string> unavailable;
+  for (const auto& p : allPaths) {
+    if (opened.count(p.backend) || unavailable.count(p.backend)) continue;
+    try {
+      opened[p.backend] = backends::openBackend(p.backend, p.backend == "cpu" ? "" : o.device);
+    } catch (const UserError& e) {
+      unavailable[p.backend] = e.what();
+    }
+  }
+  if (opened.size() <= 1 && opened.count("cpu"))
+    throw UserError("no device backend is available (" + unavailable["vulkan"] + ")");
+  // One table per key x precision; the language of a selection is replaced by the paths'.
+  std::vector<std::pair<Selected, std::string>> seen;
+  bool allPassed = true;
+  nlohmann::json report = nlohmann::json::array();
+  for (const auto& sel : selections) {
+    const std::string id = sel.key.str() + std::string(name(sel.precision));
+    if (std::any_of(seen.begin(), seen.end(), [&](const auto& x) { return x.second == id; })) continue;
+    seen.emplace_back(sel, id);
+    std::vector<conformance::CheckRequest> requests;
+    std::vector<backends::Backend*> devices;
+    std::vector<std::string> names, skipped;
+    for (const auto& p : allPaths) {
+      Selected s = sel;
+      s.lang = p.lang;
+      if (unavailable.count(p.backend)) {
+        skipped.push_back(p.name + ": " + unavailable[p.backend]);
+        continue;
+      }
+      if (const std::string why = whyNot(p.backend, *opened[p.backend], s); !why.empty()) {
+        skipped.push_back(p.name + ": " + why);
+        continue;
+      }
+      requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), ""));
+      devices.push_back(opened[p.backend].get());
+      names.push_back(p.name);
+    }
+    Progress bar(fmt::format("{} [{}] across paths", sel.label(), name(sel.precision)));
+    const auto cross = conformance::runCross(requests, devices, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    bar.finish();
+    fmt::print("{}", conformance::formatCrossTable(
+                         fmt::format("{} [{}] across paths\n  variant {}", sel.label(), name(sel.precision), sel.key.str()),
+                         cross, names, skipped));
+    for (size_t p = 0; p < cross.paths.size(); ++p) {
+      if (!cross.paths[p].passed()) fmt::print("  {}:\n{}", names[p], conformance::formatFailures(cross.paths[p]));
+      allPassed = allPassed && cross.paths[p].passed();
+      nlohmann::json j = conformance::toJson(cross.paths[p]);
+      j["path"] = names[p];
+      report.push_back(j);
+    }
+    fmt::print("\n");
+  }
+  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  return allPassed ? 0 : 1;
+}
+
+int runChecks(const CheckOptions& o) {
+  const auto selections = o.variants.expand();
+  if (!o.include.empty() && selections.size() != 1)
+    throw UserError("--include checks one include: give one --preset or --variant, one --lang and one --precision");
+  if (!o.include.empty() && (o.backend == "all" || o.backend == "cpu"))
+    throw UserError("--include runs your include on a device: use --backend vulkan or opengl");
+  if (o.backend == "all") return checkAcrossBackends(o, selections);
+  return checkOnOneBackend(o, selections, o.include.empty() ? "" : readFile(o.include));
+}
 }  // namespace
 
 void addCheck(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("check", "run presets or variants on a device against the CPU reference");
   auto o = std::make_shared<CheckOptions>();
   o->variants.add(*cmd, /*multiple=*/true);
-  cmd->add_option("--backend", o->backend, "vulkan (default) or opengl");
+  cmd->add_option("--backend", o->backend,
+                  "vulkan (default), opengl, cpu (the reference itself: checks the harness), or all (every path "
+                  "side by side)");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
   cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
@@ -45,57 +187,7 @@ void addCheck(CLI::App& app, Runner& run) {
                   "check your own include (defining brdf_direct) against --preset/--variant's reference");
   cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
-  cmd->callback([&run, o] {
-    run = [o] {
-      const auto selections = o->variants.expand();
-      if (!o->include.empty() && selections.size() != 1)
-        throw UserError("--include checks one include: give one --preset or --variant, one --lang and one "
-                        "--precision");
-      const std::string userInclude = o->include.empty() ? "" : readFile(o->include);
-      vectors::Selection sel = vectors::defaultSelection();
-      sel.randomCount = o->count;
-      sel.seed = o->seed;
-      if (!o->categories.empty()) {
-        sel.categories.clear();
-        for (const auto& c : o->categories) sel.categories.push_back(vectors::categoryIndex(c));
-      }
-      auto backend = backends::openBackend(o->backend, o->device);
-      const auto api = o->backend == "opengl" ? conformance::Api::opengl : conformance::Api::vulkan;
-      bool allPassed = true;
-      nlohmann::json report = nlohmann::json::array();
-      for (const auto& s : selections) {
-        if (s.precision == Precision::fp16 && !backend->device().shaderFloat16) {
-          fmt::print("{} [{}, fp16]: skipped: {} has no 16-bit arithmetic ({})\n\n", s.label(), name(s.lang),
-                     backend->device().name, o->backend);
-          continue;
-        }
-        if (api == conformance::Api::opengl && s.lang == Language::hlsl) {
-          fmt::print("{} [hlsl, {}]: skipped: the opengl backend takes GLSL only\n\n", s.label(),
-                     name(s.precision));
-          continue;
-        }
-        conformance::CheckRequest req;
-        req.key = s.key;
-        req.label = s.label();
-        req.lang = s.lang;
-        req.precision = s.precision;
-        req.api = api;
-        req.includeText = userInclude;
-        req.selection = sel;
-        req.keepFailures = o->failures;
-        Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
-        const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
-        bar.finish();
-        fmt::print("{}", conformance::formatCheckTable(result));
-        if (!result.passed()) fmt::print("{}", conformance::formatFailures(result));
-        fmt::print("\n");
-        allPassed = allPassed && result.passed();
-        report.push_back(conformance::toJson(result));
-      }
-      if (!o->json.empty()) writeFileAtomically(o->json, report.dump(2) + "\n");
-      return allPassed ? 0 : 1;
-    };
-  });
+  cmd->callback([&run, o] { run = [o] { return runChecks(*o); }; });
 }
 
 }  // namespace brdfgen::cli
