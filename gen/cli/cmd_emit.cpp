@@ -1,12 +1,61 @@
 #include <fmt/core.h>
 
+#include <filesystem>
+
+#include "conformance/scene_kernel.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
+#include "gen/error.h"
 #include "gen/io.h"
+#include "gen/scene.h"
+#include "gen/specialize.h"
 
 namespace brdfgen::cli {
+
+namespace {
+
+struct SceneOptions {
+  std::string scene, manifest;
+  bool noSpecialize = false;
+};
+
+// Fails before anything is written when a target's directory is missing.
+void requireDirectoryFor(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UserError("cannot write " + path + ": directory " + dir.string() + " does not exist; create it first");
+}
+
+// `emit --scene FILE`: the include specialized to the scene (gen/specialize.h).
+int emitForScene(const VariantOptions& opts, const SceneOptions& so, const std::string& out, bool dis, bool noCompile) {
+  if (!opts.presetNames.empty() || !opts.variants.empty())
+    throw UserError("--scene takes the BRDF from the scene file (its preset or variant); drop --preset and --variant");
+  const Scene scene = loadScene(so.scene);
+  const Language lang = opts.langs.empty() ? scene.lang : parseLanguage(opts.langs[0]);
+  const Precision precision = opts.precisions.empty() ? scene.precision : parsePrecision(opts.precisions[0]);
+  const SceneInclude inc = emitScene(scene, lang, precision, !so.noSpecialize);
+  // An include that does not compile is never written: checked inside the scene kernel,
+  // which calls brdf_shade.
+  std::string text = inc.emitted.text;
+  if (!noCompile || dis) {
+    const auto kernel = conformance::buildSceneKernel(scene, inc, so.scene + "." + std::string(name(lang)));
+    if (dis) text = disassemble(kernel.spirv);
+  }
+  if (!out.empty()) requireDirectoryFor(out);
+  if (!so.manifest.empty()) requireDirectoryFor(so.manifest);
+  if (out.empty())
+    fmt::print("{}", text);
+  else
+    writeFileAtomically(out, text);
+  if (!so.manifest.empty()) writeFileAtomically(so.manifest, manifestJson(scene, inc, out));
+  return 0;
+}
+
+}  // namespace
 
 void addEmit(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("emit", "write the engine include for a preset or variant");
@@ -14,12 +63,22 @@ void addEmit(CLI::App& app, Runner& run) {
   auto out = std::make_shared<std::string>();
   auto dis = std::make_shared<bool>(false);
   auto noCompile = std::make_shared<bool>(false);
+  auto sceneOpts = std::make_shared<SceneOptions>();
   opts->add(*cmd, /*multiple=*/false);
+  cmd->add_option("--scene", sceneOpts->scene,
+                  "specialize to a scene file (TOML, docs/scenes.md): brdf_shade over its lights, leaving out what "
+                  "the scene never uses");
+  cmd->add_option("--manifest", sceneOpts->manifest, "with --scene: write what was left out and why to FILE (JSON)");
+  cmd->add_flag("--no-specialize", sceneOpts->noSpecialize,
+                "with --scene: the unspecialized scene include (every light type, every light at run time)");
   cmd->add_option("-o,--output", *out, "write the include to FILE (default: stdout)");
   cmd->add_flag("--spirv-dis", *dis, "print the SPIR-V disassembly of the include's check kernel instead");
   cmd->add_flag("--no-compile", *noCompile, "skip the glslang + SPIRV-Tools check of the include");
-  cmd->callback([&run, opts, out, dis, noCompile] {
-    run = [opts, out, dis, noCompile] {
+  cmd->callback([&run, opts, out, dis, noCompile, sceneOpts] {
+    run = [opts, out, dis, noCompile, sceneOpts] {
+      if (!sceneOpts->scene.empty()) return emitForScene(*opts, *sceneOpts, *out, *dis, *noCompile);
+      if (!sceneOpts->manifest.empty() || sceneOpts->noSpecialize)
+        throw UserError("--manifest and --no-specialize go with --scene FILE");
       const Selected sel = opts->single();
       const Emitted e = emitInclude(sel.key, {sel.lang, sel.precision, sel.presetName});
       // An include that does not compile is never written.
