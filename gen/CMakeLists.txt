@@ -10,10 +10,15 @@ add_custom_command(
   COMMENT "Embedding shader templates")
 
 add_library(brdfgen_gen STATIC
+  auto_clamp.cpp
   compiler.cpp
   emitter.cpp
+  golden.cpp
   io.cpp
+  pairwise.cpp
   presets.cpp
+  scene.cpp
+  specialize.cpp
   syntax.cpp
   terms.cpp
   variant_key.cpp
@@ -23,3 +28,5 @@ target_link_libraries(brdfgen_gen
   PUBLIC fmt::fmt
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
+# Scene files (gen/scene.cpp) and their manifests (gen/specialize.cpp).
+target_link_libraries(brdfgen_gen PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -12,5 +12,8 @@ void addList(CLI::App& app, Runner& run);
 void addCheck(CLI::App& app, Runner& run);
 void addDevices(CLI::App& app, Runner& run);
 void addVectors(CLI::App& app, Runner& run);
+void addCompare(CLI::App& app, Runner& run);
+void addCompile(CLI::App& app, Runner& run);
+void addGolden(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

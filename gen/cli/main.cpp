@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   brdfgen::cli::addCheck(app, run);
   brdfgen::cli::addDevices(app, run);
   brdfgen::cli::addVectors(app, run);
+  brdfgen::cli::addCompare(app, run);
+  brdfgen::cli::addCompile(app, run);
+  brdfgen::cli::addGolden(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,268 @@
+// brdfgen_bench: Google Benchmark figures for docs/performance.md. Not part of ctest.
+//   generator/...      emit; emit + compile + validate; emit + compile + validate + optimize
+//   throughput/...     the check kernel on the device and ref::brdf_direct<F32> (native C++,
+//                      float, 2 threads) over the same 65536 random vectors, in one benchmark,
+//                      with the ratio; the compute-bound timing kernel beside them
+//   reference/...      the CPU reference in double, and the check's interval judgement
+//   harness/...        Program::run's wall time against the device time it reports
+// Every per-variant benchmark runs once per preset (presets() at run time).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
+#include "conformance/backends/vulkan_backend.h"
+#include "conformance/compare/timing_kernel.h"
+#include "conformance/kernel.h"
+#include "conformance/reference/brdf_direct.h"
+#include "conformance/verdict.h"
+#include "conformance/vectors/vectors.h"
+#include "gen/compiler.h"
+#include "gen/emitter.h"
+#include "gen/presets.h"
+#include "gen/terms.h"
+
+namespace brdfgen::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr size_t kVectors = 65536;  // conformance::CheckRequest's chunk
+constexpr unsigned kThreads = 2;
+
+const std::vector<vectors::BrdfInput>& randomVectors() {
+  static const std::vector<vectors::BrdfInput> v = [] {
+    vectors::Selection s;
+    s.categories = {vectors::categoryIndex("random")};
+    s.randomCount = kVectors;
+    std::vector<vectors::BrdfInput> out(kVectors);
+    std::vector<uint8_t> cat(kVectors);
+    vectors::VectorStream(s).next(out, cat);
+    return out;
+  }();
+  return v;
+}
+
+// The Vulkan device openVulkan("") picks (lavapipe where installed), or null with the reason.
+backends::Backend* device(std::string* why) {
+  static std::string error;
+  static std::unique_ptr<backends::Backend> backend = [] {
+    try {
+      return backends::openVulkan("");
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::unique_ptr<backends::Backend>();
+    }
+  }();
+  *why = error;
+  return backend.get();
+}
+
+CompileRequest checkRequest(const std::string& include) {
+  const std::string name = "brdf_direct.glsl";
+  CompileRequest req;
+  req.source = conformance::checkKernelSource(Language::glsl, Precision::fp32, conformance::Api::vulkan, name);
+  req.includes[name] = include;
+  req.label = "bench";
+  return req;
+}
+
+// ---- generator ------------------------------------------------------------------------------
+
+void Emit(benchmark::State& state, std::string preset) {
+  const VariantKey key = presetKey(preset);
+  for (auto _ : state) benchmark::DoNotOptimize(emitInclude(key, {Language::glsl, Precision::fp32, preset}));
+}
+
+void EmitCompile(benchmark::State& state, std::string preset, bool optimizeToo) {
+  const VariantKey key = presetKey(preset);
+  compile(checkRequest(emitInclude(key, {Language::glsl, Precision::fp32, preset}).text));  // glslang's one-time start-up
+  for (auto _ : state) {
+    const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
+    auto words = compile(checkRequest(include)).words;  // compile() validates
+    if (optimizeToo) words = optimize(words, preset);
+    benchmark::DoNotOptimize(words);
+  }
+}
+
+// ---- native C++ --------------------------------------------------------------------------------
+
+ref::Inputs<ref::F32> toF32(const vectors::BrdfInput& in) {
+  auto v3 = [](const float* f) { return ref::Vec3<ref::F32>(f[0], f[1], f[2]); };
+  return {v3(in.n), v3(in.v), v3(in.l), v3(in.albedo), in.roughness, in.metalness, v3(in.f0)};
+}
+
+// ref::brdf_direct<F32> over every vector on kThreads threads; returns the seconds.
+double runNative(const TermPlan& plan, const VariantKey& key, std::vector<float>& out) {
+  const auto& in = randomVectors();
+  const auto t0 = Clock::now();
+  auto work = [&](unsigned w) {
+    const size_t begin = in.size() * w / kThreads, end = in.size() * (w + 1) / kThreads;
+    for (size_t i = begin; i < end; ++i) {
+      const auto c = ref::brdf_direct(plan, key, toF32(in[i]));
+      out[3 * i] = c.x.v;
+      out[3 * i + 1] = c.y.v;
+      out[3 * i + 2] = c.z.v;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < kThreads; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ---- device vs native --------------------------------------------------------------------------
+
+void Throughput(benchmark::State& state, std::string preset) {
+  std::string why;
+  backends::Backend* backend = device(&why);
+  if (!backend) {
+    state.SkipWithError(("no Vulkan device: " + why).c_str());
+    return;
+  }
+  const VariantKey key = presetKey(preset);
+  const TermPlan plan = planFor(key);
+  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
+  auto program = backend->load(
+      conformance::buildCheckKernel(include, Language::glsl, Precision::fp32, conformance::Api::vulkan, preset));
+  const auto& in = randomVectors();
+  std::vector<float> deviceOut(3 * kVectors), nativeOut(3 * kVectors);
+  const std::span<const float> input(&in[0].n[0], kVectors * vectors::kInputFloats);
+  program->run(input, deviceOut, kVectors);  // warm-up
+  double deviceSeconds = 0, nativeSeconds = 0;
+  for (auto _ : state) {
+    deviceSeconds += program->run(input, deviceOut, kVectors) * 1e-9;
+    nativeSeconds += runNative(plan, key, nativeOut);
+  }
+  const double evals = double(kVectors) * double(state.iterations());
+  state.counters["device_evals_per_s"] = evals / deviceSeconds;
+  state.counters["native_evals_per_s"] = evals / nativeSeconds;
+  state.counters["device_over_native"] = nativeSeconds / deviceSeconds;
+}
+
+// The compute-bound timing kernel of `compare` (64 evaluations per invocation, no loads).
+void TimingKernel(benchmark::State& state, std::string preset) {
+  std::string why;
+  backends::Backend* backend = device(&why);
+  if (!backend) {
+    state.SkipWithError(("no Vulkan device: " + why).c_str());
+    return;
+  }
+  const VariantKey key = presetKey(preset);
+  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
+  auto program = backend->load(compare::buildTimingKernel(include, Language::glsl, Precision::fp32, preset));
+  const uint32_t invocations = kVectors / 4;
+  program->time(invocations, invocations, 1);
+  double ns = 0;
+  for (auto _ : state) ns += program->time(invocations, invocations, 1)[0];
+  state.counters["device_evals_per_s"] =
+      double(invocations) * compare::kEvaluationsPerInvocation * double(state.iterations()) / (ns * 1e-9);
+}
+
+// ---- reference ---------------------------------------------------------------------------------
+
+void ReferenceDouble(benchmark::State& state, std::string preset) {
+  const VariantKey key = presetKey(preset);
+  const TermPlan plan = planFor(key);
+  const auto& in = randomVectors();
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(conformance::referenceValue(plan, key, in[i]));
+    i = (i + 1) % in.size();
+  }
+  state.counters["vectors_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void ReferenceInterval(benchmark::State& state, std::string preset) {
+  const VariantKey key = presetKey(preset);
+  const TermPlan plan = planFor(key);
+  const auto& in = randomVectors();
+  size_t i = 0;
+  for (auto _ : state) {
+    // The device value is the model's, rounded: the judgement's usual (one-interval) path.
+    const auto model = conformance::referenceValue(plan, key, in[i]);
+    const float d[3] = {float(model[0]), float(model[1]), float(model[2])};
+    benchmark::DoNotOptimize(conformance::judge(plan, key, ref::Format::fp32, in[i], d));
+    i = (i + 1) % in.size();
+  }
+  state.counters["vectors_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// ---- harness -----------------------------------------------------------------------------------
+
+void Harness(benchmark::State& state, std::string preset) {
+  std::string why;
+  backends::Backend* backend = device(&why);
+  if (!backend) {
+    state.SkipWithError(("no Vulkan device: " + why).c_str());
+    return;
+  }
+  const VariantKey key = presetKey(preset);
+  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
+  auto program = backend->load(
+      conformance::buildCheckKernel(include, Language::glsl, Precision::fp32, conformance::Api::vulkan, preset));
+  const auto& in = randomVectors();
+  std::vector<float> out(3 * kVectors);
+  const std::span<const float> input(&in[0].n[0], kVectors * vectors::kInputFloats);
+  program->run(input, out, kVectors);
+  double wall = 0, deviceNs = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    deviceNs += program->run(input, out, kVectors);
+    wall += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+  }
+  const double n = double(state.iterations());
+  state.counters["wall_ms"] = wall / n * 1e-6;
+  state.counters["device_ms"] = deviceNs / n * 1e-6;
+  state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
+}
+
+}  // namespace
+}  // namespace brdfgen::bench
+
+int main(int argc, char** argv) {
+  using namespace brdfgen::bench;
+  for (const auto& p : brdfgen::presets()) {
+    const std::string name(p.name);
+    // Medians of 5 repetitions: the targets are stated for the median.
+    benchmark::RegisterBenchmark(("generator/emit/" + name).c_str(), Emit, name)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark(("generator/emit+compile+validate/" + name).c_str(), EmitCompile, name, false)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark(("generator/emit+compile+validate+optimize/" + name).c_str(), EmitCompile, name,
+                                 true)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+  }
+  for (const auto& p : brdfgen::presets()) {
+    const std::string name(p.name);
+    benchmark::RegisterBenchmark(("throughput/device-vs-native/" + name).c_str(), Throughput, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("throughput/device-timing-kernel/" + name).c_str(), TimingKernel, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  for (const auto& p : brdfgen::presets()) {
+    const std::string name(p.name);
+    benchmark::RegisterBenchmark(("reference/double/" + name).c_str(), ReferenceDouble, name);
+    benchmark::RegisterBenchmark(("reference/interval-judge/" + name).c_str(), ReferenceInterval, name);
+    benchmark::RegisterBenchmark(("harness/run-wall-vs-device/" + name).c_str(), Harness, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
