@@ -2,6 +2,8 @@
 // passes on lavapipe, and a wrong shader is caught.
 #include <gtest/gtest.h>
 
+#include "conformance/tests/device_test.h"
+
 #include <cmath>
 #include <algorithm>
 #include <regex>
@@ -124,15 +126,8 @@ TEST(LectureReference, MatchesTheLectureLineByLine) {
   }
 }
 
-class LectureOnDevice : public ::testing::Test {
+class LectureOnDevice : public testing::VulkanDeviceTest {
  protected:
-  void SetUp() override {
-    try {
-      backend_ = backends::openBackend("vulkan", "");
-    } catch (const UserError& e) {
-      GTEST_SKIP() << "no Vulkan device: " << e.what();
-    }
-  }
   conformance::CheckResult check(const std::string& include, uint64_t vectors) {
     conformance::CheckRequest req;
     req.key = presetKey("lecture");
@@ -142,7 +137,6 @@ class LectureOnDevice : public ::testing::Test {
     req.selection.randomCount = vectors;
     return conformance::runCheck(req, *backend_);
   }
-  std::unique_ptr<backends::Backend> backend_;
 };
 
 TEST_F(LectureOnDevice, PassesCheckOnLavapipe) {

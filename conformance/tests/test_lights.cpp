@@ -5,6 +5,8 @@
 // with the interval model.
 #include <gtest/gtest.h>
 
+#include "conformance/tests/device_test.h"
+
 #include <cmath>
 
 #include "conformance/backends/select.h"
@@ -138,17 +140,7 @@ std::vector<Stiff> stiffCases() {
   };
 }
 
-class LightsOnDevice : public ::testing::Test {
- protected:
-  void SetUp() override {
-    try {
-      backend_ = backends::openBackend("vulkan", "");
-    } catch (const UserError& e) {
-      GTEST_SKIP() << "no Vulkan device: " << e.what();
-    }
-  }
-  std::unique_ptr<backends::Backend> backend_;
-};
+class LightsOnDevice : public testing::VulkanDeviceTest {};
 
 TEST_F(LightsOnDevice, StiffCasesAreFiniteAndWithinTheModel) {
   const Scene scene = parseScene(kStiffScene, "stiff.toml");

@@ -3,6 +3,8 @@
 // albedo has closed forms, and non-negativity over the hemisphere.
 #include <gtest/gtest.h>
 
+#include "conformance/tests/device_test.h"
+
 #include <cmath>
 
 #include "conformance/backends/select.h"
@@ -13,22 +15,14 @@
 namespace brdfgen {
 namespace {
 
-class PropertiesOnDevice : public ::testing::Test {
+class PropertiesOnDevice : public testing::VulkanDeviceTest {
  protected:
-  void SetUp() override {
-    try {
-      backend_ = backends::openBackend("vulkan", "");
-    } catch (const UserError& e) {
-      GTEST_SKIP() << "no Vulkan device: " << e.what();
-    }
-  }
   conformance::PathRun pathFor(const std::string& preset) {
     conformance::CheckRequest req;
     req.key = presetKey(preset);
     req.label = preset;
     return conformance::PathRun(req, *backend_);
   }
-  std::unique_ptr<backends::Backend> backend_;
 };
 
 // E(mu) = integral over the hemisphere of f_r (n.l) dw_l with F = 1 (f0 = 1, metalness 1, no

@@ -5,6 +5,8 @@
 // every removal is exact, else within the interval model).
 #include <gtest/gtest.h>
 
+#include "conformance/tests/device_test.h"
+
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -297,17 +299,9 @@ TEST(Specialize, FewerInstructionsInEveryTarget) {
 }
 
 // ---- on lavapipe -----------------------------------------------------------------------------
-class SpecializeOnDevice : public ::testing::Test {
+class SpecializeOnDevice : public testing::VulkanDeviceTest {
  protected:
-  void SetUp() override {
-    try {
-      backend_ = backends::openBackend("vulkan", "");
-    } catch (const UserError& e) {
-      GTEST_SKIP() << "no Vulkan device: " << e.what();
-    }
-  }
   bool runs(const Target& t) const { return t.precision == Precision::fp32 || backend_->device().shaderFloat16; }
-  std::unique_ptr<backends::Backend> backend_;
 };
 
 TEST_F(SpecializeOnDevice, SameResultsOnTheScenesDomain) {
