@@ -22,10 +22,19 @@ ref::Inputs<T> toInputs(const vectors::BrdfInput& in) {
   return r;
 }
 
+// What is judged: brdf_direct itself, or the term probe's (D, G|V, F.x).
+enum class Output { direct, terms };
+
+template <class T>
+ref::Vec3<T> evaluate(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in) {
+  const auto inputs = toInputs<T>(in);
+  return what == Output::direct ? ref::brdf_direct(plan, key, inputs) : ref::brdf_terms(plan, key, inputs);
+}
+
 template <ref::Format F>
-std::array<ref::Interval<F>, 3> intervalOf(const TermPlan& plan, const VariantKey& key,
+std::array<ref::Interval<F>, 3> intervalOf(Output what, const TermPlan& plan, const VariantKey& key,
                                            const vectors::BrdfInput& in) {
-  const auto out = ref::brdf_direct(plan, key, toInputs<ref::Interval<F>>(in));
+  const auto out = evaluate<ref::Interval<F>>(what, plan, key, in);
   return {out.x, out.y, out.z};
 }
 
@@ -37,12 +46,12 @@ bool inside(const std::array<ref::Interval<F>, 3>& iv, const float d[3]) {
 }
 
 template <ref::Format F>
-Judgement judgeIn(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
+Judgement judgeIn(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
                   const float d[3]) {
   Judgement j;
-  const auto model = ref::brdf_direct(plan, key, toInputs<double>(in));
+  const auto model = evaluate<double>(what, plan, key, in);
   j.reference = {model.x, model.y, model.z};
-  const auto iv = intervalOf<F>(plan, key, in);
+  const auto iv = intervalOf<F>(what, plan, key, in);
   double mag = 0;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -63,7 +72,7 @@ Judgement judgeIn(const TermPlan& plan, const VariantKey& key, const vectors::Br
     j.verdict = Verdict::pass;
   } else {
     ref::LoosenessScope loose(kWarnLooseness);
-    j.verdict = inside(intervalOf<F>(plan, key, in), d) ? Verdict::warn : Verdict::fail;
+    j.verdict = inside(intervalOf<F>(what, plan, key, in), d) ? Verdict::warn : Verdict::fail;
   }
   return j;
 }
@@ -72,13 +81,19 @@ Judgement judgeIn(const TermPlan& plan, const VariantKey& key, const vectors::Br
 
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
                 const vectors::BrdfInput& input, const float device[3]) {
-  return format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(plan, key, input, device)
-                                     : judgeIn<ref::Format::fp16>(plan, key, input, device);
+  return format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(Output::direct, plan, key, input, device)
+                                     : judgeIn<ref::Format::fp16>(Output::direct, plan, key, input, device);
+}
+
+Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                     const vectors::BrdfInput& input, const float device[3]) {
+  return format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(Output::terms, plan, key, input, device)
+                                     : judgeIn<ref::Format::fp16>(Output::terms, plan, key, input, device);
 }
 
 std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,
                                      const vectors::BrdfInput& input) {
-  const auto v = ref::brdf_direct(plan, key, toInputs<double>(input));
+  const auto v = evaluate<double>(Output::direct, plan, key, input);
   return {v.x, v.y, v.z};
 }
 

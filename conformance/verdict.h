@@ -35,6 +35,10 @@ struct Judgement {
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
                 const vectors::BrdfInput& input, const float device[3]);
 
+// The same for the term probe's output (D, G|V, F.x): see conformance/properties/term_probe.h.
+Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                     const vectors::BrdfInput& input, const float device[3]);
+
 // The model's value alone.
 std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,
                                      const vectors::BrdfInput& input);

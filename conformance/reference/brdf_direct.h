@@ -22,8 +22,15 @@ struct Inputs {
   Vec3<T> f0;
 };
 
+// Every local of brdf_direct.tmpl, as the shader computes them (unset slots stay zero).
 template <class T>
-Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
+struct Locals {
+  Vec3<T> h, F, spec, diffuse;
+  T NdotH{}, NdotL{}, VdotH{}, NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
+};
+
+template <class T>
+Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
   using real = T;
   using real3 = Vec3<T>;
   const real3 n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
@@ -48,9 +55,23 @@ Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>
         break;
     }
   }
-  (void)real3{};
-  if (plan.has(Slot::diffuse)) return diffuse * albedo + spec;
-  return spec;
+  (void)albedo;
+  return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
+}
+
+template <class T>
+Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
+  const Locals<T> L = brdf_locals(plan, key, in);
+  if (plan.has(Slot::diffuse)) return L.diffuse * in.albedo + L.spec;
+  return L.spec;
+}
+
+// What the term probe (conformance/properties/term_probe.h) makes brdf_direct return:
+// (D, G, F.x), or (D, V, F.x) for the variants that compute V = G / (4 n.v n.l) instead.
+template <class T>
+Vec3<T> brdf_terms(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
+  const Locals<T> L = brdf_locals(plan, key, in);
+  return {L.D, plan.has(Slot::G) ? L.G : L.V, L.F.x};
 }
 
 }  // namespace brdfgen::ref

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 
 #include "conformance/backends/select.h"
 #include "gen/error.h"
@@ -20,6 +21,28 @@ class VulkanDeviceTest : public ::testing::Test {
     }
   }
   std::unique_ptr<backends::Backend> backend_;
+};
+
+// The same, opened once per suite: for suites of many cases (Base may be TestWithParam<P>).
+template <class Base = ::testing::Test>
+class SharedVulkanDeviceTest : public Base {
+ protected:
+  static void SetUpTestSuite() {
+    try {
+      backend_ = backends::openBackend("vulkan", "").release();
+    } catch (const UserError& e) {
+      skip_ = e.what();
+    }
+  }
+  static void TearDownTestSuite() {
+    delete backend_;
+    backend_ = nullptr;
+  }
+  void SetUp() override {
+    if (!backend_) GTEST_SKIP() << "no Vulkan device: " << skip_;
+  }
+  static inline backends::Backend* backend_ = nullptr;
+  static inline std::string skip_;
 };
 
 }  // namespace brdfgen::testing

@@ -12,6 +12,7 @@
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/tests/cli_runner.h"
+#include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
 #include "gen/error.h"
 #include "gen/presets.h"
@@ -50,22 +51,8 @@ const Mistake kMistakes[] = {
      "mirror"},
 };
 
-class BrokenIncludes : public ::testing::Test {
+class BrokenIncludes : public testing::SharedVulkanDeviceTest<> {
  protected:
-  static void SetUpTestSuite() {
-    try {
-      backend_ = backends::openBackend("vulkan", "").release();
-    } catch (const UserError& e) {
-      skip_ = e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete backend_;
-    backend_ = nullptr;
-  }
-  void SetUp() override {
-    if (!backend_) GTEST_SKIP() << "no Vulkan device: " << skip_;
-  }
   static std::string lecture() {
     return emitInclude(presetKey("lecture"), {Language::glsl, Precision::fp32, "lecture"}).text;
   }
@@ -85,8 +72,6 @@ class BrokenIncludes : public ::testing::Test {
       if (t.fail) out.push_back(t.category);
     return out;
   }
-  static inline backends::Backend* backend_ = nullptr;
-  static inline std::string skip_;
 };
 
 TEST_F(BrokenIncludes, TheUnmodifiedIncludePasses) {

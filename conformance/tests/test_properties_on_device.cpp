@@ -1,94 +1,202 @@
-// Physical properties measured on the device, from the emitted include itself (through
-// the same check kernel the suite uses): the white furnace at alpha = 1, whose directional
-// albedo has closed forms, and non-negativity over the hemisphere.
+// Physical properties measured on the device from the emitted include itself (issue 4):
+// every property a variant claims (conformance/properties/claims.h) must hold within its
+// derived tolerance, for every preset and every key of the pairwise covering set, in both
+// languages; and includes broken on purpose must be caught by the property they break.
 #include <gtest/gtest.h>
 
-#include "conformance/tests/device_test.h"
-
+#include <cctype>
 #include <cmath>
+#include <ostream>
+#include <string>
 
-#include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "gen/error.h"
+#include "conformance/properties/claims.h"
+#include "conformance/properties/properties.h"
+#include "conformance/properties/term_probe.h"
+#include "conformance/tests/device_test.h"
+#include "gen/emitter.h"
+#include "gen/pairwise.h"
 #include "gen/presets.h"
 
 namespace brdfgen {
 namespace {
 
-class PropertiesOnDevice : public testing::VulkanDeviceTest {
- protected:
-  conformance::PathRun pathFor(const std::string& preset) {
-    conformance::CheckRequest req;
-    req.key = presetKey(preset);
-    req.label = preset;
-    return conformance::PathRun(req, *backend_);
-  }
+using conformance::PropertyRow;
+using conformance::PropertyRun;
+using conformance::PropertyTarget;
+
+PropertyTarget targetOf(const VariantKey& key, std::string label, Language lang = Language::glsl,
+                        Precision precision = Precision::fp32) {
+  PropertyTarget t;
+  t.key = key;
+  t.label = std::move(label);
+  t.lang = lang;
+  t.precision = precision;
+  return t;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "the include has no '" << from << "'";
+  else text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string describe(const PropertyRow& r) {
+  if (r.isIntegral)
+    return std::string(r.property) + " at " + r.integral.at + ": device " + std::to_string(r.integral.device) +
+           " expected " + std::to_string(r.integral.expected) + " tolerance " + std::to_string(r.integral.tolerance());
+  return std::string(r.property) + ": " + std::to_string(r.count.violations) + " violations of " +
+         std::to_string(r.count.samples) + ", model asymmetry " + std::to_string(r.count.modelAsymmetry);
+}
+
+// ---- the claims table itself (no device) ----------------------------------------------
+
+TEST(PropertyClaims, PresetsClaimWhatTheirFormulasPromise) {
+  const auto lecture = conformance::claimsOf(presetKey("lecture"));
+  EXPECT_FALSE(lecture.reciprocal.claimed) << "4 max(n.v, n.l) is not symmetric";
+  EXPECT_FALSE(lecture.weakFurnace.claimed) << "Schlick-GGX is not Smith's G1";
+  const auto gltf = conformance::claimsOf(presetKey("gltf"));
+  EXPECT_TRUE(gltf.reciprocal.claimed);
+  EXPECT_TRUE(gltf.weakFurnace.claimed);
+  EXPECT_TRUE(gltf.energyBounded.claimed);
+  const auto filament = conformance::claimsOf(presetKey("filament"));
+  EXPECT_FALSE(filament.reciprocal.claimed) << "ndotv=clamp-min guards n.v only";
+  EXPECT_TRUE(filament.energyBounded.claimed);
+  EXPECT_FALSE(conformance::claimsOf(presetKey("filament-mobile")).weakFurnace.claimed)
+      << "smith-correlated-fast is Hammon's approximation";
+}
+
+// ---- every claim, on the device ---------------------------------------------------------
+
+struct ClaimCase {
+  std::string name;  // for the test name
+  VariantKey key;
+  Language lang;
+  Precision precision;
+  bool full;  // the standard points (presets in fp32); the others run a subset of them
 };
 
-// E(mu) = integral over the hemisphere of f_r (n.l) dw_l with F = 1 (f0 = 1, metalness 1, no
-// albedo), by the midpoint rule over (n.l, phi) on 2048 x 32 cells, each cell one device
-// evaluation. At alpha = 1 (roughness 1, alpha = r^2) GGX's D is 1/pi and:
+void PrintTo(const ClaimCase& c, std::ostream* os) {
+  *os << c.name << " " << name(c.lang) << " " << name(c.precision) << " " << c.key.str();
+}
+
+std::vector<ClaimCase> claimCases() {
+  std::vector<ClaimCase> out;
+  for (Language lang : {Language::glsl, Language::hlsl}) {
+    for (const auto& p : presets())
+      for (Precision prec : {Precision::fp32, Precision::fp16})
+        out.push_back({std::string(p.name), presetKey(p.name), lang, prec, prec == Precision::fp32});
+    const auto set = pairwiseKeys();
+    for (size_t i = 0; i < set.keys.size(); ++i)
+      out.push_back({"pairwise" + std::to_string(i), set.keys[i], lang, Precision::fp32, false});
+  }
+  return out;
+}
+
+std::string claimCaseName(const ::testing::TestParamInfo<ClaimCase>& info) {
+  std::string n = info.param.name + "_" + std::string(name(info.param.lang)) + "_" +
+                  std::string(name(info.param.precision));
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+class ClaimedPropertiesOnDevice : public testing::SharedVulkanDeviceTest<::testing::TestWithParam<ClaimCase>> {};
+
+TEST_P(ClaimedPropertiesOnDevice, Hold) {
+  const ClaimCase& c = GetParam();
+  if (c.precision == Precision::fp16 && !backend_->device().shaderFloat16)
+    GTEST_SKIP() << backend_->device().name << " has no shaderFloat16";
+  PropertyRun run(targetOf(c.key, c.name, c.lang, c.precision), *backend_);
+  conformance::PropertyPoints points;
+  if (!c.full) {
+    points.roughness = c.precision == Precision::fp16 ? std::vector{0.5, 1.0} : std::vector{0.5};
+    points.mu = {0.2, 0.9};
+    points.vectors = 4000;
+  }
+  size_t claimed = 0;
+  for (const auto& row : conformance::measureProperties(run, points)) {
+    if (!row.claim.claimed) continue;
+    ++claimed;
+    EXPECT_FALSE(row.failsClaim()) << c.key.str() << "\n  " << describe(row) << "\n  claimed because "
+                                   << row.claim.why;
+    // fp32 must be able to decide every claim: an fp32 tolerance that lets a node be
+    // anything would make the row pass without testing anything.
+    if (c.precision == Precision::fp32) {
+      EXPECT_TRUE(row.conclusive()) << describe(row);
+    }
+  }
+  EXPECT_GT(claimed, 0u) << "every variant claims non-negativity and a normalized D";
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, ClaimedPropertiesOnDevice, ::testing::ValuesIn(claimCases()), claimCaseName);
+
+// ---- closed forms and includes broken on purpose ---------------------------------------
+
+class PropertiesOnDevice : public testing::SharedVulkanDeviceTest<> {};
+
+// At alpha = 1 (roughness 1, alpha = r^2) GGX's D is 1/pi and E(mu) has closed forms:
 //   height-correlated Smith: E(mu) = 1 - mu ln(1 + 1/mu)
 //   separable Smith:         E(mu) = 2 (1 - ln 2) / (1 + mu)
-// Tolerance 1e-4 (the issue's): the midpoint rule's error is <= h^2/24 max|g''| with h = 1/2048
-// and |g''| <= 2/mu^2 = 50 at mu = 0.2, i.e. < 5e-7; fp32 evaluation adds ~1e-6 relative per
-// term, summed in double. Both are far below 1e-4, so a miss means the shader's G or D is wrong.
-double furnaceOnDevice(conformance::PathRun& run, double mu) {
-  constexpr int kMu = 2048, kPhi = 32;
-  std::vector<vectors::BrdfInput> in(kMu * kPhi);
-  const float v[3] = {static_cast<float>(std::sqrt(1 - mu * mu)), 0.0f, static_cast<float>(mu)};
-  for (int i = 0; i < kMu; ++i)
-    for (int j = 0; j < kPhi; ++j) {
-      const double ml = (i + 0.5) / kMu, phi = 2 * M_PI * (j + 0.5) / kPhi, s = std::sqrt(1 - ml * ml);
-      vectors::BrdfInput& r = in[i * kPhi + j];
-      r = {};
-      r.n[2] = 1;
-      std::copy(v, v + 3, r.v);
-      r.l[0] = static_cast<float>(s * std::cos(phi));
-      r.l[1] = static_cast<float>(s * std::sin(phi));
-      r.l[2] = static_cast<float>(ml);
-      r.roughness = 1;
-      r.metalness = 1;
-      r.f0[0] = r.f0[1] = r.f0[2] = 1;
-    }
-  std::vector<uint8_t> category(in.size(), 0);
-  std::vector<float> out(in.size() * 3);
-  run.process(in, category, out);
-  double sum = 0;
-  for (size_t k = 0; k < in.size(); ++k) sum += out[k * 3];
-  return sum * (1.0 / kMu) * (2 * M_PI / kPhi);
-}
-
-TEST_F(PropertiesOnDevice, WhiteFurnaceAtAlphaOneMatchesTheClosedForms) {
-  auto correlated = pathFor("filament");  // g=smith-correlated, denom=visibility
-  auto separable = pathFor("gltf");       // g=smith-separable, denom=visibility
+// Matching them within the integral's own tolerance pins down D, G and the denominator together.
+TEST_F(PropertiesOnDevice, DirectionalAlbedoAtAlphaOneMatchesTheClosedForms) {
+  PropertyRun correlated(targetOf(presetKey("filament"), "filament"), *backend_);
+  PropertyRun separable(targetOf(presetKey("gltf"), "gltf"), *backend_);
   for (double mu : {0.2, 0.5, 0.9}) {
-    const double m = static_cast<float>(mu);  // what the device sees
-    EXPECT_NEAR(furnaceOnDevice(correlated, mu), 1 - m * std::log(1 + 1 / m), 1e-4) << "filament, mu " << mu;
-    EXPECT_NEAR(furnaceOnDevice(separable, mu), 2 * (1 - std::log(2.0)) / (1 + m), 1e-4) << "gltf, mu " << mu;
+    const auto c = correlated.directionalAlbedo(1.0, mu), s = separable.directionalAlbedo(1.0, mu);
+    EXPECT_NEAR(c.device, 1 - mu * std::log(1 + 1 / mu), c.tolerance()) << "filament, mu " << mu;
+    EXPECT_NEAR(s.device, 2 * (1 - std::log(2.0)) / (1 + mu), s.tolerance()) << "gltf, mu " << mu;
+    EXPECT_LT(c.tolerance(), 1e-3) << "a loose tolerance would not pin the closed form down";
   }
 }
 
-TEST_F(PropertiesOnDevice, TheLectureFailsTheFurnaceAnchorItDoesNotClaim) {
-  // The lecture's Schlick-GGX G with 4 max(n.v, n.l) is not height-correlated Smith: the
-  // anchor must not hold for it, or the test above could not tell variants apart.
-  auto lecture = pathFor("lecture");
-  const double m = static_cast<float>(0.2);
-  EXPECT_GT(std::fabs(furnaceOnDevice(lecture, 0.2) - (1 - m * std::log(1 + 1 / m))), 1e-2);
+TEST_F(PropertiesOnDevice, TheLectureIsNotReciprocalAndSaysSo) {
+  PropertyRun lecture(targetOf(presetKey("lecture"), "lecture"), *backend_);
+  const auto r = lecture.reciprocity(2000, 1);
+  EXPECT_FALSE(r.modelHolds);
+  EXPECT_GT(r.modelAsymmetry, 0.1) << "f = D F G / (4 max(n.v, n.l) n.l) differs from f(l, v) by O(1)";
 }
 
-TEST_F(PropertiesOnDevice, PhysicalPresetsAreNonNegativeOverTheHemisphere) {
-  for (const char* preset : {"ue4", "filament", "filament-mobile", "gltf"}) {
-    auto run = pathFor(preset);
-    std::vector<vectors::BrdfInput> in(50000);
-    for (size_t i = 0; i < in.size(); ++i) in[i] = vectors::findCategory("random").make(7, i);
-    std::vector<uint8_t> category(in.size(), 0);
-    std::vector<float> out(in.size() * 3);
-    run.process(in, category, out);
-    size_t negative = 0;
-    for (float x : out) negative += x < 0;
-    EXPECT_EQ(negative, 0u) << preset;
-  }
+TEST_F(PropertiesOnDevice, PiMissingInDFailsTheNormalization) {
+  const VariantKey key = presetKey("gltf");
+  PropertyTarget t = targetOf(key, "gltf");
+  t.probeText = replaced(conformance::termProbeInclude(key, t.lang, t.precision),
+                         "return a2 / (brdf_PI * denomToSquare * denomToSquare);",
+                         "return a2 / (denomToSquare * denomToSquare);");
+  PropertyRun run(t, *backend_);
+  for (double r : {0.25, 1.0}) EXPECT_FALSE(run.normalizationOfD(r).holds()) << "roughness " << r;
+}
+
+TEST_F(PropertiesOnDevice, G1FromAlphaInsteadOfAlphaSquaredFailsTheWeakFurnace) {
+  const VariantKey key = presetKey("gltf");
+  PropertyTarget t = targetOf(key, "gltf");
+  t.probeText = replaced(conformance::termProbeInclude(key, t.lang, t.precision), "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);",
+                         "float V = brdf_V_SmithGGX(NdotV, NdotL, alpha);");
+  PropertyRun run(t, *backend_);
+  EXPECT_FALSE(run.weakWhiteFurnace(0.5, 0.2).holds());
+}
+
+TEST_F(PropertiesOnDevice, NdotVForNdotLBreaksReciprocity) {
+  const VariantKey key = presetKey("gltf");
+  PropertyTarget t = targetOf(key, "gltf");
+  t.includeText = replaced(emitInclude(key, {t.lang, t.precision, "gltf"}).text,
+                           "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);", "float V = brdf_V_SmithGGX(NdotV, NdotV, a2);");
+  PropertyRun run(t, *backend_);
+  const auto r = run.reciprocity(4000, 1);
+  EXPECT_TRUE(r.modelHolds) << "the reference is gltf's, which is reciprocal";
+  EXPECT_GT(r.violations, 0u);
+}
+
+TEST_F(PropertiesOnDevice, VisibilityWithoutGGainsEnergy) {
+  // V = 1 / (4 n.v n.l): the microfacets never shadow, and grazing views reflect more than arrives.
+  const VariantKey key = presetKey("gltf");
+  PropertyTarget t = targetOf(key, "gltf");
+  t.includeText = replaced(emitInclude(key, {t.lang, t.precision, "gltf"}).text,
+                           "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);", "float V = 0.25 / (NdotV * NdotL);");
+  PropertyRun run(t, *backend_);
+  const auto e = run.directionalAlbedo(1.0, 0.1);
+  EXPECT_TRUE(e.conclusive());
+  EXPECT_FALSE(e.holds()) << "E = " << e.device;
 }
 
 }  // namespace

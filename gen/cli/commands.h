@@ -15,5 +15,6 @@ void addVectors(CLI::App& app, Runner& run);
 void addCompare(CLI::App& app, Runner& run);
 void addCompile(CLI::App& app, Runner& run);
 void addGolden(CLI::App& app, Runner& run);
+void addProperties(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   brdfgen::cli::addCompare(app, run);
   brdfgen::cli::addCompile(app, run);
   brdfgen::cli::addGolden(app, run);
+  brdfgen::cli::addProperties(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,45 @@
+#include "conformance/properties/claims.h"
+
+namespace brdfgen::conformance {
+
+namespace {
+bool smithGgx(const VariantKey& k) {
+  return (k.is(Axis::ndf, "ggx") || k.is(Axis::ndf, "ggx-lagrange")) &&
+         (k.is(Axis::g, "smith-separable") || k.is(Axis::g, "smith-correlated"));
+}
+}  // namespace
+
+Claims claimsOf(const VariantKey& k) {
+  Claims c;
+  c.nonNegative = {true, "every term is a product, quotient or power of non-negative quantities on the hemisphere"};
+
+  if (k.is(Axis::denom, "max-ndotv-ndotl"))
+    c.reciprocal = {false, "denom=max-ndotv-ndotl: f = D F G / (4 max(n.v, n.l) n.l) is not symmetric in v and l"};
+  else if (!k.is(Axis::ndotv, "saturate"))
+    c.reciprocal = {false, "ndotv=" + k[Axis::ndotv].value + " guards n.v but not n.l"};
+  else
+    c.reciprocal = {true, "every term is symmetric in v and l (h, v.h = l.h, and n.v, n.l enter alike)"};
+
+  c.normalizedD = {true, "ndf=" + k[Axis::ndf].value + " is normalized in projected area for every alpha"};
+
+  if (smithGgx(k) && k.is(Axis::ndotv, "abs-eps"))
+    c.weakFurnace = {false, "ndotv=abs-eps evaluates G1 at n.v + eps: the furnace is off by O(eps / n.v)"};
+  else if (smithGgx(k))
+    c.weakFurnace = {true, "g=" + k[Axis::g].value + " is built on GGX's exact Smith G1, and D is GGX"};
+  else
+    c.weakFurnace = {false, k.is(Axis::ndf, "ggx") || k.is(Axis::ndf, "ggx-lagrange")
+                                ? "g=" + k[Axis::g].value + " approximates (or is not) Smith's G1 for GGX"
+                                : "ndf=" + k[Axis::ndf].value + " with g=" + k[Axis::g].value +
+                                      ": the G is not the Smith G1 of this D"};
+
+  // Weak furnace + G2 <= G1, and every denom guard only lowers the lobe: max(n.v, n.l) >= n.v,
+  // max(4 n.v n.l, eps) >= 4 n.v n.l; a larger n.v (clamp-min, abs-eps) lowers G1(n.v)/n.v.
+  if (smithGgx(k))
+    c.energyBounded = {true, "exact Smith G with GGX; every denom guard and n.v guard only lowers the lobe"};
+  else
+    c.energyBounded = {false, "g=" + k[Axis::g].value + " with ndf=" + k[Axis::ndf].value +
+                                  " has no Smith bound (single scattering may gain energy)"};
+  return c;
+}
+
+}  // namespace brdfgen::conformance

@@ -1,0 +1,135 @@
+// `brdfgen properties`: the physical properties of presets or variants, measured on a device
+// from the emitted include (conformance/properties/properties.h). Claimed properties must
+// hold (exit 1 otherwise); unclaimed ones are printed as measurements.
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+
+#include "conformance/backends/select.h"
+#include "conformance/properties/properties.h"
+#include "gen/cli/commands.h"
+#include "gen/cli/options.h"
+#include "gen/error.h"
+#include "gen/io.h"
+
+namespace brdfgen::cli {
+
+namespace {
+
+struct PropertiesOptions {
+  VariantOptions variants;
+  std::string backend = "vulkan", device, json;
+  uint64_t vectors = 20000, seed = 1;
+};
+
+std::string verdictOf(const conformance::PropertyRow& r) {
+  if (!r.conclusive()) return r.claim.claimed ? "inconclusive" : "not claimed (inconclusive)";
+  if (r.claim.claimed) return r.holds() ? "holds" : "FAILS";
+  return r.holds() ? "not claimed (holds here)" : "not claimed (does not hold)";
+}
+
+std::string resultOf(const conformance::PropertyRow& r) {
+  if (r.isIntegral) {
+    const auto& c = r.integral;
+    std::string s = fmt::format("{:.7g} {} {:.7g}: off by {:.2g}, tolerance {:.2g} = quad {:.1g} + input {:.1g} + impl {:.1g}",
+                                c.device, c.upperBound ? "vs bound" : "vs", c.expected, c.deviation(), c.tolerance(),
+                                c.quadrature, c.inputRounding, c.implementation);
+    if (c.deviceNonFinite) s += fmt::format("; {} non-finite", c.deviceNonFinite);
+    if (!c.conclusive()) s += "; the precision allows any value at some node";
+    if (c.outsideInterval) s += fmt::format("; {} nodes outside their interval", c.outsideInterval);
+    return s;
+  }
+  const auto& c = r.count;
+  std::string s;
+  if (std::string_view(r.property) == "reciprocity")
+    s = fmt::format("{} violations; worst {:.2g} of the allowance; model asymmetry {:.1g} (limit {:.0e})", c.violations,
+                    c.worst, c.modelAsymmetry, conformance::kModelReciprocity);
+  else
+    s = fmt::format("{} negative ({} more within precision){}", c.violations, c.admitted,
+                    c.modelHolds ? "" : "; the model itself is negative");
+  if (c.deviceNonFinite) s += fmt::format("; {} non-finite (counted by check)", c.deviceNonFinite);
+  return s;
+}
+
+nlohmann::json toJson(const conformance::PropertyRow& r) {
+  nlohmann::json j = {{"property", r.property}, {"claimed", r.claim.claimed}, {"why", r.claim.why},
+                      {"holds", r.holds()}, {"conclusive", r.conclusive()}};
+  if (r.isIntegral) {
+    const auto& c = r.integral;
+    j.update({{"at", c.at}, {"expected", c.expected}, {"upper_bound", c.upperBound}, {"device", c.device},
+              {"model", c.model}, {"tolerance", c.tolerance()}, {"quadrature", c.quadrature},
+              {"input_rounding", c.inputRounding}, {"implementation", c.implementation}, {"samples", c.samples},
+              {"outside_interval", c.outsideInterval}, {"device_non_finite", c.deviceNonFinite}});
+  } else {
+    const auto& c = r.count;
+    j.update({{"at", c.at}, {"samples", c.samples}, {"violations", c.violations}, {"admitted", c.admitted},
+              {"worst", c.worst}, {"model_asymmetry", c.modelAsymmetry}, {"model_holds", c.modelHolds},
+              {"device_non_finite", c.deviceNonFinite}});
+  }
+  return j;
+}
+
+int runProperties(const PropertiesOptions& o) {
+  if (o.backend != "vulkan" && o.backend != "opengl")
+    throw UserError("properties run on a device: use --backend vulkan or opengl, not '" + o.backend + "'");
+  auto backend = backends::openBackend(o.backend, o.device);
+  const auto api = conformance::apiOf(o.backend);
+  conformance::PropertyPoints points;
+  points.vectors = o.vectors;
+  points.seed = o.seed;
+  bool allHold = true;
+  nlohmann::json report = nlohmann::json::array();
+  for (const auto& s : o.variants.expand()) {
+    const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
+    if (o.backend == "opengl" && (s.lang == Language::hlsl || s.precision == Precision::fp16)) {
+      fmt::print("{}: skipped: the opengl backend runs GLSL fp32 only\n\n", title);
+      continue;
+    }
+    if (s.precision == Precision::fp16 && !backend->device().shaderFloat16) {
+      fmt::print("{}: skipped: {} has no 16-bit arithmetic (shaderFloat16)\n\n", title, backend->device().name);
+      continue;
+    }
+    conformance::PropertyTarget target;
+    target.key = s.key;
+    target.label = s.label();
+    target.lang = s.lang;
+    target.precision = s.precision;
+    target.api = api;
+    conformance::PropertyRun run(target, *backend);
+    const auto rows = conformance::measureProperties(run, points);
+    fmt::print("{} on {}\n  variant {}\n", title, backend->device().name, s.key.str());
+    std::vector<std::string> notes;
+    for (const auto& r : rows) {
+      const std::string at = r.isIntegral ? r.integral.at : r.count.at;
+      fmt::print("  {:<19} {:<26} {:<27} {}\n", r.property, at, verdictOf(r), resultOf(r));
+      const std::string note = fmt::format("{}: {}", r.property, r.claim.why);
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
+      allHold = allHold && !r.failsClaim();
+      nlohmann::json j = toJson(r);
+      j.update({{"label", s.label()}, {"key", s.key.str()}, {"lang", name(s.lang)}, {"precision", name(s.precision)}});
+      report.push_back(j);
+    }
+    fmt::print("  why claimed or not:\n");
+    for (const auto& n : notes) fmt::print("    {}\n", n);
+    fmt::print("\n");
+  }
+  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  return allHold ? 0 : 1;
+}
+
+}  // namespace
+
+void addProperties(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "properties", "measure physical properties (reciprocity, D normalization, furnaces, E <= 1) on a device");
+  auto o = std::make_shared<PropertiesOptions>();
+  o->variants.add(*cmd, /*multiple=*/true);
+  cmd->add_option("--backend", o->backend, "vulkan (default) or opengl");
+  cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
+  cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)");
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
+  cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
+  cmd->callback([&run, o] { run = [o] { return runProperties(*o); }; });
+}
+
+}  // namespace brdfgen::cli
