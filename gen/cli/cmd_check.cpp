@@ -8,6 +8,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/check.h"
 #include "conformance/check_report.h"
+#include "conformance/sweep.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
 #include "gen/cli/progress.h"
@@ -23,7 +24,17 @@ struct CheckOptions {
   std::vector<std::string> categories;
   uint64_t count = 100000, seed = 1;
   size_t failures = 8;
+  // --full / --limit: the key space (conformance/sweep.h)
+  bool full = false;
+  size_t limit = 0;
+  std::optional<uint64_t> keySeed;
+  unsigned jobs = 1;
+  bool countGiven = false;
 };
+
+// The default random vectors of one check in a sweep: the stiff categories carry the
+// edge cases; a few random ones keep the bulk of the domain in view.
+constexpr uint64_t kSweepRandomVectors = 1000;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -161,7 +172,86 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
   return allPassed ? 0 : 1;
 }
 
+// --full / --limit N: every (key, target) checked on several threads; the rate and the
+// projected time for the whole key space.
+int checkKeySpace(const CheckOptions& o) {
+  if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || !o.include.empty())
+    throw UserError("--full/--limit pick the keys themselves: drop --preset, --variant and --include");
+  if (o.backend == "all") throw UserError("--full/--limit run on one backend: use --backend vulkan, opengl or cpu");
+  auto backend = backends::openBackend(o.backend, o.device);
+  std::string what;
+  conformance::SweepRequest req;
+  req.keys = keySpace(o.full, o.limit, o.keySeed, what);
+  req.api = conformance::apiOf(o.backend);
+  req.jobs = o.jobs;
+  req.keepFailures = o.failures;
+  CheckOptions sel = o;
+  if (!o.countGiven) sel.count = kSweepRandomVectors;
+  req.selection = selectionOf(sel);
+  std::vector<std::string> skipped;
+  std::string names;
+  for (Language lang : o.variants.languageList())
+    for (Precision prec : o.variants.precisionList()) {
+      const std::string t = fmt::format("{} {}", name(lang), name(prec));
+      if (const std::string why = whyNot(o.backend, *backend, {VariantKey{}, "", lang, prec}); !why.empty()) {
+        skipped.push_back(t + ": " + why);
+        continue;
+      }
+      req.targets.push_back({lang, prec});
+      names += (names.empty() ? "" : ", ") + t;
+    }
+  if (req.targets.empty()) throw UserError("no target can run on " + backend->device().name + ": " + skipped[0]);
+  const uint64_t perCheck = vectors::VectorStream(req.selection).total();
+  fmt::print("check: {} keys ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n",
+             req.keys.size(), what, countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
+  for (const auto& s : skipped) fmt::print("  skipped {}\n", s);
+  std::fflush(stdout);
+  Progress bar("check");
+  const auto r = conformance::runSweep(req, *backend, [&](size_t d, size_t t) { bar.update(d, t); });
+  bar.finish();
+  for (const auto& f : r.failures) {
+    const std::string target = fmt::format("{} {}", name(f.target.lang), name(f.target.precision));
+    if (!f.error.empty()) {
+      fmt::print("ERROR {} {}: {}\n", target, f.key.str(), f.error);
+      continue;
+    }
+    std::string cats;
+    for (const auto& c : f.result.categories)
+      if (c.fail) cats += fmt::format("{}{} ({} of {})", cats.empty() ? "" : ", ", c.category, c.fail, c.vectors);
+    fmt::print("FAIL {} {}: {}\n{}", target, f.key.str(), cats, conformance::formatFailures(f.result));
+  }
+  if (r.failed + r.errors > r.failures.size())
+    fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - r.failures.size());
+  const double perMinute = r.checksPerMinute(), keysPerMinute = perMinute / req.targets.size();
+  fmt::print("checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
+             "could not run\n",
+             req.keys.size(), req.targets.size(), r.checks, r.vectors, r.threads, formatDuration(r.seconds), r.passed,
+             r.failed, r.errors);
+  fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
+             req.targets.size());
+  if (keysPerMinute > 0)
+    fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", countValidKeys(),
+               req.targets.size(), formatDuration(countValidKeys() / keysPerMinute * 60));
+  if (!o.json.empty()) {
+    nlohmann::json failures = nlohmann::json::array();
+    for (const auto& f : r.failures) {
+      nlohmann::json j = f.error.empty() ? conformance::toJson(f.result) : nlohmann::json::object();
+      j.update({{"key", f.key.str()}, {"lang", name(f.target.lang)}, {"precision", name(f.target.precision)}});
+      if (!f.error.empty()) j["error"] = f.error;
+      failures.push_back(j);
+    }
+    const nlohmann::json report = {{"keys", req.keys.size()}, {"targets", req.targets.size()}, {"checks", r.checks},
+                                   {"passed", r.passed}, {"failed", r.failed}, {"errors", r.errors},
+                                   {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
+                                   {"checks_per_minute", perMinute}, {"valid_keys", countValidKeys()},
+                                   {"device", backend->device().name}, {"failures", failures}};
+    writeFileAtomically(o.json, report.dump(2) + "\n");
+  }
+  return r.failed + r.errors == 0 ? 0 : 1;
+}
+
 int runChecks(const CheckOptions& o) {
+  if (o.full || o.limit > 0) return checkKeySpace(o);
   const auto selections = o.variants.expand();
   if (!o.include.empty() && selections.size() != 1)
     throw UserError("--include checks one include: give one --preset or --variant, one --lang and one --precision");
@@ -187,7 +277,19 @@ void addCheck(CLI::App& app, Runner& run) {
                   "check your own include (defining brdf_direct) against --preset/--variant's reference");
   cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
-  cmd->callback([&run, o] { run = [o] { return runChecks(*o); }; });
+  auto* full = cmd->add_flag("--full", o->full,
+                             "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
+                             "prints the rate and the projected time");
+  auto* limit = cmd->add_option("--limit", o->limit, "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
+                    ->check(CLI::PositiveNumber);
+  full->excludes(limit);
+  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
+  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)");
+  auto* vectorsOption = cmd->get_option("--vectors");
+  cmd->callback([&run, o, vectorsOption] {
+    o->countGiven = vectorsOption->count() > 0;
+    run = [o] { return runChecks(*o); };
+  });
 }
 
 }  // namespace brdfgen::cli

@@ -4,10 +4,10 @@
 // rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.
 #include <fmt/core.h>
 
-#include <random>
 
 #include "conformance/compile_matrix.h"
 #include "gen/cli/commands.h"
+#include "gen/cli/options.h"
 #include "gen/cli/progress.h"
 #include "gen/error.h"
 #include "gen/pairwise.h"
@@ -25,12 +25,6 @@ struct CompileOptions {
   size_t failures = 20;
 };
 
-std::string duration(double s) {
-  if (s < 120) return fmt::format("{:.1f} s", s);
-  if (s < 2 * 3600) return fmt::format("{:.1f} min", s / 60);
-  return fmt::format("{:.1f} h", s / 3600);
-}
-
 // --lang x --precision ("all" or nothing: both), in allTargets() order.
 std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
   auto wanted = [](const std::vector<std::string>& names, auto parse, auto value) {
@@ -43,16 +37,6 @@ std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
   for (const auto& t : conformance::allTargets())
     if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision))
       out.push_back(t);
-  return out;
-}
-
-// N valid keys drawn uniformly without replacement (selection sampling, Knuth's algorithm S),
-// in key order; the same seed gives the same keys.
-std::vector<VariantKey> sample(std::vector<VariantKey> all, size_t n, uint64_t seed) {
-  std::mt19937_64 rng(seed);  // the engine's sequence is fixed by the standard
-  std::vector<VariantKey> out;
-  for (size_t i = 0; i < all.size() && out.size() < n; ++i)
-    if (rng() % (all.size() - i) < n - out.size()) out.push_back(std::move(all[i]));
   return out;
 }
 
@@ -84,20 +68,8 @@ void addCompile(CLI::App& app, Runner& run) {
       std::vector<VariantKey> keys;
       std::string what;
       const bool projects = o->full || o->limit > 0;
-      if (o->full) {
-        keys = allValidKeys();
-        what = "every valid key";
-      } else if (o->limit > 0) {
-        auto all = allValidKeys();
-        const size_t n = std::min(o->limit, all.size());
-        if (o->seed) {
-          keys = sample(std::move(all), n, *o->seed);
-          what = fmt::format("{} valid keys drawn with seed {}", n, *o->seed);
-        } else {
-          all.resize(n);
-          keys = std::move(all);
-          what = fmt::format("the first {} valid keys", n);
-        }
+      if (projects) {
+        keys = keySpace(o->full, o->limit, o->seed, what);
       } else if (o->allValues) {
         keys = presetAndValueKeys();
         what = "every preset and axis value";
@@ -130,7 +102,7 @@ void addCompile(CLI::App& app, Runner& run) {
                  keysPerSecond, s.failures.size());
       if (projects && keysPerSecond > 0)
         fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
-                   targets.size(), duration(validCount / keysPerSecond));
+                   targets.size(), formatDuration(validCount / keysPerSecond));
       return s.failures.empty() ? 0 : 1;
     };
   });

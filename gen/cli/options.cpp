@@ -1,5 +1,10 @@
 #include "gen/cli/options.h"
 
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <random>
+
 #include "conformance/kernel.h"
 #include "gen/error.h"
 #include "gen/presets.h"
@@ -79,6 +84,36 @@ std::vector<Selected> VariantOptions::expand() const {
     for (Language l : ls)
       for (Precision p : ps) out.push_back({key, name, l, p});
   return out;
+}
+
+std::vector<Language> VariantOptions::languageList() const { return languages(langs, true); }
+std::vector<Precision> VariantOptions::precisionList() const { return precisionsOf(precisions, true); }
+
+std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t> seed, std::string& what) {
+  std::vector<VariantKey> all = allValidKeys();
+  if (full) {
+    what = "every valid key";
+    return all;
+  }
+  const size_t n = std::min(limit, all.size());
+  if (!seed) {
+    all.resize(n);
+    what = fmt::format("the first {} valid keys", n);
+    return all;
+  }
+  // Selection sampling (Knuth's algorithm S); the engine's sequence is fixed by the standard.
+  std::mt19937_64 rng(*seed);
+  std::vector<VariantKey> out;
+  for (size_t i = 0; i < all.size() && out.size() < n; ++i)
+    if (rng() % (all.size() - i) < n - out.size()) out.push_back(std::move(all[i]));
+  what = fmt::format("{} valid keys drawn with seed {}", n, *seed);
+  return out;
+}
+
+std::string formatDuration(double s) {
+  if (s < 120) return fmt::format("{:.1f} s", s);
+  if (s < 2 * 3600) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
 }
 
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel) {

@@ -2,6 +2,7 @@
 // --precision. Unknown names are UserErrors listing what is accepted.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,18 @@ struct VariantOptions {
   void add(CLI::App& cmd, bool multiple);
   Selected single() const;               // exactly one (emit)
   std::vector<Selected> expand() const;  // the cross product (check)
+
+  // The --lang / --precision lists (multiple form: "all" or nothing gives both).
+  std::vector<Language> languageList() const;
+  std::vector<Precision> precisionList() const;
 };
+
+// --full (every valid key) or --limit N: the first N valid keys, or with a seed N drawn
+// uniformly without replacement, in key order. `what` describes the choice for a header.
+std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t> seed, std::string& what);
+
+// "12.3 s", "4.5 min", "2.1 h".
+std::string formatDuration(double seconds);
 
 // Wraps the include in the check kernel and compiles + validates it (no device needed).
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
