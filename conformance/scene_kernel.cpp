@@ -429,7 +429,7 @@ SceneJudgement judgeIn(const Scene& scene, const VariantKey& key, const float* r
   for (int c = 0; c < 3; ++c)
     j.relError = std::fmax(j.relError, std::fabs(d[c] - j.reference[c]) / std::fmax(mag, ref::traits(F).minNormal()));
   if (inside) return j;
-  ref::LoosenessScope loose(kWarnLooseness);
+  ref::LoosenessScope loose(warnLooseness(F));
   iv = intervalOf<F>(plan, key, rec, lights);
   bool loosely = true;
   for (int c = 0; c < 3; ++c) loosely = loosely && iv[c].contains(d[c]);

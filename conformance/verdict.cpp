@@ -71,7 +71,7 @@ Judgement judgeIn(Output what, const TermPlan& plan, const VariantKey& key, cons
   if (inside(iv, d)) {
     j.verdict = Verdict::pass;
   } else {
-    ref::LoosenessScope loose(kWarnLooseness);
+    ref::LoosenessScope loose(warnLooseness(F));
     j.verdict = inside(intervalOf<F>(what, plan, key, in), d) ? Verdict::warn : Verdict::fail;
   }
   return j;

@@ -15,10 +15,16 @@ namespace brdfgen::conformance {
 
 enum class Verdict : uint8_t { pass, warn, fail };
 
-// Looseness of the warn tier (see interval.h): every operation 3 ULPs further off than
-// the spec allows and every ULP allowance 4x. What reassociation or contraction of a few
-// operations by an optimizing driver produces; beyond it the shader computes another model.
+// Looseness of the warn tier (see interval.h): in fp32 every operation 3 ULPs further off
+// than the spec allows and every ULP allowance 4x — what reassociation or contraction of a
+// few operations by an optimizing driver produces; beyond it the shader computes another
+// model. In fp16 one ULP (allowances 2x): an fp16 ULP is 2^13 fp32 ULPs, and 3 of them on
+// each of a BRDF's ~40 operations add up to percents, the size of a formula error (the
+// Fresnel exponent 5 -> 4 only warned), so the tier would stop separating the two
+// (docs/tolerance.md).
 constexpr double kWarnLooseness = 3.0;
+constexpr double kWarnLoosenessFp16 = 1.0;
+constexpr double warnLooseness(ref::Format f) { return f == ref::Format::fp16 ? kWarnLoosenessFp16 : kWarnLooseness; }
 
 struct Judgement {
   Verdict verdict = Verdict::pass;

@@ -27,39 +27,43 @@ struct Mistake {
   const char* caughtBy;  // a category that must fail
 };
 
-// Exact text of the emitted GLSL fp32 lecture include (gen/emitter.h, templates/).
+// Text of the lecture include in the templates' neutral vocabulary (real, real3, saturate,
+// PI: gen/syntax.h), spelled for each target by the emitter's own spell() so the same
+// mistake is made in GLSL and HLSL, fp32 and fp16.
 const Mistake kMistakes[] = {
     {"wrong Fresnel exponent", "pow(1.0 - VdotH, 5.0)", "pow(1.0 - VdotH, 4.0)", "random"},
     // n.l < 0 only happens with normal maps: the diffuse lobe goes negative
-    {"missing saturate on n.l", "float NdotL = brdf_saturate(dot(n, l));", "float NdotL = dot(n, l);", "backfacing"},
+    {"missing saturate on n.l", "real NdotL = saturate(dot(n, l));", "real NdotL = dot(n, l);", "backfacing"},
     // cosine-weighted Cook-Torrance is D F G n.l / (4 n.v n.l) = D F G / (4 n.v), which the
     // lecture guards as 4 max(n.v, n.l); cancelling the wrong cosine leaves 4 n.l. (Swapping
     // the arguments of the symmetric max, or the denominators of G1(v) G1(l), is harmless:
     // see SwapsThatAreIdentitiesPass.)
     {"swapped n.v / n.l in the denominator (4 n.l)", "(D * F * G) / (4.0 * max(rawNdotV, rawNdotL))",
      "(D * F * G) / (4.0 * rawNdotL)", "random"},
-    {"roughness not squared (alpha = r)", "float alpha = r * r;", "float alpha = r;", "random"},
-    {"pi missing in D", "return a2 / (brdf_PI * denomToSquare * denomToSquare);",
+    {"roughness not squared (alpha = r)", "real alpha = r * r;", "real alpha = r;", "random"},
+    {"pi missing in D", "return a2 / (PI * denomToSquare * denomToSquare);",
      "return a2 / (denomToSquare * denomToSquare);", "random"},
-    {"k = alpha / 2 instead of (r + 1)^2 / 8", "float k = pow(roughness + 1.0, 2.0) / 8.0;",
-     "float k = roughness * roughness / 2.0;", "random"},
+    {"k = alpha / 2 instead of (r + 1)^2 / 8", "real k = pow(roughness + 1.0, 2.0) / 8.0;",
+     "real k = roughness * roughness / 2.0;", "random"},
     {"(1 - F) balance dropped", "return diffuse * (1.0 - F) * (1.0 - metalness);",
-     "return vec3(diffuse * (1.0 - metalness));", "random"},
+     "return real3(diffuse * (1.0 - metalness));", "random"},
     {"metalness ignored", "return diffuse * (1.0 - F) * (1.0 - metalness);", "return diffuse * (1.0 - F);", "random"},
     // v = l (retro) is the one configuration where the mistake is invisible
-    {"normalize(v + l) replaced by (v + l) * 0.5", "vec3 h = normalize(v + l);", "vec3 h = (v + l) * 0.5;",
+    {"normalize(v + l) replaced by (v + l) * 0.5", "real3 h = normalize(v + l);", "real3 h = (v + l) * 0.5;",
      "mirror"},
 };
 
 class BrokenIncludes : public testing::SharedVulkanDeviceTest<> {
  protected:
-  static std::string lecture() {
-    return emitInclude(presetKey("lecture"), {Language::glsl, Precision::fp32, "lecture"}).text;
+  static std::string lecture(Language lang = Language::glsl, Precision p = Precision::fp32) {
+    return emitInclude(presetKey("lecture"), {lang, p, "lecture"}).text;
   }
-  static conformance::CheckResult check(const std::string& include, Precision p = Precision::fp32) {
+  static conformance::CheckResult check(const std::string& include, Precision p = Precision::fp32,
+                                        Language lang = Language::glsl) {
     conformance::CheckRequest req;
     req.key = presetKey("lecture");
     req.label = "lecture";
+    req.lang = lang;
     req.precision = p;
     req.includeText = include;
     req.selection = vectors::defaultSelection();  // every category
@@ -87,12 +91,14 @@ TEST_F(BrokenIncludes, TheUnmodifiedIncludePasses) {
 
 TEST_F(BrokenIncludes, EachMistakeFailsInItsCategory) {
   const std::string good = lecture();
+  const Syntax glsl(Language::glsl, Precision::fp32);
   for (const Mistake& m : kMistakes) {
     SCOPED_TRACE(m.name);
     std::string broken = good;
-    const size_t at = broken.find(m.from);
-    ASSERT_NE(at, std::string::npos) << "the emitted include no longer contains: " << m.from;
-    broken.replace(at, std::string(m.from).size(), m.to);
+    const std::string from = spell(m.from, glsl), to = spell(m.to, glsl);
+    const size_t at = broken.find(from);
+    ASSERT_NE(at, std::string::npos) << "the emitted include no longer contains: " << from;
+    broken.replace(at, from.size(), to);
     const auto r = check(broken);
     const auto cats = failing(r);
     std::string list;
@@ -110,6 +116,28 @@ TEST_F(BrokenIncludes, EachMistakeFailsInItsCategory) {
     EXPECT_NE(printed.find("allowed ["), std::string::npos) << printed;
     EXPECT_NE(printed.find("<< "), std::string::npos) << printed;
   }
+}
+
+// The same mistakes in the other three targets: HLSL, and fp16 where the warn tier is one
+// ULP per operation (verdict.h). Every one must fail somewhere, not only warn.
+TEST_F(BrokenIncludes, EachMistakeFailsInEveryLanguageAndPrecision) {
+  for (Language lang : {Language::glsl, Language::hlsl})
+    for (Precision p : {Precision::fp32, Precision::fp16}) {
+      if (lang == Language::glsl && p == Precision::fp32) continue;  // the test above
+      if (p == Precision::fp16 && !backend_->device().shaderFloat16) continue;
+      const Syntax syntax(lang, p);
+      const std::string good = lecture(lang, p);
+      for (const Mistake& m : kMistakes) {
+        SCOPED_TRACE(std::string(m.name) + " in " + std::string(name(lang)) + " " + std::string(name(p)));
+        std::string broken = good;
+        const std::string from = spell(m.from, syntax), to = spell(m.to, syntax);
+        const size_t at = broken.find(from);
+        ASSERT_NE(at, std::string::npos) << "the emitted include no longer contains: " << from;
+        broken.replace(at, from.size(), to);
+        const auto r = check(broken, p, lang);
+        EXPECT_GT(r.total.fail, 0u) << conformance::formatCheckTable(r);
+      }
+    }
 }
 
 // Two swaps of n.v and n.l that look like mistakes but are identities: the arguments of
