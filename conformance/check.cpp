@@ -92,6 +92,28 @@ void PathRun::process(std::span<const vectors::BrdfInput> inputs, std::span<cons
   const double ns = s.program->run(std::span<const float>(&inputs[0].n[0], n * vectors::kInputFloats),
                                    outputs.first(n * vectors::kOutputFloats), static_cast<uint32_t>(n));
   if (ns > 0) s.result.deviceSeconds += ns * 1e-9;
+  judgeAll(inputs, category, outputs.data());
+}
+
+std::span<vectors::BrdfInput> PathRun::inputSpace(size_t n) {
+  const std::span<float> floats = s_->program->mapInput(n * vectors::kInputFloats);
+  return {reinterpret_cast<vectors::BrdfInput*>(floats.data()), n};
+}
+
+void PathRun::processMapped(size_t n, std::span<const uint8_t> category) {
+  State& s = *s_;
+  // The inputs stay where the caller wrote them (the same size never moves the buffer).
+  const std::span<float> floats = s.program->mapInput(n * vectors::kInputFloats);
+  double ns = 0;
+  const auto out = s.program->runMapped(static_cast<uint32_t>(n), n * vectors::kOutputFloats, ns);
+  if (ns > 0) s.result.deviceSeconds += ns * 1e-9;
+  judgeAll({reinterpret_cast<const vectors::BrdfInput*>(floats.data()), n}, category, out.data());
+}
+
+void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> category,
+                       const float* outputs) {
+  State& s = *s_;
+  const size_t n = inputs.size();
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
   const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
@@ -143,10 +165,23 @@ void streamChunks(const CheckRequest& req, const ProgressFn& progress, Each&& ea
 
 }  // namespace
 
+// One path: the vectors are generated straight into the device's input memory and judged
+// where the device wrote its outputs, so the harness copies nothing (docs/performance.md).
 CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const ProgressFn& progress) {
   PathRun path(req, backend);
-  std::vector<float> outputs(req.chunk * vectors::kOutputFloats);
-  streamChunks(req, progress, [&](auto inputs, auto categories) { path.process(inputs, categories, outputs); });
+  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  vectors::VectorStream stream(req.selection);
+  std::vector<uint8_t> category(req.chunk);
+  uint64_t done = 0;
+  while (true) {
+    const std::span<vectors::BrdfInput> inputs = path.inputSpace(req.chunk);
+    const size_t n = stream.next(inputs, category);
+    if (n == 0) break;
+    for (size_t i = 0; i < n; ++i) inputs[i] = roundInput(inputs[i], format);
+    path.processMapped(n, std::span<const uint8_t>(category.data(), n));
+    done += n;
+    if (progress) progress(done, stream.total());
+  }
   return path.finish();
 }
 

@@ -72,9 +72,16 @@ class PathRun {
   // `inputs` are already rounded to the request's precision; fills `outputs` (3 per vector).
   void process(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> categories,
                std::span<float> outputs);
+  // The same without copies: room for n inputs in the device's own input memory (valid
+  // until processMapped). Write them there, rounded to the request's precision, then
+  // processMapped(n, ...) runs and judges them where the device wrote its outputs.
+  std::span<vectors::BrdfInput> inputSpace(size_t n);
+  void processMapped(size_t n, std::span<const uint8_t> categories);
   CheckResult finish();
 
  private:
+  void judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> categories,
+                const float* outputs);
   struct State;
   std::unique_ptr<State> s_;
 };

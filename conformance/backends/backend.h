@@ -58,6 +58,25 @@ class Program {
   // device time in nanoseconds per dispatch. For compute-bound timing kernels.
   virtual std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
                                    uint32_t seed = 0) = 0;
+
+  // The zero-copy form of run(): write the inputs into the span mapInput returns (valid
+  // until the next call on this program), then runMapped, which returns the outputs where
+  // the device wrote them (valid until the next call) and its device time in `deviceNs`.
+  // Backends whose buffers the host maps (Vulkan) override both, so the harness copies
+  // nothing; the default goes through run() with host vectors.
+  virtual std::span<float> mapInput(size_t floats) {
+    hostIn_.resize(floats);
+    return hostIn_;
+  }
+  virtual std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs,
+                                           uint32_t seed = 0) {
+    hostOut_.resize(outputFloats);
+    deviceNs = run(hostIn_, hostOut_, count, seed);
+    return hostOut_;
+  }
+
+ private:
+  std::vector<float> hostIn_, hostOut_;
 };
 
 class Backend {

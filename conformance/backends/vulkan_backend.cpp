@@ -781,12 +781,24 @@ class VulkanProgram final : public Program {
 
   double run(std::span<const float> input, std::span<float> output, uint32_t count,
              uint32_t seed) override {
-    checkCount(count);
-    const bool moved = input_.reserve(*ctx_, input.size_bytes(), label_);
-    if (output_.reserve(*ctx_, output.size_bytes(), label_) || moved)
-      writeSet(runSet_, input_.get(), output_.get());
-    if (!input.empty()) std::memcpy(input_.data(), input.data(), input.size_bytes());
+    if (!input.empty()) std::memcpy(mapInput(input.size()).data(), input.data(), input.size_bytes());
+    double ns = 0;
+    const auto out = runMapped(count, output.size(), ns, seed);
+    if (!output.empty()) std::memcpy(output.data(), out.data(), output.size_bytes());
+    return ns;
+  }
 
+  std::span<float> mapInput(size_t floats) override {
+    inputMoved_ = input_.reserve(*ctx_, floats * sizeof(float), label_) || inputMoved_;
+    return {static_cast<float*>(input_.data()), floats};
+  }
+
+  std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs,
+                                   uint32_t seed) override {
+    checkCount(count);
+    if (output_.reserve(*ctx_, outputFloats * sizeof(float), label_) || inputMoved_)
+      writeSet(runSet_, input_.get(), output_.get());
+    inputMoved_ = false;
     begin(runSet_, timed() ? 2 : 0);
     timestamp(0);
     dispatch(count, seed);
@@ -794,9 +806,8 @@ class VulkanProgram final : public Program {
     // Coherent memory needs no flush, but the writes must still be made host-visible.
     barrier(VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
     submitAndWait();
-
-    if (!output.empty()) std::memcpy(output.data(), output_.data(), output.size_bytes());
-    return timed() ? readTimes(1)[0] : -1.0;
+    deviceNs = timed() ? readTimes(1)[0] : -1.0;
+    return {static_cast<const float*>(output_.data()), outputFloats};
   }
 
   std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
@@ -953,6 +964,7 @@ class VulkanProgram final : public Program {
   uint32_t queryCapacity_ = 0;
   std::vector<uint64_t> ticks_;
   StorageBuffer input_{BufferUse::Upload};
+  bool inputMoved_ = false;  // mapInput grew the input buffer: rewrite the run set
   StorageBuffer output_{BufferUse::Readback};
   StorageBuffer dummy_{BufferUse::Upload};  // time() has no input but binding 0 must be valid
   StorageBuffer scratch_{BufferUse::Scratch};

@@ -4,11 +4,13 @@
 //                      float, 2 threads) over the same 65536 random vectors, in one benchmark,
 //                      with the ratio; the compute-bound timing kernel beside them
 //   reference/...      the CPU reference in double, and the check's interval judgement
-//   harness/...        Program::run's wall time against the device time it reports
+//   harness/...        Program::run's (copying) and runMapped's (zero-copy, what check uses)
+//                      wall time against the device time they report
 // Every per-variant benchmark runs once per preset (presets() at run time).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <thread>
@@ -221,6 +223,39 @@ void Harness(benchmark::State& state, std::string preset) {
   state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
 }
 
+// What `check` does since the zero-copy path: the vectors are written into the device's
+// input memory (by the vector stream, here once before the loop: that is the workload's
+// cost, not the harness's) and judged where the device wrote them; the harness is then
+// submit, fence wait and the timestamp read.
+void HarnessMapped(benchmark::State& state, std::string preset) {
+  std::string why;
+  backends::Backend* backend = device(&why);
+  if (!backend) {
+    state.SkipWithError(("no Vulkan device: " + why).c_str());
+    return;
+  }
+  const VariantKey key = presetKey(preset);
+  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
+  auto program = backend->load(
+      conformance::buildCheckKernel(include, Language::glsl, Precision::fp32, conformance::Api::vulkan, preset));
+  const auto& in = randomVectors();
+  const std::span<float> mapped = program->mapInput(kVectors * vectors::kInputFloats);
+  std::memcpy(mapped.data(), in.data(), mapped.size_bytes());
+  double ns = 0;
+  program->runMapped(kVectors, 3 * kVectors, ns);
+  double wall = 0, deviceNs = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(program->runMapped(kVectors, 3 * kVectors, ns).data());
+    wall += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    deviceNs += ns;
+  }
+  const double n = double(state.iterations());
+  state.counters["wall_ms"] = wall / n * 1e-6;
+  state.counters["device_ms"] = deviceNs / n * 1e-6;
+  state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
+}
+
 }  // namespace
 }  // namespace brdfgen::bench
 
@@ -257,6 +292,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("reference/double/" + name).c_str(), ReferenceDouble, name);
     benchmark::RegisterBenchmark(("reference/interval-judge/" + name).c_str(), ReferenceInterval, name);
     benchmark::RegisterBenchmark(("harness/run-wall-vs-device/" + name).c_str(), Harness, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("harness/mapped-wall-vs-device/" + name).c_str(), HarnessMapped, name)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
