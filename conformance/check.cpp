@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "conformance/parallel.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
 #include "gen/terms.h"
@@ -116,15 +116,9 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   const size_t n = inputs.size();
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
-  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  auto work = [&](unsigned w) {
-    for (size_t i = w; i < n; i += workers)
-      s.judgements[i] = judge(s.plan, s.req.key, s.format, inputs[i], &outputs[i * vectors::kOutputFloats]);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
+  parallelFor(n, [&](size_t i) {
+    s.judgements[i] = judge(s.plan, s.req.key, s.format, inputs[i], &outputs[i * vectors::kOutputFloats]);
+  });
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
     add(s.tallies[c], s.judgements[i]);

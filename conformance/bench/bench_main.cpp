@@ -196,17 +196,29 @@ void ReferenceInterval(benchmark::State& state, std::string preset) {
 
 // ---- harness -----------------------------------------------------------------------------------
 
-void Harness(benchmark::State& state, std::string preset) {
+// The preset's check kernel (glsl fp32) on the device, or null after skipping the benchmark.
+std::unique_ptr<backends::Program> checkProgram(benchmark::State& state, const std::string& preset) {
   std::string why;
   backends::Backend* backend = device(&why);
   if (!backend) {
     state.SkipWithError(("no Vulkan device: " + why).c_str());
-    return;
+    return nullptr;
   }
-  const VariantKey key = presetKey(preset);
-  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
-  auto program = backend->load(
+  const auto include = emitInclude(presetKey(preset), {Language::glsl, Precision::fp32, preset}).text;
+  return backend->load(
       conformance::buildCheckKernel(include, Language::glsl, Precision::fp32, conformance::Api::vulkan, preset));
+}
+
+void harnessCounters(benchmark::State& state, double wall, double deviceNs) {
+  const double n = double(state.iterations());
+  state.counters["wall_ms"] = wall / n * 1e-6;
+  state.counters["device_ms"] = deviceNs / n * 1e-6;
+  state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
+}
+
+void Harness(benchmark::State& state, std::string preset) {
+  auto program = checkProgram(state, preset);
+  if (!program) return;
   const auto& in = randomVectors();
   std::vector<float> out(3 * kVectors);
   const std::span<const float> input(&in[0].n[0], kVectors * vectors::kInputFloats);
@@ -217,10 +229,7 @@ void Harness(benchmark::State& state, std::string preset) {
     deviceNs += program->run(input, out, kVectors);
     wall += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
   }
-  const double n = double(state.iterations());
-  state.counters["wall_ms"] = wall / n * 1e-6;
-  state.counters["device_ms"] = deviceNs / n * 1e-6;
-  state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
+  harnessCounters(state, wall, deviceNs);
 }
 
 // What `check` does since the zero-copy path: the vectors are written into the device's
@@ -228,16 +237,8 @@ void Harness(benchmark::State& state, std::string preset) {
 // cost, not the harness's) and judged where the device wrote them; the harness is then
 // submit, fence wait and the timestamp read.
 void HarnessMapped(benchmark::State& state, std::string preset) {
-  std::string why;
-  backends::Backend* backend = device(&why);
-  if (!backend) {
-    state.SkipWithError(("no Vulkan device: " + why).c_str());
-    return;
-  }
-  const VariantKey key = presetKey(preset);
-  const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
-  auto program = backend->load(
-      conformance::buildCheckKernel(include, Language::glsl, Precision::fp32, conformance::Api::vulkan, preset));
+  auto program = checkProgram(state, preset);
+  if (!program) return;
   const auto& in = randomVectors();
   const std::span<float> mapped = program->mapInput(kVectors * vectors::kInputFloats);
   std::memcpy(mapped.data(), in.data(), mapped.size_bytes());
@@ -250,10 +251,7 @@ void HarnessMapped(benchmark::State& state, std::string preset) {
     wall += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
     deviceNs += ns;
   }
-  const double n = double(state.iterations());
-  state.counters["wall_ms"] = wall / n * 1e-6;
-  state.counters["device_ms"] = deviceNs / n * 1e-6;
-  state.counters["overhead_pct"] = 100 * (wall - deviceNs) / wall;
+  harnessCounters(state, wall, deviceNs);
 }
 
 }  // namespace

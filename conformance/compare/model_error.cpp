@@ -2,29 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "conformance/compare/ground_truth.h"
+#include "conformance/parallel.h"
 #include "conformance/verdict.h"
 #include "gen/terms.h"
 
 namespace brdfgen::compare {
 namespace {
 
-// Runs fn(i) for i in [0, n) on every core.
-template <class Fn>
-void parallelFor(size_t n, Fn&& fn) {
-  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  auto work = [&](unsigned w) {
-    for (size_t i = w; i < n; i += workers) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-}
+using conformance::parallelFor;
 
 bool finite(const RGB& x) { return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]); }
 bool negative(const RGB& x) { return x[0] < 0 || x[1] < 0 || x[2] < 0; }

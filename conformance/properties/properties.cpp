@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <span>
-#include <thread>
 
+#include "conformance/parallel.h"
 #include "conformance/properties/quadrature.h"
 #include "conformance/properties/term_probe.h"
 #include "conformance/reference/brdf_direct.h"
@@ -53,20 +53,6 @@ vectors::BrdfInput toDevice(const Exact& e, ref::Format format) {
 
 double allowance(const Judgement& j, int c) {
   return std::fmax(j.hi[c] - j.reference[c], j.reference[c] - j.lo[c]);
-}
-
-// body(i) for i in [0, n), spread over the hardware threads: the interval reference is
-// the expensive part of every property.
-template <class Body>
-void parallelFor(size_t n, Body body) {
-  const unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  auto work = [&](unsigned w) {
-    for (size_t i = w; i < n; i += workers) body(i);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
 }
 
 // One include loaded on the device, run without judging.
@@ -120,6 +106,25 @@ Sums integrate(const Evaluated& e, int c, const std::vector<double>& factor) {
     s.allowance += std::fabs(factor[i]) * allowance(j, c);
   }
   return s;
+}
+
+// The integral's parts from its sums; `coarse` is the model's half-grid value.
+IntegralCheck integralOf(std::string property, std::string at, double expected, bool upperBound, const Sums& s,
+                         double coarse, size_t samples) {
+  IntegralCheck c;
+  c.property = std::move(property);
+  c.at = std::move(at);
+  c.expected = expected;
+  c.upperBound = upperBound;
+  c.device = s.device;
+  c.model = s.model;
+  c.quadrature = std::fabs(s.exact - coarse);
+  c.inputRounding = std::fabs(s.model - s.exact);
+  c.implementation = s.allowance;
+  c.samples = samples;
+  c.outsideInterval = s.outside;
+  c.deviceNonFinite = s.nonFinite;
+  return c;
 }
 
 }  // namespace
@@ -222,19 +227,8 @@ IntegralCheck PropertyRun::normalizationOfD(double roughness) {
   std::vector<double> factor;
   for (const auto& node : t.nodes) factor.push_back(node.weight * node.h[2]);
   const Sums s = integrate(t.values, 0, factor);
-  IntegralCheck c;
-  c.property = "D normalization";
-  c.at = fmt::format("roughness {}", roughness);
-  c.expected = 1;
-  c.device = s.device;
-  c.model = s.model;
-  c.quadrature = std::fabs(s.exact - s_->coarseD(roughness, t.alpha, [](const V3& h) { return h[2]; }));
-  c.inputRounding = std::fabs(s.model - s.exact);
-  c.implementation = s.allowance;
-  c.samples = factor.size();
-  c.outsideInterval = s.outside;
-  c.deviceNonFinite = s.nonFinite;
-  return c;
+  return integralOf("D normalization", fmt::format("roughness {}", roughness), 1, false, s,
+                    s_->coarseD(roughness, t.alpha, [](const V3& h) { return h[2]; }), factor.size());
 }
 
 IntegralCheck PropertyRun::weakWhiteFurnace(double roughness, double mu) {
@@ -291,20 +285,8 @@ IntegralCheck PropertyRun::directionalAlbedo(double roughness, double mu) {
   for (size_t i = 0; i < coarseIn.size(); ++i)
     coarse += coarseFactor[i] * ref::brdf_direct(s_->plan, s_->key, coarseIn[i]).x;
 
-  IntegralCheck c;
-  c.property = "directional albedo (F = 1)";
-  c.at = fmt::format("roughness {}, n.v {}", roughness, mu);
-  c.expected = 1;
-  c.upperBound = true;
-  c.device = s.device;
-  c.model = s.model;
-  c.quadrature = std::fabs(s.exact - coarse);
-  c.inputRounding = std::fabs(s.model - s.exact);
-  c.implementation = s.allowance;
-  c.samples = factor.size();
-  c.outsideInterval = s.outside;
-  c.deviceNonFinite = s.nonFinite;
-  return c;
+  return integralOf("directional albedo (F = 1)", fmt::format("roughness {}, n.v {}", roughness, mu), 1, true, s,
+                    coarse, factor.size());
 }
 
 namespace {

@@ -157,31 +157,34 @@ TEST_F(PropertiesOnDevice, TheLectureIsNotReciprocalAndSaysSo) {
   EXPECT_GT(r.modelAsymmetry, 0.1) << "f = D F G / (4 max(n.v, n.l) n.l) differs from f(l, v) by O(1)";
 }
 
-TEST_F(PropertiesOnDevice, PiMissingInDFailsTheNormalization) {
+// gltf's include (or its term probe) with one line of the glsl fp32 text replaced.
+enum class Which { include, probe };
+PropertyTarget brokenGltf(Which which, const std::string& from, const std::string& to) {
   const VariantKey key = presetKey("gltf");
   PropertyTarget t = targetOf(key, "gltf");
-  t.probeText = replaced(conformance::termProbeInclude(key, t.lang, t.precision),
-                         "return a2 / (brdf_PI * denomToSquare * denomToSquare);",
-                         "return a2 / (denomToSquare * denomToSquare);");
-  PropertyRun run(t, *backend_);
+  (which == Which::probe ? t.probeText : t.includeText) =
+      replaced(which == Which::probe ? conformance::termProbeInclude(key, t.lang, t.precision)
+                                     : emitInclude(key, {t.lang, t.precision, "gltf"}).text,
+               from, to);
+  return t;
+}
+
+constexpr const char* kGltfV = "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);";
+
+TEST_F(PropertiesOnDevice, PiMissingInDFailsTheNormalization) {
+  PropertyRun run(brokenGltf(Which::probe, "return a2 / (brdf_PI * denomToSquare * denomToSquare);",
+                             "return a2 / (denomToSquare * denomToSquare);"),
+                  *backend_);
   for (double r : {0.25, 1.0}) EXPECT_FALSE(run.normalizationOfD(r).holds()) << "roughness " << r;
 }
 
 TEST_F(PropertiesOnDevice, G1FromAlphaInsteadOfAlphaSquaredFailsTheWeakFurnace) {
-  const VariantKey key = presetKey("gltf");
-  PropertyTarget t = targetOf(key, "gltf");
-  t.probeText = replaced(conformance::termProbeInclude(key, t.lang, t.precision), "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);",
-                         "float V = brdf_V_SmithGGX(NdotV, NdotL, alpha);");
-  PropertyRun run(t, *backend_);
+  PropertyRun run(brokenGltf(Which::probe, kGltfV, "float V = brdf_V_SmithGGX(NdotV, NdotL, alpha);"), *backend_);
   EXPECT_FALSE(run.weakWhiteFurnace(0.5, 0.2).holds());
 }
 
 TEST_F(PropertiesOnDevice, NdotVForNdotLBreaksReciprocity) {
-  const VariantKey key = presetKey("gltf");
-  PropertyTarget t = targetOf(key, "gltf");
-  t.includeText = replaced(emitInclude(key, {t.lang, t.precision, "gltf"}).text,
-                           "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);", "float V = brdf_V_SmithGGX(NdotV, NdotV, a2);");
-  PropertyRun run(t, *backend_);
+  PropertyRun run(brokenGltf(Which::include, kGltfV, "float V = brdf_V_SmithGGX(NdotV, NdotV, a2);"), *backend_);
   const auto r = run.reciprocity(4000, 1);
   EXPECT_TRUE(r.modelHolds) << "the reference is gltf's, which is reciprocal";
   EXPECT_GT(r.violations, 0u);
@@ -189,11 +192,7 @@ TEST_F(PropertiesOnDevice, NdotVForNdotLBreaksReciprocity) {
 
 TEST_F(PropertiesOnDevice, VisibilityWithoutGGainsEnergy) {
   // V = 1 / (4 n.v n.l): the microfacets never shadow, and grazing views reflect more than arrives.
-  const VariantKey key = presetKey("gltf");
-  PropertyTarget t = targetOf(key, "gltf");
-  t.includeText = replaced(emitInclude(key, {t.lang, t.precision, "gltf"}).text,
-                           "float V = brdf_V_SmithGGX(NdotV, NdotL, a2);", "float V = 0.25 / (NdotV * NdotL);");
-  PropertyRun run(t, *backend_);
+  PropertyRun run(brokenGltf(Which::include, kGltfV, "float V = 0.25 / (NdotV * NdotL);"), *backend_);
   const auto e = run.directionalAlbedo(1.0, 0.1);
   EXPECT_TRUE(e.conclusive());
   EXPECT_FALSE(e.holds()) << "E = " << e.device;

@@ -69,14 +69,8 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   return req;
 }
 
-// Why a path cannot run a selection here, or "" when it can.
 std::string whyNot(const std::string& backend, const backends::Backend& b, const Selected& s) {
-  if (backend == "opengl" && s.lang == Language::hlsl) return "the opengl backend takes GLSL only";
-  if (backend == "opengl" && s.precision == Precision::fp16)
-    return "the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic";
-  if (s.precision == Precision::fp16 && !b.device().shaderFloat16)
-    return b.device().name + " has no 16-bit arithmetic (shaderFloat16)";
-  return "";
+  return whyCannotRun(backend, b, s.lang, s.precision);
 }
 
 // One backend: a table per preset x language x precision.

@@ -81,12 +81,8 @@ int runProperties(const PropertiesOptions& o) {
   nlohmann::json report = nlohmann::json::array();
   for (const auto& s : o.variants.expand()) {
     const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
-    if (o.backend == "opengl" && (s.lang == Language::hlsl || s.precision == Precision::fp16)) {
-      fmt::print("{}: skipped: the opengl backend runs GLSL fp32 only\n\n", title);
-      continue;
-    }
-    if (s.precision == Precision::fp16 && !backend->device().shaderFloat16) {
-      fmt::print("{}: skipped: {} has no 16-bit arithmetic (shaderFloat16)\n\n", title, backend->device().name);
+    if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
+      fmt::print("{}: skipped: {}\n\n", title, why);
       continue;
     }
     conformance::PropertyTarget target;

@@ -110,6 +110,15 @@ std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t
   return out;
 }
 
+std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision) {
+  if (backend == "opengl" && lang == Language::hlsl) return "the opengl backend takes GLSL only";
+  if (backend == "opengl" && precision == Precision::fp16)
+    return "the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic";
+  if (precision == Precision::fp16 && !b.device().shaderFloat16)
+    return b.device().name + " has no 16-bit arithmetic (shaderFloat16)";
+  return "";
+}
+
 std::string formatDuration(double s) {
   if (s < 120) return fmt::format("{:.1f} s", s);
   if (s < 2 * 3600) return fmt::format("{:.1f} min", s / 60);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "conformance/backends/backend.h"
 #include "gen/syntax.h"
 #include "gen/variant_key.h"
 
@@ -38,6 +39,10 @@ std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t
 
 // "12.3 s", "4.5 min", "2.1 h".
 std::string formatDuration(double seconds);
+
+// Why `backend` (its name, as --backend takes it) cannot run this language and precision
+// on its device, or "" when it can.
+std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
 
 // Wraps the include in the check kernel and compiles + validates it (no device needed).
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
