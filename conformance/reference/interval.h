@@ -75,8 +75,8 @@ struct Interval {
     r.nan = maybeNan || std::isnan(a) || std::isnan(b);
     if (std::isnan(a)) { a = -kInf; aErr = 0; }
     if (std::isnan(b)) { b = kInf; bErr = 0; }
-    r.lo = roundDown(aErr < 0 ? std::nextafter(a, -kInf) : a, F);
-    r.hi = roundUp(bErr > 0 ? std::nextafter(b, kInf) : b, F);
+    r.lo = roundDown(aErr < 0 ? nextDown(a) : a, F);
+    r.hi = roundUp(bErr > 0 ? nextUp(b) : b, F);
     if (tLooseness > 0) {
       if (std::isfinite(r.lo)) r.lo -= tLooseness * quantum(r.lo, F);
       if (std::isfinite(r.hi)) r.hi += tLooseness * quantum(r.hi, F);
@@ -108,7 +108,7 @@ struct Interval {
   static double lowerWithin(double x, bool nudge, double k) {
     const double mx = traits(F).maxFinite;
     double y = x;
-    for (int i = 0; nudge && i < 4; ++i) y = std::nextafter(y, -kInf);
+    for (int i = 0; nudge && i < 4; ++i) y = nextDown(y);
     if (std::isinf(y)) return y;
     if (y > mx) return mx;
     y -= k * quantum(x, F);
@@ -118,7 +118,7 @@ struct Interval {
   static double upperWithin(double x, bool nudge, double k) {
     const double mx = traits(F).maxFinite;
     double y = x;
-    for (int i = 0; nudge && i < 4; ++i) y = std::nextafter(y, kInf);
+    for (int i = 0; nudge && i < 4; ++i) y = nextUp(y);
     if (std::isinf(y)) return y;
     if (y < -mx) return -mx;
     y += k * quantum(x, F);
@@ -365,14 +365,14 @@ Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
     if (t <= 0) return -kInf;
     if (std::isinf(t)) return kInf;
     if (!inside(t)) return Interval<F>::withinUlps(f(t), -1, f(t), 1, 3.0, false).lo;
-    const double y = std::nextafter(std::nextafter(f(t), -kInf), -kInf) - absErr;
+    const double y = nextDown(nextDown(f(t))) - absErr;
     return roundUp(y - tLooseness * quantum(y, F), F);
   };
   auto upperAt = [&](double t) {
     if (t <= 0) return -kInf;
     if (std::isinf(t)) return kInf;
     if (!inside(t)) return Interval<F>::withinUlps(f(t), -1, f(t), 1, 3.0, false).hi;
-    const double y = std::nextafter(std::nextafter(f(t), kInf), kInf) + absErr;
+    const double y = nextUp(nextUp(f(t))) + absErr;
     return roundDown(y + tLooseness * quantum(y, F), F);
   };
   const double a = std::max(x.lo, 0.0), b = x.hi;

@@ -23,6 +23,46 @@
 namespace brdfgen::ref {
 namespace {
 
+// format.h rounds on the double's bits; the textbook forms (frexp / ldexp / floor / ceil /
+// nextafter) are the specification it must match, over every binade both formats reach,
+// the subnormal ranges, zeros, and both signs.
+TEST(FormatRounding, BitArithmeticMatchesTheLibmDefinitions) {
+  for (Format f : {Format::fp32, Format::fp16}) {
+    const FormatTraits t = traits(f);
+    auto textbookQuantum = [&](double x) {
+      const double ax = std::fabs(x);
+      if (ax < t.minNormal()) return t.minSubnormal();
+      int e = 0;
+      std::frexp(ax, &e);
+      return std::ldexp(1.0, e - t.digits);
+    };
+    size_t checked = 0;
+    for (uint64_t i = 0; i < 200000; ++i) {
+      const double u = vectors::uniform01(7, i, 0), sign = vectors::uniform01(7, i, 1) < 0.5 ? -1 : 1;
+      // log-uniform over [2^-160, 2^130): below fp32's subnormals to beyond its max
+      const double x = sign * std::exp2(-160 + 290 * u);
+      SCOPED_TRACE(x);
+      ASSERT_EQ(quantum(x, f), textbookQuantum(x));
+      ASSERT_EQ(nextDown(x), std::nextafter(x, -kInf));
+      ASSERT_EQ(nextUp(x), std::nextafter(x, kInf));
+      if (std::fabs(x) > t.maxFinite) continue;
+      const double q = textbookQuantum(x);
+      ASSERT_EQ(roundDown(x, f), std::floor(x / q) * q);
+      ASSERT_EQ(roundUp(x, f), std::ceil(x / q) * q);
+      ++checked;
+    }
+    EXPECT_GT(checked, 100000u);
+    for (double z : {0.0, -0.0}) {
+      EXPECT_EQ(roundDown(z, f), 0.0);
+      EXPECT_EQ(roundUp(z, f), 0.0);
+      EXPECT_EQ(nextDown(z), -std::numeric_limits<double>::denorm_min());
+      EXPECT_EQ(nextUp(z), std::numeric_limits<double>::denorm_min());
+    }
+    EXPECT_EQ(nextDown(kInf), std::numeric_limits<double>::max());
+    EXPECT_EQ(nextUp(-kInf), -std::numeric_limits<double>::max());
+  }
+}
+
 constexpr double kFltMax = std::numeric_limits<float>::max();
 constexpr double kFltMinNormal = 0x1p-126;
 
