@@ -5,11 +5,19 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 #include "gen/error.h"
 
 namespace brdfgen {
+
+std::string readTextFile(const std::string& path, std::string_view what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError("cannot read " + std::string(what) + " " + path + ": no such file or not readable");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text;
+}
 
 void writeFileAtomically(const std::string& path, std::string_view contents) {
   namespace fs = std::filesystem;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gen/error.h"
+#include "gen/io.h"
 #include "gen/presets.h"
 
 namespace brdfgen {
@@ -350,11 +351,7 @@ Scene parseScene(std::string_view text, const std::string& path) {
 }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read scene file " + path + ": no such file or not readable");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScene(ss.str(), path);
+  return parseScene(readTextFile(path, "scene file"), path);
 }
 
 std::string describe(const Scene& s) {

@@ -152,6 +152,7 @@ struct PropertyRun::State {
     return *direct;
   }
   DeviceEval& termsEval() {
+    if (!target.hasProbe) throw UserError("D normalization and the weak furnace need the term probe of an emitted include");
     if (!terms)
       terms = std::make_unique<DeviceEval>(
           target.probeText.empty() ? termProbeInclude(key, target.lang, target.precision) : target.probeText, target,
@@ -338,8 +339,9 @@ CountCheck PropertyRun::reciprocity(uint64_t pairs, uint64_t seed) {
       const double scale = std::fmax(std::fabs(x / el), std::fabs(y / ev));
       if (scale > 1e-30) c.modelAsymmetry = std::fmax(c.modelAsymmetry, std::fabs(x / el - y / ev) / scale);
     }
-    // The device: both orders inside what the precision table allows around the model at
-    // the inputs it saw, whose own asymmetry (from their rounding) is allowed as well.
+    // The device: f(v, l) and f(l, v) as far apart as the precision table lets a device
+    // stray around the model at the inputs it saw, plus the model's own asymmetry there
+    // (from their rounding), scaled to the device's values.
     const float* da = &out[i * 3];
     const float* db = &out[(pairs + i) * 3];
     const Judgement& ja = judged[i];
@@ -353,7 +355,11 @@ CountCheck PropertyRun::reciprocity(uint64_t pairs, uint64_t seed) {
         continue;
       }
       const double ra = ja.reference[ch] / cl, rb = jb.reference[ch] / cv;
-      const double allowed = allowance(ja, ch) / cl + allowance(jb, ch) / cv + std::fabs(ra - rb);
+      double allowed = allowance(ja, ch) / cl + allowance(jb, ch) / cv + std::fabs(ra - rb);
+      // Relative to the values: an include that computes another formula (so its values sit
+      // outside check's intervals) is still judged on its own symmetry, at its own scale.
+      const double modelScale = std::fmax(std::fabs(ra), std::fabs(rb));
+      if (modelScale > 0) allowed *= std::fmax(std::fabs(fa), std::fabs(fb)) / modelScale;
       const double residual = std::fabs(fa - fb);
       if (allowed > 0) c.worst = std::fmax(c.worst, residual / allowed);
       violated = violated || residual > allowed;
@@ -416,9 +422,11 @@ std::vector<PropertyRow> measureProperties(PropertyRun& run, const PropertyPoint
   };
   count("non-negativity", claims.nonNegative, run.nonNegativity(p.vectors, p.seed));
   count("reciprocity", claims.reciprocal, run.reciprocity(p.vectors, p.seed));
-  for (double r : p.roughness) integral("D normalization", claims.normalizedD, run.normalizationOfD(r));
-  for (double r : p.roughness)
-    for (double mu : p.mu) integral("weak white furnace", claims.weakFurnace, run.weakWhiteFurnace(r, mu));
+  if (run.target().hasProbe) {
+    for (double r : p.roughness) integral("D normalization", claims.normalizedD, run.normalizationOfD(r));
+    for (double r : p.roughness)
+      for (double mu : p.mu) integral("weak white furnace", claims.weakFurnace, run.weakWhiteFurnace(r, mu));
+  }
   for (double r : p.roughness)
     for (double mu : p.mu) integral("directional albedo", claims.energyBounded, run.directionalAlbedo(r, mu));
   return rows;

@@ -30,6 +30,9 @@ struct PropertyTarget {
   Api api = Api::vulkan;
   std::string includeText;  // the engine include under test; empty: emitted from the key
   std::string probeText;    // its term probe (term_probe.h); empty: emitted from the key
+  // False for a user's own include: no term probe exists for it, so D normalization and
+  // the weak furnace (which need D and G1 alone) are left out of measureProperties.
+  bool hasProbe = true;
 };
 
 struct IntegralCheck {
@@ -87,6 +90,8 @@ class PropertyRun {
 };
 
 // The standard measurement points: what `brdfgen properties` runs and the suite tests.
+// Without a term probe (PropertyTarget::hasProbe) only the properties of brdf_direct itself
+// are measured: non-negativity, reciprocity, directional albedo.
 struct PropertyPoints {
   std::vector<double> roughness = {0.25, 0.5, 1.0};
   std::vector<double> mu = {0.1, 0.5, 0.9};

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -12,6 +15,7 @@
 #include "conformance/properties/claims.h"
 #include "conformance/properties/properties.h"
 #include "conformance/properties/term_probe.h"
+#include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
 #include "gen/pairwise.h"
@@ -196,6 +200,31 @@ TEST_F(PropertiesOnDevice, VisibilityWithoutGGainsEnergy) {
   const auto e = run.directionalAlbedo(1.0, 0.1);
   EXPECT_TRUE(e.conclusive());
   EXPECT_FALSE(e.holds()) << "E = " << e.device;
+}
+
+// `brdfgen properties --include FILE`: an engine's own include against a preset's claims.
+// Only what brdf_direct shows is measured (no term probe exists for someone else's file).
+TEST_F(PropertiesOnDevice, CliMeasuresAnEnginesOwnInclude) {
+  const std::string dir = ::testing::TempDir();
+  const std::string good = emitInclude(presetKey("gltf"), {Language::glsl, Precision::fp32, "gltf"}).text;
+  const std::string files[2] = {dir + "brdfgen_props_good.glsl", dir + "brdfgen_props_noG.glsl"};
+  std::ofstream(files[0]) << good;
+  std::ofstream(files[1]) << replaced(good, kGltfV, "float V = 0.25 / (NdotV * NdotL);");
+  const std::string args = " --preset gltf --lang glsl --precision fp32 --vectors 2000";
+  const auto ok = testing::runCli("properties --include " + files[0] + args);
+  EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("not measured"), std::string::npos) << ok.out;
+  EXPECT_EQ(ok.out.find("D normalization  "), std::string::npos) << "needs the term probe";
+  const auto bad = testing::runCli("properties --include " + files[1] + args);
+  EXPECT_EQ(bad.status, 1) << bad.out << bad.err;
+  bool albedoFails = false;
+  std::istringstream lines(bad.out);
+  for (std::string line; std::getline(lines, line);)
+    albedoFails = albedoFails || (line.find("directional albedo") != std::string::npos &&
+                                  line.find("roughness 1, n.v 0.1") != std::string::npos &&
+                                  line.find("FAILS") != std::string::npos);
+  EXPECT_TRUE(albedoFails) << bad.out;
+  for (const auto& f : files) std::remove(f.c_str());
 }
 
 }  // namespace

@@ -36,14 +36,6 @@ struct CheckOptions {
 // edge cases; a few random ones keep the bulk of the domain in view.
 constexpr uint64_t kSweepRandomVectors = 1000;
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read include " + path + ": no such file or not readable");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 vectors::Selection selectionOf(const CheckOptions& o) {
   vectors::Selection sel = vectors::defaultSelection();
   sel.randomCount = o.count;
@@ -252,7 +244,7 @@ int runChecks(const CheckOptions& o) {
   if (!o.include.empty() && (o.backend == "all" || o.backend == "cpu"))
     throw UserError("--include runs your include on a device: use --backend vulkan or opengl");
   if (o.backend == "all") return checkAcrossBackends(o, selections);
-  return checkOnOneBackend(o, selections, o.include.empty() ? "" : readFile(o.include));
+  return checkOnOneBackend(o, selections, o.include.empty() ? "" : readTextFile(o.include, "include"));
 }
 }  // namespace
 

@@ -18,7 +18,7 @@ namespace {
 
 struct PropertiesOptions {
   VariantOptions variants;
-  std::string backend = "vulkan", device, json;
+  std::string backend = "vulkan", device, json, include;
   uint64_t vectors = 20000, seed = 1;
 };
 
@@ -72,6 +72,13 @@ nlohmann::json toJson(const conformance::PropertyRow& r) {
 int runProperties(const PropertiesOptions& o) {
   if (o.backend != "vulkan" && o.backend != "opengl")
     throw UserError("properties run on a device: use --backend vulkan or opengl, not '" + o.backend + "'");
+  const auto selections = o.variants.expand();
+  std::string include;
+  if (!o.include.empty()) {
+    if (selections.size() != 1)
+      throw UserError("--include measures one include: give one --preset or --variant, one --lang and one --precision");
+    include = readTextFile(o.include, "include");
+  }
   auto backend = backends::openBackend(o.backend, o.device);
   const auto api = conformance::apiOf(o.backend);
   conformance::PropertyPoints points;
@@ -79,7 +86,7 @@ int runProperties(const PropertiesOptions& o) {
   points.seed = o.seed;
   bool allHold = true;
   nlohmann::json report = nlohmann::json::array();
-  for (const auto& s : o.variants.expand()) {
+  for (const auto& s : selections) {
     const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{}: skipped: {}\n\n", title, why);
@@ -91,6 +98,8 @@ int runProperties(const PropertiesOptions& o) {
     target.lang = s.lang;
     target.precision = s.precision;
     target.api = api;
+    target.includeText = include;
+    target.hasProbe = include.empty();
     conformance::PropertyRun run(target, *backend);
     const auto rows = conformance::measureProperties(run, points);
     fmt::print("{} on {}\n  variant {}\n", title, backend->device().name, s.key.str());
@@ -105,6 +114,9 @@ int runProperties(const PropertiesOptions& o) {
       j.update({{"label", s.label()}, {"key", s.key.str()}, {"lang", name(s.lang)}, {"precision", name(s.precision)}});
       report.push_back(j);
     }
+    if (!target.hasProbe)
+      fmt::print("  D normalization, weak white furnace: not measured: they need D and G1 alone, from the term "
+                 "probe of an emitted include\n");
     fmt::print("  why claimed or not:\n");
     for (const auto& n : notes) fmt::print("    {}\n", n);
     fmt::print("\n");
@@ -125,6 +137,8 @@ void addProperties(CLI::App& app, Runner& run) {
   cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
   cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
+  cmd->add_option("--include", o->include,
+                  "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
   cmd->callback([&run, o] { run = [o] { return runProperties(*o); }; });
 }
 
