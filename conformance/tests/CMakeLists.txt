@@ -17,3 +17,18 @@ add_custom_command(TARGET brdfgen_tests POST_BUILD
           -P ${CMAKE_CURRENT_SOURCE_DIR}/discover_suites.cmake
   COMMENT "Listing GoogleTest suites for CTest")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${BRDFGEN_CTEST_FILE})
+
+# Opt-in: the suite over the whole key space (`check --full`), or a seeded sample of N keys,
+# as one CTest test labelled "full" (`cmake -DBRDFGEN_FULL_CHECK=ALL` or `=2000`, then
+# `ctest -L full`). It prints the rate and the projected full-space time (docs/compile-rate.md).
+set(BRDFGEN_FULL_CHECK "" CACHE STRING "add a CTest test running `brdfgen check --full` (ALL) or `--limit N --key-seed 1` (N)")
+if(BRDFGEN_FULL_CHECK STREQUAL "ALL")
+  add_test(NAME FullKeySpaceCheck COMMAND brdfgen check --full)
+elseif(BRDFGEN_FULL_CHECK MATCHES "^[0-9]+$")
+  add_test(NAME FullKeySpaceCheck COMMAND brdfgen check --limit ${BRDFGEN_FULL_CHECK} --key-seed 1)
+elseif(NOT BRDFGEN_FULL_CHECK STREQUAL "")
+  message(FATAL_ERROR "BRDFGEN_FULL_CHECK is '${BRDFGEN_FULL_CHECK}': use ALL, a number of keys, or leave it empty")
+endif()
+if(TEST FullKeySpaceCheck)
+  set_tests_properties(FullKeySpaceCheck PROPERTIES LABELS full TIMEOUT 86400)
+endif()
