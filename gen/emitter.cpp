@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "gen/sections.h"
 #include "gen/template_store.h"
 #include "gen/terms.h"
 #include "gen/version.h"
@@ -45,8 +46,8 @@ bool computed(const TermPlan& plan, const Specialization* spec, Slot s) {
   return plan.has(s) && !(spec && spec->dropped[static_cast<size_t>(s)]);
 }
 
-// Mustache-style sections on whole lines: {{#slot}} ... {{/slot}} keeps its lines when the
-// slot is computed, {{^slot}} ... {{/slot}} when it is not; {{slot}} is the slot's expression.
+// brdf_direct.tmpl's sections are slots (gen/sections.h): a {{#slot}} section is kept when the
+// slot is computed, and {{slot}} is its row's expression (or the specialization's).
 std::string expandAssembly(std::string_view text, const TermPlan& plan, const VariantKey& key,
                            const Syntax& syntax, const Specialization* spec) {
   auto slotByName = [](std::string_view n) -> Slot {
@@ -54,53 +55,24 @@ std::string expandAssembly(std::string_view text, const TermPlan& plan, const Va
       if (name(static_cast<Slot>(i)) == n) return static_cast<Slot>(i);
     throw std::logic_error("brdf_direct.tmpl names unknown slot " + std::string(n));
   };
-  std::string out;
-  std::vector<bool> keep{true};
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    std::string_view line = text.substr(pos, end == text.npos ? text.npos : end - pos + 1);
-    pos = end == text.npos ? text.size() : end + 1;
-    if (line.starts_with("{{#") || line.starts_with("{{^")) {
-      size_t close = line.find("}}");
-      bool has = computed(plan, spec, slotByName(line.substr(3, close - 3)));
-      keep.push_back(keep.back() && (line[2] == '#' ? has : !has));
-      continue;
+  auto isOn = [&](std::string_view n) { return computed(plan, spec, slotByName(n)); };
+  auto valueOf = [&](std::string_view n) {
+    const Slot slot = slotByName(n);
+    const TermRow* row = plan[slot];
+    if (!computed(plan, spec, slot))
+      throw std::logic_error("brdf_direct.tmpl uses slot " + std::string(name(slot)) + " outside its section");
+    const auto& replaced = spec ? spec->expressions[static_cast<size_t>(slot)] : std::nullopt;
+    std::string expr(replaced ? std::string_view(*replaced) : row->expression);
+    // A parameterized value's number enters as the token `param`.
+    if (auto p = key[row->axis].param; p && !replaced) {
+      std::string lit = "(" + floatLiteralNeutral(*p) + ")";
+      for (size_t i = expr.find("param"); i != expr.npos; i = expr.find("param", i + lit.size()))
+        expr.replace(i, 5, lit);
     }
-    if (line.starts_with("{{/")) {
-      keep.pop_back();
-      continue;
-    }
-    if (!keep.back()) continue;
-    std::string expanded;
-    size_t at = 0;
-    while (true) {
-      size_t open = line.find("{{", at);
-      if (open == line.npos) {
-        expanded += line.substr(at);
-        break;
-      }
-      size_t close = line.find("}}", open);
-      expanded += line.substr(at, open - at);
-      const Slot slot = slotByName(line.substr(open + 2, close - open - 2));
-      const TermRow* row = plan[slot];
-      if (!computed(plan, spec, slot))
-        throw std::logic_error("brdf_direct.tmpl uses slot " + std::string(name(slot)) +
-                               " outside its section");
-      const auto& replaced = spec ? spec->expressions[static_cast<size_t>(slot)] : std::nullopt;
-      std::string expr(replaced ? std::string_view(*replaced) : row->expression);
-      // A parameterized value's number enters as the token `param`.
-      if (auto p = key[row->axis].param; p && !replaced) {
-        std::string lit = "(" + floatLiteralNeutral(*p) + ")";
-        for (size_t i = expr.find("param"); i != expr.npos; i = expr.find("param", i + lit.size()))
-          expr.replace(i, 5, lit);
-      }
-      expanded += expr;
-      at = close + 2;
-    }
-    out += spell(expanded, syntax);
-  }
-  return out;
+    return expr;
+  };
+  return expandSections(text, isOn, valueOf,
+                        [&](std::string_view expanded, std::string_view) { return spell(expanded, syntax); });
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "conformance/reference/format.h"
 #include "conformance/reference/interval.h"
+#include "gen/sections.h"
 #include "gen/template_store.h"
 #include "gen/version.h"
 
@@ -586,39 +587,16 @@ class TailWriter {
   std::vector<std::string> raws_;
 };
 
-// {{#name}} / {{^name}} ... {{/name}} on whole lines, {{name}} anywhere (values may span lines).
+// brdf_shade.tmpl's sections are named flags and values (gen/sections.h); values may span lines.
 std::string expandShade(std::string_view text, const std::map<std::string, bool>& flags,
                         const std::map<std::string, std::string>& values) {
-  std::string out;
-  std::vector<bool> keep{true};
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    std::string_view line = text.substr(pos, end == text.npos ? text.npos : end - pos + 1);
-    pos = end == text.npos ? text.size() : end + 1;
-    if (line.starts_with("{{#") || line.starts_with("{{^")) {
-      const std::string flag(line.substr(3, line.find("}}") - 3));
-      const bool on = flags.at(flag);
-      keep.push_back(keep.back() && (line[2] == '#' ? on : !on));
-      continue;
-    }
-    if (line.starts_with("{{/")) {
-      keep.pop_back();
-      continue;
-    }
-    if (!keep.back()) continue;
-    std::string expanded(line);
-    for (size_t open = expanded.find("{{"); open != std::string::npos; open = expanded.find("{{", open)) {
-      const size_t close = expanded.find("}}", open);
-      const std::string value = values.at(expanded.substr(open + 2, close - open - 2));
-      expanded.replace(open, close + 2 - open, value);
-      open += value.size();
-    }
-    // A placeholder alone on its line that expands to nothing leaves no blank line.
-    if (expanded == "\n" && line != "\n") continue;
-    out += expanded;
-  }
-  return out;
+  return expandSections(
+      text, [&](std::string_view n) { return flags.at(std::string(n)); },
+      [&](std::string_view n) { return values.at(std::string(n)); },
+      [](std::string_view expanded, std::string_view line) {
+        // A placeholder alone on its line that expands to nothing leaves no blank line.
+        return expanded == "\n" && line != "\n" ? std::string() : std::string(expanded);
+      });
 }
 
 std::string lightLabel(const Scene& scene, const SceneLight& l) {

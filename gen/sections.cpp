@@ -1,0 +1,45 @@
+#include "gen/sections.h"
+
+#include <vector>
+
+namespace brdfgen {
+
+std::string expandSections(std::string_view text, const std::function<bool(std::string_view)>& isOn,
+                           const std::function<std::string(std::string_view)>& valueOf,
+                           const std::function<std::string(std::string_view, std::string_view)>& finish) {
+  std::string out;
+  std::vector<bool> keep{true};
+  size_t pos = 0;
+  while (pos < text.size()) {
+    const size_t end = text.find('\n', pos);
+    const std::string_view line = text.substr(pos, end == text.npos ? text.npos : end - pos + 1);
+    pos = end == text.npos ? text.size() : end + 1;
+    if (line.starts_with("{{#") || line.starts_with("{{^")) {
+      const bool on = isOn(line.substr(3, line.find("}}") - 3));
+      keep.push_back(keep.back() && (line[2] == '#' ? on : !on));
+      continue;
+    }
+    if (line.starts_with("{{/")) {
+      keep.pop_back();
+      continue;
+    }
+    if (!keep.back()) continue;
+    std::string expanded;
+    size_t at = 0;
+    while (true) {
+      const size_t open = line.find("{{", at);
+      if (open == line.npos) {
+        expanded += line.substr(at);
+        break;
+      }
+      const size_t close = line.find("}}", open);
+      expanded += line.substr(at, open - at);
+      expanded += valueOf(line.substr(open + 2, close - open - 2));
+      at = close + 2;
+    }
+    out += finish(expanded, line);
+  }
+  return out;
+}
+
+}  // namespace brdfgen
