@@ -12,12 +12,14 @@
 #include <ostream>
 #include <string>
 
+#include "conformance/backends/select.h"
 #include "conformance/properties/claims.h"
 #include "conformance/properties/properties.h"
 #include "conformance/properties/term_probe.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
+#include "gen/error.h"
 #include "gen/pairwise.h"
 #include "gen/presets.h"
 
@@ -134,6 +136,31 @@ TEST_P(ClaimedPropertiesOnDevice, Hold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, ClaimedPropertiesOnDevice, ::testing::ValuesIn(claimCases()), claimCaseName);
+
+// The same claims through the second backend: Mesa's own GLSL compiler on OpenGL (fp32 GLSL).
+TEST(ClaimedPropertiesOnOpenGL, PresetsHoldTheirClaims) {
+  std::unique_ptr<backends::Backend> gl;
+  try {
+    gl = backends::openBackend("opengl", "");
+  } catch (const UserError& e) {
+    GTEST_SKIP() << "no OpenGL device: " << e.what();
+  }
+  conformance::PropertyPoints points;
+  points.roughness = {0.5, 1.0};
+  points.mu = {0.2, 0.9};
+  points.vectors = 4000;
+  for (const auto& p : presets()) {
+    PropertyTarget t = targetOf(presetKey(p.name), std::string(p.name));
+    t.api = conformance::Api::opengl;
+    PropertyRun run(t, *gl);
+    for (const auto& row : conformance::measureProperties(run, points)) {
+      EXPECT_FALSE(row.failsClaim()) << p.name << ": " << describe(row);
+      if (row.claim.claimed) {
+        EXPECT_TRUE(row.conclusive()) << p.name << ": " << describe(row);
+      }
+    }
+  }
+}
 
 // ---- closed forms and includes broken on purpose ---------------------------------------
 
