@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "conformance/tests/cli_runner.h"
 
 namespace brdfgen {
@@ -61,6 +63,27 @@ TEST(Cli, SpirvDisassemblyOnRequest) {
   const auto r = runCli("emit --preset lecture --spirv-dis");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("OpEntryPoint GLCompute"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace brdfgen
+
+namespace brdfgen {
+namespace {
+
+TEST(Cli, ListShowsWhatEachPresetClaims) {
+  const auto r = testing::runCli("list --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& p : j["presets"]) {
+    ASSERT_EQ(p["claims"].size(), 5u) << p["name"];
+    const bool reciprocal = p["claims"]["reciprocal"]["claimed"];
+    EXPECT_EQ(reciprocal, p["name"] == "gltf") << p["name"] << ": only gltf guards neither n.v nor the denominator";
+    EXPECT_FALSE(p["claims"]["reciprocal"]["why"].get<std::string>().empty());
+  }
+  const auto text = testing::runCli("list");
+  EXPECT_NE(text.out.find("claims non-negative reciprocal normalized-d weak-furnace energy-bounded"), std::string::npos)
+      << text.out;
 }
 
 }  // namespace

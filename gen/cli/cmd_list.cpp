@@ -1,11 +1,23 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "conformance/properties/claims.h"
 #include "gen/cli/commands.h"
 #include "gen/presets.h"
 #include "gen/variant_key.h"
 
 namespace brdfgen::cli {
+
+namespace {
+// The physical properties a key claims (conformance/properties/claims.h), by name.
+std::vector<std::pair<std::string, const conformance::Claim*>> claimList(const conformance::Claims& c) {
+  return {{"non-negative", &c.nonNegative},
+          {"reciprocal", &c.reciprocal},
+          {"normalized-d", &c.normalizedD},
+          {"weak-furnace", &c.weakFurnace},
+          {"energy-bounded", &c.energyBounded}};
+}
+}  // namespace
 
 void addList(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("list", "presets, axes with their values, and the number of valid keys");
@@ -17,9 +29,13 @@ void addList(CLI::App& app, Runner& run) {
     run = [json, keys] {
       if (*json) {
         nlohmann::ordered_json j;
-        for (const auto& p : presets())
+        for (const auto& p : presets()) {
+          const auto claims = conformance::claimsOf(presetKey(p.name));
+          nlohmann::ordered_json c;
+          for (const auto& [name, claim] : claimList(claims)) c[name] = {{"claimed", claim->claimed}, {"why", claim->why}};
           j["presets"].push_back({{"name", p.name}, {"key", p.key}, {"description", p.description},
-                                  {"source", p.source}});
+                                  {"source", p.source}, {"claims", c}});
+        }
         for (const auto& a : axes())
           j["axes"].push_back({{"name", a.name}, {"title", a.title}, {"values", axisValues(a.axis)}});
         j["valid_count"] = countValidKeys();
@@ -33,7 +49,13 @@ void addList(CLI::App& app, Runner& run) {
         return 0;
       }
       fmt::print("presets:\n");
-      for (const auto& p : presets()) fmt::print("  {:<16} {}\n", p.name, p.description);
+      for (const auto& p : presets()) {
+        fmt::print("  {:<16} {}\n", p.name, p.description);
+        std::string claimed, not_;
+        for (const auto& [name, claim] : claimList(conformance::claimsOf(presetKey(p.name))))
+          (claim->claimed ? claimed : not_) += (claim->claimed ? claimed : not_).empty() ? name : " " + name;
+        fmt::print("  {:<16} claims {}{}\n", "", claimed, not_.empty() ? "" : "; not " + not_);
+      }
       fmt::print("axes:\n");
       for (const auto& a : axes()) {
         std::string values;
@@ -41,6 +63,7 @@ void addList(CLI::App& app, Runner& run) {
         fmt::print("  {:<8} {:<34} {}\n", a.name, a.title, values);
       }
       fmt::print("valid keys: {} (enumerate with --keys or --json --keys)\n", countValidKeys());
+      fmt::print("claims: the physical properties `brdfgen properties` holds a key to (docs/properties.md)\n");
       return 0;
     };
   });
