@@ -105,6 +105,14 @@ std::vector<size_t> order(const std::vector<double>& values) {
 
 // ---- Variant selection -------------------------------------------------------------------
 
+conformance::PropertyPoints comparePropertyPoints() {
+  conformance::PropertyPoints p;
+  p.roughness = {0.5, 1.0};
+  p.mu = {0.2, 0.9};
+  p.vectors = 4000;
+  return p;
+}
+
 Variant variantOf(const VariantKey& key, const std::string& fallbackLabel) {
   for (const Preset& p : presets())
     if (VariantKey::parse(p.key) == key) return {std::string(p.name), key, true, std::string(p.description)};
@@ -264,6 +272,15 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
       check.keepFailures = 4;
       const std::string phase = fmt::format("implementation error: {} ({}/{})", r.variant.label, i + 1, n);
       r.implementation = conformance::runCheck(check, backend, [&](uint64_t d, uint64_t t) { report(phase, d, t); });
+      conformance::PropertyTarget target;
+      target.key = r.variant.key;
+      target.label = r.variant.label;
+      target.lang = request.lang;
+      target.precision = request.precision;
+      target.api = conformance::apiOf(backend.device().backend);
+      conformance::PropertyRun properties(target, backend);
+      report(fmt::format("physical properties: {} ({}/{})", r.variant.label, i + 1, n), 0, 1);
+      r.properties = conformance::measureProperties(properties, comparePropertyPoints());
     }
     result.variants.push_back(std::move(r));
   }

@@ -15,6 +15,7 @@
 #include "conformance/backends/backend.h"
 #include "conformance/check.h"
 #include "conformance/compare/model_error.h"
+#include "conformance/properties/properties.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/compiler.h"
 #include "gen/syntax.h"
@@ -44,6 +45,9 @@ std::vector<Variant> uniqueVariants(std::vector<Variant> variants);
 // threads sat preempted by other processes is not in it: steadier on a shared machine).
 // automatic: cpu on a CPU device (lavapipe), device elsewhere. Both are always reported.
 enum class RankClock { automatic, device, cpu };
+
+// The property points compare measures: a subset of the standard ones, ~0.5 s a variant.
+conformance::PropertyPoints comparePropertyPoints();
 
 struct CompareRequest {
   std::vector<Variant> variants;
@@ -95,6 +99,8 @@ struct VariantResult {
   ModelError model;
   std::vector<AlbedoError> albedo;                       // furnace, dielectric
   std::optional<conformance::CheckResult> implementation;
+  // The physical properties on the device (with the implementation check; kPropertyPoints).
+  std::vector<conformance::PropertyRow> properties;
   StaticCost cost;
   Timing timing;
   bool pareto = false;  // on the front of (relative run time, model error)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "conformance/check_report.h"
 #include "gen/io.h"
@@ -125,6 +126,37 @@ nlohmann::json timingJson(const Timing& t) {
           {"cpu_round_ns", t.cpuRoundNs},
           {"round_medians_ns", t.roundMedians},
           {"samples_ns", t.samples}};
+}
+
+// One property over its rows: "claimed, holds" / "claimed, **FAILS**" / "not claimed, holds here" / ...
+std::string propertyCell(const std::vector<conformance::PropertyRow>& rows, std::string_view property) {
+  size_t n = 0, held = 0, inconclusive = 0;
+  bool claimed = false;
+  for (const auto& row : rows) {
+    if (row.property != property) continue;
+    ++n;
+    claimed = row.claim.claimed;
+    if (!row.conclusive()) ++inconclusive;
+    else if (row.holds()) ++held;
+  }
+  if (n == 0) return "not measured";
+  const size_t failed = n - held - inconclusive;
+  std::string cell = claimed ? "claimed, " : "not claimed, ";
+  if (failed) cell += claimed ? fmt::format("**FAILS** ({} of {})", failed, n) : fmt::format("does not hold ({} of {})", failed, n);
+  else cell += claimed ? "holds" : "holds here";
+  if (inconclusive) cell += fmt::format(", {} inconclusive", inconclusive);
+  return cell;
+}
+
+nlohmann::json propertiesJson(const std::vector<conformance::PropertyRow>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& row : rows)
+    out.push_back({{"property", row.property},
+                   {"at", row.isIntegral ? row.integral.at : row.count.at},
+                   {"claimed", row.claim.claimed},
+                   {"conclusive", row.conclusive()},
+                   {"holds", row.holds()}});
+  return out;
 }
 
 }  // namespace
@@ -304,6 +336,26 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
   }
   md += "\n";
 
+  if (std::any_of(r.variants.begin(), r.variants.end(), [](const auto& v) { return !v.properties.empty(); })) {
+    const auto points = comparePropertyPoints();
+    md += fmt::format(
+        "## Physical properties (on the device)\n\nFrom the emitted include and its term probe (docs/properties.md), "
+        "at roughness {{{}}}, n.v {{{}}}, {} random vectors and pairs. A cell sums the property's rows: whether the "
+        "variant's axis values claim it, and whether it held within its derived tolerance. Unclaimed properties are "
+        "measurements, not failures.\n\n| variant | non-negativity | reciprocity | D normalization | weak white furnace "
+        "| directional albedo |\n|---|---|---|---|---|---|\n",
+        fmt::join(points.roughness, ", "), fmt::join(points.mu, ", "), points.vectors);
+    for (const auto& v : r.variants) {
+      if (v.properties.empty()) continue;
+      md += "| " + v.variant.label;
+      for (const char* name : {"non-negativity", "reciprocity", "D normalization", "weak white furnace",
+                               "directional albedo"})
+        md += " | " + propertyCell(v.properties, name);
+      md += " |\n";
+    }
+    md += "\n";
+  }
+
   md += "## Run time\n\n| variant | median ns/dispatch | Q1 | Q3 | IQR | ns/evaluation | Mevals/s | relative | Q1-Q3 | "
         "net | rank |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto timeRow = [&](const std::string& label, const Timing& t, int rank) {
@@ -375,6 +427,7 @@ nlohmann::json toJson(const CompareResult& r, const std::string& command) {
            {"total", total}, {"specular", spec}}},
          {"directional_albedo", albedo},
          {"implementation_error", v.implementation ? conformance::toJson(*v.implementation) : nlohmann::json()},
+         {"physical_properties", propertiesJson(v.properties)},
          {"static_cost",
           {{"instructions", c.counts.total},
            {"arithmetic", c.counts.arithmetic},

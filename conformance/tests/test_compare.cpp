@@ -327,6 +327,8 @@ TEST(CompareRun, WritesAllFourReportsForTwoPresets) {
     EXPECT_GT(v.cost.counts.total, 0);
     ASSERT_TRUE(v.implementation.has_value());
     EXPECT_EQ(v.model.total.size(), req.selection.categories.size() + 2);  // + random-workflow, all
+    ASSERT_FALSE(v.properties.empty()) << v.variant.label;
+    for (const auto& row : v.properties) EXPECT_FALSE(row.failsClaim()) << v.variant.label << " " << row.property;
   }
 
   const fs::path dir = fs::temp_directory_path() / ("brdfgen-compare-" + std::to_string(::getpid()));
@@ -347,6 +349,10 @@ TEST(CompareRun, WritesAllFourReportsForTwoPresets) {
             static_cast<int>(r.variants.size()) + 1);
   const std::string md = testing::slurp((dir / "nested" / "report.md").string());
   EXPECT_NE(md.find("Where each variant breaks"), std::string::npos);
+  EXPECT_NE(md.find("## Physical properties (on the device)"), std::string::npos);
+  EXPECT_NE(md.find("| lecture | claimed, holds | not claimed, does not hold"), std::string::npos)
+      << "the lecture's row: non-negative as claimed, not reciprocal\n" << md;
+  EXPECT_FALSE(json["variants"][0]["physical_properties"].empty());
   EXPECT_NE(md.find(r.device.driverInfo), std::string::npos);
   fs::remove_all(dir);
 }
