@@ -61,10 +61,6 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   return req;
 }
 
-std::string whyNot(const std::string& backend, const backends::Backend& b, const Selected& s) {
-  return whyCannotRun(backend, b, s.lang, s.precision);
-}
-
 // One backend: a table per preset x language x precision.
 int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& selections, const std::string& include) {
   auto backend = backends::openBackend(o.backend, o.device);
@@ -72,7 +68,7 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
   for (const auto& s : selections) {
-    if (const std::string why = whyNot(o.backend, *backend, s); !why.empty()) {
+    if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
       continue;
     }
@@ -131,7 +127,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
         skipped.push_back(p.name + ": " + unavailable[p.backend]);
         continue;
       }
-      if (const std::string why = whyNot(p.backend, *opened[p.backend], s); !why.empty()) {
+      if (const std::string why = whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision); !why.empty()) {
         skipped.push_back(p.name + ": " + why);
         continue;
       }
@@ -179,7 +175,7 @@ int checkKeySpace(const CheckOptions& o) {
   for (Language lang : o.variants.languageList())
     for (Precision prec : o.variants.precisionList()) {
       const std::string t = fmt::format("{} {}", name(lang), name(prec));
-      if (const std::string why = whyNot(o.backend, *backend, {VariantKey{}, "", lang, prec}); !why.empty()) {
+      if (const std::string why = whyCannotRun(o.backend, *backend, lang, prec); !why.empty()) {
         skipped.push_back(t + ": " + why);
         continue;
       }
