@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "conformance/parallel.h"
+#include "conformance/properties/claims.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
 #include "gen/terms.h"
@@ -28,6 +30,16 @@ void add(CategoryTally& t, const Judgement& j) {
     t.sumRelError += j.relError;
   }
   if (std::isfinite(j.ulpError)) t.maxUlpError = std::max(t.maxUlpError, j.ulpError);
+  if (!std::isnan(j.margin)) {
+    t.maxMargin = std::max(t.maxMargin, j.margin);
+    ++t.marginVectors;
+  }
+  t.resolution.add(j.resolution);
+}
+
+template <class K, class V>
+void mergeCounts(std::map<K, V>& into, const std::map<K, V>& from) {
+  for (const auto& [k, v] : from) into[k] += v;
 }
 
 void merge(CategoryTally& into, const CategoryTally& t) {
@@ -41,20 +53,84 @@ void merge(CategoryTally& into, const CategoryTally& t) {
   into.maxRelError = std::max(into.maxRelError, t.maxRelError);
   into.sumRelError += t.sumRelError;
   into.maxUlpError = std::max(into.maxUlpError, t.maxUlpError);
+  into.findings += t.findings;
+  into.unstable += t.unstable;
+  into.warnAsFail += t.warnAsFail;
+  mergeCounts(into.unstableTerms, t.unstableTerms);
+  mergeCounts(into.spellings, t.spellings);
+  into.maxMargin = std::max(into.maxMargin, t.maxMargin);
+  into.marginVectors += t.marginVectors;
+  into.resolution.merge(t.resolution);
+}
+
+// Robustness of a stress vector (outside the contract): the device must be finite where
+// the model is, return no NaN where the model has none, and stay non-negative where the
+// key claims f >= 0.
+bool robustnessFinding(const Judgement& j, bool claimsNonNegative) {
+  for (int c = 0; c < 3; ++c) {
+    const double d = j.device[c], m = j.reference[c];
+    if (std::isfinite(m) && !std::isfinite(d)) return true;
+    if (std::isnan(d) && !std::isnan(m)) return true;
+    if (claimsNonNegative && d < 0 && !(m < 0)) return true;
+  }
+  return false;
+}
+
+bool unstable(const Judgement& j) {
+  for (int c = 0; c < 3; ++c)
+    if (std::isfinite(j.reference[c]) && !std::isfinite(j.device[c])) return true;
+  return false;
 }
 
 }  // namespace
+
+void ResolutionHistogram::add(double x) {
+  // unbounded intervals are counted in their own column; the resolution is over the rest
+  if (std::isnan(x) || std::isinf(x)) return;
+  int b;
+  if (!(x < ref::kInf)) {
+    b = kBins - 1;
+  } else if (x <= std::ldexp(1.0, kMinExp)) {
+    b = 0;
+  } else {
+    b = 1 + static_cast<int>(std::floor((std::log2(x) - kMinExp) * kBinsPerOctave));
+    b = std::clamp(b, 1, kBins - 2);
+  }
+  ++bins[b];
+  ++count;
+}
+
+void ResolutionHistogram::merge(const ResolutionHistogram& o) {
+  for (int b = 0; b < kBins; ++b) bins[b] += o.bins[b];
+  count += o.count;
+}
+
+double ResolutionHistogram::quantile(double q) const {
+  if (count == 0) return std::numeric_limits<double>::quiet_NaN();
+  const uint64_t rank = static_cast<uint64_t>(std::ceil(q * static_cast<double>(count)));
+  uint64_t seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += bins[b];
+    if (seen >= std::max<uint64_t>(rank, 1)) {
+      if (b == kBins - 1) return ref::kInf;
+      return std::ldexp(1.0, kMinExp) * std::exp2(static_cast<double>(b) / kBinsPerOctave);
+    }
+  }
+  return ref::kInf;
+}
 
 struct PathRun::State {
   CheckRequest req;
   backends::Backend* backend;
   std::unique_ptr<backends::Program> program;
-  TermPlan plan;
+  JudgeSetup setup;
   ref::Format format;
+  bool claimsNonNegative = false;
   CheckResult result;
   std::vector<CategoryTally> tallies;
   std::vector<uint64_t> indexInCategory;
   std::vector<Judgement> judgements;
+  std::vector<uint8_t> inContract;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 };
 
@@ -74,11 +150,21 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
       fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, s.result.lang, s.result.precision);
   s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
                                                : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
-  s.plan = planFor(s.req.key);
   s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs);
+  s.claimsNonNegative = claimsOf(s.req.key).nonNegative.claimed;
+  s.result.strictDomain = req.strictDomain;
+  s.result.requireStable = req.requireStable;
+  s.result.warnIsFail = req.warnIsFail;
+  s.result.equivalentSpellings = req.equivalentSpellings;
+  s.result.workflowInputs = req.workflowInputs;
   const auto& cats = vectors::categories();
-  s.tallies.resize(cats.size());
-  for (size_t c = 0; c < cats.size(); ++c) s.tallies[c].category = std::string(cats[c].name);
+  // [2c]: category c's in-contract vectors; [2c + 1]: its stress vectors
+  s.tallies.resize(2 * cats.size());
+  for (size_t c = 0; c < cats.size(); ++c) {
+    s.tallies[2 * c].category = s.tallies[2 * c + 1].category = std::string(cats[c].name);
+    s.tallies[2 * c + 1].stress = true;
+  }
   s.indexInCategory.assign(cats.size(), 0);
 }
 
@@ -116,25 +202,50 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   const size_t n = inputs.size();
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
+  s.inContract.resize(n);
   parallelFor(n, [&](size_t i) {
-    s.judgements[i] = judge(s.plan, s.req.key, s.format, inputs[i], &outputs[i * vectors::kOutputFloats]);
+    s.judgements[i] = judge(s.setup, inputs[i], &outputs[i * vectors::kOutputFloats]);
+    s.inContract[i] = inContract(inputs[i], s.format);
   });
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
-    add(s.tallies[c], s.judgements[i]);
+    Judgement& j = s.judgements[i];
+    const bool stress = !s.inContract[i];
+    // Include mode: the preset's own include ran without a warning, so a warning within the
+    // key's own spelling is the include's. A warning admitted only by another spelling stays
+    // one: the driver's behaviour on that spelling was not measured.
+    if (s.req.warnIsFail && j.verdict == Verdict::warn && j.spelling < 0) {
+      j.verdict = Verdict::fail;
+      ++s.tallies[2 * c + stress].warnAsFail;
+    }
+    CategoryTally& t = s.tallies[2 * c + stress];
+    add(t, j);
+    if (j.spelling >= 0 && j.verdict != Verdict::fail) ++t.spellings[s.setup.alternatives[j.spelling].label];
+    if (stress) {
+      t.findings += robustnessFinding(j, s.claimsNonNegative);
+    } else if (unstable(j)) {
+      ++t.unstable;
+      const std::string term = unstableTerm(s.setup, inputs[i]);
+      ++t.unstableTerms[term.empty() ? "no local's interval overflows" : term];
+    }
     const uint64_t index = s.indexInCategory[c]++;
-    if (s.judgements[i].verdict == Verdict::fail && s.result.failures.size() < s.req.keepFailures)
-      s.result.failures.push_back({s.tallies[c].category, index, inputs[i], s.judgements[i]});
+    const bool counts = !stress || s.req.strictDomain;
+    if (counts && j.verdict == Verdict::fail && s.result.failures.size() < s.req.keepFailures)
+      s.result.failures.push_back({t.category, index, inputs[i], j});
   }
 }
 
 CheckResult PathRun::finish() {
   State& s = *s_;
   for (size_t c : s.req.selection.categories) {
-    s.result.categories.push_back(s.tallies[c]);
-    merge(s.result.total, s.tallies[c]);
+    s.result.categories.push_back(s.tallies[2 * c]);
+    merge(s.result.total, s.tallies[2 * c]);
+    s.result.stressCategories.push_back(s.tallies[2 * c + 1]);
+    merge(s.result.stressTotal, s.tallies[2 * c + 1]);
   }
   s.result.total.category = "all";
+  s.result.stressTotal.category = "all";
+  s.result.stressTotal.stress = true;
   s.result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.t0).count();
   return std::move(s.result);
 }
@@ -150,7 +261,10 @@ void streamChunks(const CheckRequest& req, const ProgressFn& progress, Each&& ea
   std::vector<uint8_t> category(req.chunk);
   uint64_t done = 0;
   while (size_t n = stream.next(inputs, category)) {
-    for (size_t i = 0; i < n; ++i) inputs[i] = roundInput(inputs[i], format);
+    for (size_t i = 0; i < n; ++i) {
+      if (req.workflowInputs) vectors::applyWorkflow(inputs[i]);
+      inputs[i] = roundInput(inputs[i], format);
+    }
     each(std::span<const vectors::BrdfInput>(inputs.data(), n), std::span<const uint8_t>(category.data(), n));
     done += n;
     if (progress) progress(done, stream.total());
@@ -171,7 +285,10 @@ CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const 
     const std::span<vectors::BrdfInput> inputs = path.inputSpace(req.chunk);
     const size_t n = stream.next(inputs, category);
     if (n == 0) break;
-    for (size_t i = 0; i < n; ++i) inputs[i] = roundInput(inputs[i], format);
+    for (size_t i = 0; i < n; ++i) {
+      if (req.workflowInputs) vectors::applyWorkflow(inputs[i]);
+      inputs[i] = roundInput(inputs[i], format);
+    }
     path.processMapped(n, std::span<const uint8_t>(category.data(), n));
     done += n;
     if (progress) progress(done, stream.total());

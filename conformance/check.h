@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -28,6 +29,24 @@ struct CheckRequest {
   vectors::Selection selection = vectors::defaultSelection();
   size_t chunk = 1 << 16;   // vectors per dispatch
   size_t keepFailures = 8;  // first failures kept with their inputs
+  // Include mode (docs/tolerance.md): the key's equivalent spellings are admitted too, and
+  // a warning counts as a failure when the preset's own include ran without one.
+  bool equivalentSpellings = false;
+  bool warnIsFail = false;
+  bool strictDomain = false;   // judge stress vectors (outside the contract) for conformance too
+  bool requireStable = false;  // in-contract device non-finite where the model is finite fails
+  bool workflowInputs = false; // f0 = mix(0.04, albedo, metalness) in every vector, and in the model
+};
+
+// Relative half-widths of the intervals, binned by quarter octaves, for the median and the
+// 99th percentile without storing them.
+struct ResolutionHistogram {
+  static constexpr int kMinExp = -40, kBinsPerOctave = 4, kBins = 50 * kBinsPerOctave + 2;
+  std::array<uint64_t, kBins> bins{};  // [0]: below 2^kMinExp (or 0); [kBins-1]: unbounded
+  uint64_t count = 0;
+  void add(double relHalfWidth);
+  void merge(const ResolutionHistogram& o);
+  double quantile(double q) const;  // the upper edge of the bin; NaN when empty
 };
 
 struct CategoryTally {
@@ -38,6 +57,15 @@ struct CategoryTally {
   uint64_t unbounded = 0;        // vectors where the spec allows any result
   double maxRelError = 0, sumRelError = 0, maxUlpError = 0;
   double meanRelError() const { return vectors ? sumRelError / static_cast<double>(vectors) : 0; }
+  bool stress = false;           // outside the contract's domain: judged for robustness
+  uint64_t findings = 0;         // stress: non-finite / NaN / negative where the model is not
+  uint64_t unstable = 0;         // in contract: device non-finite where the model is finite
+  uint64_t warnAsFail = 0;       // include mode: warnings counted as failures
+  std::map<std::string, uint64_t> unstableTerms;  // the term that overflows, per unstable vector
+  std::map<std::string, uint64_t> spellings;      // vectors admitted only by another spelling
+  double maxMargin = 0;          // over vectors with a finite interval (<= 1: all inside)
+  uint64_t marginVectors = 0;
+  ResolutionHistogram resolution;
 };
 
 struct Failure {
@@ -50,11 +78,17 @@ struct Failure {
 struct CheckResult {
   std::string label, key, lang, precision;
   backends::DeviceInfo device;
-  std::vector<CategoryTally> categories;  // in selection order
+  std::vector<CategoryTally> categories;  // in-contract vectors, in selection order
   CategoryTally total;
+  std::vector<CategoryTally> stressCategories;  // stress vectors, in selection order
+  CategoryTally stressTotal;
+  bool strictDomain = false, requireStable = false, warnIsFail = false, equivalentSpellings = false;
+  bool workflowInputs = false;
   std::vector<Failure> failures;          // the first keepFailures, in order
   double wallSeconds = 0, deviceSeconds = 0;
-  bool passed() const { return total.fail == 0; }
+  bool passed() const {
+    return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);
+  }
 };
 
 using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;

@@ -9,26 +9,105 @@
 namespace brdfgen::conformance {
 namespace {
 
+std::string num(double x, const char* fmtSpec = "{:.3g}") {
+  if (std::isnan(x)) return "-";
+  if (std::isinf(x)) return "unbounded";
+  return fmt::format(fmt::runtime(fmtSpec), x);
+}
+
 std::string row(const CategoryTally& t) {
-  return fmt::format("  {:<18} {:>9} {:>9} {:>6} {:>6} {:>8} {:>8} {:>9} {:>10.3g} {:>10.3g} {:>9.1f}\n",
-                     t.category, t.vectors, t.pass, t.warn, t.fail, t.deviceNonFinite, t.modelNonFinite,
-                     t.unbounded, t.maxRelError, t.meanRelError(), t.maxUlpError);
+  return fmt::format("  {:<16} {:>8} {:>8} {:>5} {:>5} {:>8} {:>7} {:>9} {:>9} {:>7} {:>9} {:>9} {:>9.3g} {:>9.1f}\n",
+                     t.category, t.vectors, t.pass, t.warn, t.fail, t.unstable, t.deviceNonFinite, t.modelNonFinite,
+                     t.unbounded, t.marginVectors ? num(t.maxMargin, "{:.2f}") : "-",
+                     num(t.resolution.quantile(0.5)), num(t.resolution.quantile(0.99)), t.maxRelError,
+                     t.maxUlpError);
+}
+
+std::string stressRow(const CategoryTally& t) {
+  return fmt::format("  {:<16} {:>8} {:>8} {:>5} {:>5} {:>8} {:>7} {:>9}\n", t.category, t.vectors, t.pass, t.warn,
+                     t.fail, t.findings, t.deviceNonFinite, t.modelNonFinite);
+}
+
+// Categories where the interval is too wide to see a change of a percent (fp32) or ten
+// (fp16): the formula is ill-conditioned on those vectors, and the table would otherwise
+// let a reader believe every small change is caught there.
+std::string resolutionFindings(const CheckResult& r) {
+  const double coarse = r.precision == "fp16" ? 0.1 : 0.01;
+  std::string bad, fine;
+  for (const auto& t : r.categories) {
+    if (!t.vectors) continue;
+    const double p99 = t.resolution.quantile(0.99);
+    if (std::isnan(p99)) continue;
+    if (p99 > coarse)
+      bad += fmt::format("{}{} {}", bad.empty() ? "" : ", ", t.category, num(p99));
+    else
+      fine += fmt::format("{}{}", fine.empty() ? "" : ", ", t.category);
+  }
+  if (bad.empty()) return "";
+  return fmt::format("  resolution: the bounded intervals' p99 half-width exceeds {:g}% of the result in {}: the "
+                     "formulas are ill-conditioned there (e.g. GGX D's n.h^2 (a2 - 1) + 1 cancels near n.h = 1), so a "
+                     "smaller change of the result passes legitimately on those vectors{}\n",
+                     coarse * 100, bad,
+                     fine.empty() ? "" : "; the same terms are well-conditioned in " + fine);
 }
 
 std::string vec(const float* f) { return fmt::format("({:a}, {:a}, {:a})", f[0], f[1], f[2]); }
+
+std::string counts(const std::map<std::string, uint64_t>& m) {
+  std::string out;
+  for (const auto& [k, v] : m) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", k, v);
+  return out;
+}
 
 }  // namespace
 
 std::string formatCheckTable(const CheckResult& r) {
   std::string out = fmt::format("{} [{}, {}] on {} ({} {}, {})\n  variant {}\n", r.label, r.lang, r.precision,
                                 r.device.name, r.device.backend, r.device.driver, r.device.driverInfo, r.key);
-  out += fmt::format("  {:<18} {:>9} {:>9} {:>6} {:>6} {:>8} {:>8} {:>9} {:>10} {:>10} {:>9}\n", "category",
-                     "vectors", "pass", "warn", "fail", "dev-nan", "model-nan", "unbounded", "max-rel",
-                     "mean-rel", "max-ulp");
-  for (const auto& t : r.categories) out += row(t);
+  if (r.workflowInputs) out += "  inputs: f0 = mix(0.04, albedo, metalness) in every vector and in the model\n";
+  out += fmt::format("  {:<16} {:>8} {:>8} {:>5} {:>5} {:>8} {:>7} {:>9} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9}\n",
+                     "category", "vectors", "pass", "warn", "fail", "unstable", "dev-nan", "model-nan", "unbounded",
+                     "margin", "res-med", "res-p99", "max-rel", "max-ulp");
+  for (const auto& t : r.categories)
+    if (t.vectors) out += row(t);
   if (r.categories.size() > 1) out += row(r.total);
+  if (r.stressTotal.vectors) {
+    out += fmt::format("  stress vectors (outside the contract: unit n, v, l; r, m, albedo, f0 in [0, 1]) — {}:\n",
+                       r.strictDomain ? "judged for conformance (--strict-domain)"
+                                      : "judged for robustness only; pass/warn/fail shown, not counted");
+    out += fmt::format("  {:<16} {:>8} {:>8} {:>5} {:>5} {:>8} {:>7} {:>9}\n", "category", "vectors", "pass", "warn",
+                       "fail", "findings", "dev-nan", "model-nan");
+    for (const auto& t : r.stressCategories)
+      if (t.vectors) out += stressRow(t);
+  }
   out += fmt::format("  wall {:.2f} s, device {:.3f} s: {}\n", r.wallSeconds, r.deviceSeconds,
                      r.passed() ? (r.total.warn ? "PASS (with warnings)" : "PASS") : "FAIL");
+  if (r.total.warnAsFail)
+    out += fmt::format("  include mode: {} warnings counted as failures (the preset's own include has none on this "
+                       "device; --lenient keeps them warnings)\n",
+                       r.total.warnAsFail);
+  if (!r.total.spellings.empty())
+    out += fmt::format("  equivalent spellings: vectors admitted only as another spelling of the key: {}\n",
+                       counts(r.total.spellings));
+  if (r.total.unstable)
+    out += fmt::format("  stability: the device returned NaN/inf on {} in-contract vectors where the model is finite "
+                       "({}){}; terms: {}\n",
+                       r.total.unstable, [&] {
+                         std::string where;
+                         for (const auto& t : r.categories)
+                           if (t.unstable) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.unstable);
+                         return where;
+                       }(),
+                       r.requireStable ? ": a failure (--require-stable)" : ": conformant, not stable (--require-stable fails it)",
+                       counts(r.total.unstableTerms));
+  if (r.stressTotal.findings)
+    out += fmt::format("  robustness: {} stress vectors non-finite, NaN or negative where the model is not ({})\n",
+                       r.stressTotal.findings, [&] {
+                         std::string where;
+                         for (const auto& t : r.stressCategories)
+                           if (t.findings) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.findings);
+                         return where;
+                       }());
   if (r.total.modelNonFinite) {
     std::string where;
     for (const auto& t : r.categories)
@@ -36,6 +115,7 @@ std::string formatCheckTable(const CheckResult& r) {
     out += fmt::format("  finding: the model itself is non-finite on {} vectors ({}): not a device failure\n",
                        r.total.modelNonFinite, where);
   }
+  out += resolutionFindings(r);
   return out;
 }
 
@@ -74,7 +154,15 @@ std::string formatFailures(const CheckResult& r) {
 
 nlohmann::json toJson(const CheckResult& r) {
   auto tally = [](const CategoryTally& t) {
+    auto finiteOrNull = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     return nlohmann::json{{"category", t.category},         {"vectors", t.vectors},
+                          {"domain", t.stress ? "stress" : "contract"},
+                          {"findings", t.findings},         {"unstable", t.unstable},
+                          {"unstable_terms", t.unstableTerms}, {"spellings", t.spellings},
+                          {"warn_as_fail", t.warnAsFail},
+                          {"max_margin", t.marginVectors ? finiteOrNull(t.maxMargin) : nlohmann::json(nullptr)},
+                          {"resolution_median", finiteOrNull(t.resolution.quantile(0.5))},
+                          {"resolution_p99", finiteOrNull(t.resolution.quantile(0.99))},
                           {"pass", t.pass},                 {"warn", t.warn},
                           {"fail", t.fail},                 {"device_non_finite", t.deviceNonFinite},
                           {"model_non_finite", t.modelNonFinite}, {"unbounded", t.unbounded},
@@ -83,6 +171,9 @@ nlohmann::json toJson(const CheckResult& r) {
   };
   nlohmann::json cats = nlohmann::json::array();
   for (const auto& t : r.categories) cats.push_back(tally(t));
+  nlohmann::json stress = nlohmann::json::array();
+  for (const auto& t : r.stressCategories)
+    if (t.vectors) stress.push_back(tally(t));
   return {{"label", r.label},
           {"variant", r.key},
           {"lang", r.lang},
@@ -91,6 +182,11 @@ nlohmann::json toJson(const CheckResult& r) {
                       {"driver_info", r.device.driverInfo}}},
           {"categories", cats},
           {"total", tally(r.total)},
+          {"stress_categories", stress},
+          {"stress_total", tally(r.stressTotal)},
+          {"strict_domain", r.strictDomain},
+          {"require_stable", r.requireStable},
+          {"include_mode", {{"equivalent_spellings", r.equivalentSpellings}, {"warnings_fail", r.warnIsFail}}},
           {"passed", r.passed()},
           {"wall_seconds", r.wallSeconds},
           {"device_seconds", r.deviceSeconds}};

@@ -4,12 +4,13 @@
 
 #include "conformance/reference/brdf_direct.h"
 #include "conformance/reference/interval.h"
+#include "gen/equivalence.h"
 
 namespace brdfgen::conformance {
 namespace {
 
 template <class T>
-ref::Inputs<T> toInputs(const vectors::BrdfInput& in) {
+ref::Inputs<T> toInputs(const vectors::BrdfInput& in, bool workflowF0 = false) {
   auto v3 = [](const float* f) { return ref::Vec3<T>(T(f[0]), T(f[1]), T(f[2])); };
   ref::Inputs<T> r;
   r.n = v3(in.n);
@@ -19,6 +20,8 @@ ref::Inputs<T> toInputs(const vectors::BrdfInput& in) {
   r.roughness = T(in.roughness);
   r.metalness = T(in.metalness);
   r.f0 = v3(in.f0);
+  // --inputs workflow: the include derives f0 from the base colour itself, in its precision
+  if (workflowF0) r.f0 = mix(ref::Vec3<T>(T(0.04), T(0.04), T(0.04)), r.albedo, r.metalness);
   return r;
 }
 
@@ -26,32 +29,82 @@ ref::Inputs<T> toInputs(const vectors::BrdfInput& in) {
 enum class Output { direct, terms };
 
 template <class T>
-ref::Vec3<T> evaluate(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in) {
-  const auto inputs = toInputs<T>(in);
-  return what == Output::direct ? ref::brdf_direct(plan, key, inputs) : ref::brdf_terms(plan, key, inputs);
+ref::Vec3<T> evaluate(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
+                      ref::Spelling spelling = {}, bool workflowF0 = false) {
+  const auto inputs = toInputs<T>(in, workflowF0);
+  return what == Output::direct ? ref::brdf_direct(plan, key, inputs, spelling)
+                                : ref::brdf_terms(plan, key, inputs, spelling);
 }
 
 template <ref::Format F>
-std::array<ref::Interval<F>, 3> intervalOf(Output what, const TermPlan& plan, const VariantKey& key,
-                                           const vectors::BrdfInput& in) {
-  const auto out = evaluate<ref::Interval<F>>(what, plan, key, in);
+using Iv3 = std::array<ref::Interval<F>, 3>;
+
+template <ref::Format F>
+Iv3<F> intervalOf(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
+                  ref::Spelling spelling = {}, bool workflowF0 = false) {
+  const auto out = evaluate<ref::Interval<F>>(what, plan, key, in, spelling, workflowF0);
   return {out.x, out.y, out.z};
 }
 
 template <ref::Format F>
-bool inside(const std::array<ref::Interval<F>, 3>& iv, const float d[3]) {
+bool inside(const Iv3<F>& iv, const float d[3]) {
   for (int c = 0; c < 3; ++c)
     if (!iv[c].contains(d[c])) return false;
   return true;
 }
 
+// An alternative spelling is admitted on a vector only where it is as defined as the key's
+// own: where one spelling has a singularity (0/0) the other has not, the two are not the
+// same function there, and "anything" from the singular one must not pass a real error.
+// A spelling that may overflow where the key's own may not (the textbook GGX D in fp16) keeps
+// its finite lower bound and is admitted; one that may be NaN, or anything, is not.
 template <ref::Format F>
-Judgement judgeIn(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
-                  const float d[3]) {
+bool admissible(const Iv3<F>& alt, const Iv3<F>& own) {
+  for (int c = 0; c < 3; ++c) {
+    if (alt[c].nan && !own[c].nan) return false;
+    if (alt[c].anything() && !own[c].anything()) return false;
+  }
+  return true;
+}
+
+template <ref::Format F>
+double marginOf(const Iv3<F>& iv, const float d[3]) {
+  double m = std::numeric_limits<double>::quiet_NaN();
+  for (int c = 0; c < 3; ++c) {
+    if (!iv[c].finite() || !std::isfinite(d[c])) continue;
+    const double w = 0.5 * (iv[c].hi - iv[c].lo), centre = 0.5 * (iv[c].hi + iv[c].lo);
+    const double x = w > 0 ? std::fabs(d[c] - centre) / w : (d[c] == centre ? 0.0 : ref::kInf);
+    m = std::isnan(m) ? x : std::fmax(m, x);
+  }
+  return m;
+}
+
+template <ref::Format F>
+double resolutionOf(const Iv3<F>& iv, const std::array<double, 3>& model) {
+  int at = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::fabs(model[c]) > std::fabs(model[at])) at = c;
+  const auto& x = iv[at];
+  if (!x.finite()) return ref::kInf;
+  const double w = 0.5 * (x.hi - x.lo), centre = std::fabs(0.5 * (x.hi + x.lo));
+  if (centre == 0) return w == 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  return w / centre;
+}
+
+struct SetupView {
+  Output what;
+  const TermPlan& plan;
+  const VariantKey& key;
+  bool workflowF0;
+  const std::vector<Spelling>* alternatives;
+};
+
+template <ref::Format F>
+Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float d[3]) {
   Judgement j;
-  const auto model = evaluate<double>(what, plan, key, in);
+  const auto model = evaluate<double>(s.what, s.plan, s.key, in, {}, s.workflowF0);
   j.reference = {model.x, model.y, model.z};
-  const auto iv = intervalOf<F>(what, plan, key, in);
+  const auto iv = intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0);
   double mag = 0;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -68,27 +121,136 @@ Judgement judgeIn(Output what, const TermPlan& plan, const VariantKey& key, cons
     j.relError = std::fmax(j.relError, std::fabs(d[c] - j.reference[c]) / std::fmax(mag, floor));
     j.ulpError = std::fmax(j.ulpError, ref::ulpDistance(d[c], j.reference[c], F));
   }
+  j.resolution = resolutionOf<F>(iv, j.reference);
+  auto spellingOf = [&](size_t a) {
+    return ref::Spelling{(*s.alternatives)[a].halfAngleFromL, (*s.alternatives)[a].hammonMix};
+  };
+  const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
   if (inside(iv, d)) {
     j.verdict = Verdict::pass;
-  } else {
-    ref::LoosenessScope loose(warnLooseness(F));
-    j.verdict = inside(intervalOf<F>(what, plan, key, in), d) ? Verdict::warn : Verdict::fail;
+    j.margin = marginOf<F>(iv, d);
+    return j;
   }
+  // The key's other spellings (include mode): the hull of their intervals, tried in turn.
+  std::vector<Iv3<F>> alt(alternatives);
+  std::vector<bool> ok(alternatives);
+  for (size_t a = 0; a < alternatives; ++a) {
+    const Spelling& sp = (*s.alternatives)[a];
+    alt[a] = intervalOf<F>(s.what, sp.plan, sp.key, in, spellingOf(a), s.workflowF0);
+    ok[a] = admissible<F>(alt[a], iv);
+    if (ok[a] && inside(alt[a], d)) {
+      j.verdict = Verdict::pass;
+      j.spelling = static_cast<int>(a);
+      j.margin = marginOf<F>(alt[a], d);
+      return j;
+    }
+  }
+  j.margin = marginOf<F>(iv, d);
+  ref::LoosenessScope loose(warnLooseness(F));
+  if (inside(intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0), d)) {
+    j.verdict = Verdict::warn;
+    return j;
+  }
+  for (size_t a = 0; a < alternatives; ++a) {
+    if (!ok[a]) continue;
+    const Spelling& sp = (*s.alternatives)[a];
+    if (inside(intervalOf<F>(s.what, sp.plan, sp.key, in, spellingOf(a), s.workflowF0), d)) {
+      j.verdict = Verdict::warn;
+      j.spelling = static_cast<int>(a);
+      return j;
+    }
+  }
+  j.verdict = Verdict::fail;
   return j;
+}
+
+template <ref::Format F>
+Judgement judgeFormat(Output what, const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
+                      const float d[3]) {
+  return judgeIn<F>(SetupView{what, plan, key, false, nullptr}, in, d);
+}
+
+// The locals in evaluation order, with their names, for unstableTerm.
+template <class T>
+std::vector<std::pair<const char*, std::array<T, 3>>> localsOf(const ref::Locals<T>& L, const TermPlan& plan) {
+  std::vector<std::pair<const char*, std::array<T, 3>>> out;
+  auto s = [](const T& x) { return std::array<T, 3>{x, x, x}; };
+  auto v = [](const ref::Vec3<T>& x) { return std::array<T, 3>{x.x, x.y, x.z}; };
+  out.push_back({"h", v(L.h)});
+  out.push_back({"NdotH", s(L.NdotH)});
+  out.push_back({"NdotL", s(L.NdotL)});
+  out.push_back({"VdotH", s(L.VdotH)});
+  const std::pair<Slot, std::array<T, 3>> slots[] = {
+      {Slot::NdotV, s(L.NdotV)}, {Slot::r, s(L.r)},   {Slot::alpha, s(L.alpha)}, {Slot::a2, s(L.a2)},
+      {Slot::D, s(L.D)},         {Slot::f90, s(L.f90)}, {Slot::F, v(L.F)},       {Slot::G, s(L.G)},
+      {Slot::V, s(L.V)},         {Slot::spec, v(L.spec)}, {Slot::Fd, s(L.Fd)},   {Slot::diffuse, v(L.diffuse)}};
+  for (const auto& [slot, value] : slots)
+    if (plan.has(slot)) out.push_back({name(slot).data(), value});
+  return out;
+}
+
+template <ref::Format F>
+std::string unstableTermIn(const JudgeSetup& s, const vectors::BrdfInput& in) {
+  const auto exact = localsOf(ref::brdf_locals(s.plan, s.key, toInputs<double>(in, s.workflowF0)), s.plan);
+  const auto iv = localsOf(ref::brdf_locals(s.plan, s.key, toInputs<ref::Interval<F>>(in, s.workflowF0)), s.plan);
+  for (size_t k = 0; k < exact.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const auto& x = iv[k].second[c];
+      if (std::isfinite(exact[k].second[c]) && (x.nan || std::isinf(x.lo) || std::isinf(x.hi)))
+        return std::string(exact[k].first) + (x.nan ? " (may be NaN)" : " (may overflow)");
+    }
+  return "";
 }
 
 }  // namespace
 
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
                 const vectors::BrdfInput& input, const float device[3]) {
-  return format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(Output::direct, plan, key, input, device)
-                                     : judgeIn<ref::Format::fp16>(Output::direct, plan, key, input, device);
+  return format == ref::Format::fp32 ? judgeFormat<ref::Format::fp32>(Output::direct, plan, key, input, device)
+                                     : judgeFormat<ref::Format::fp16>(Output::direct, plan, key, input, device);
 }
 
 Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format,
                      const vectors::BrdfInput& input, const float device[3]) {
-  return format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(Output::terms, plan, key, input, device)
-                                     : judgeIn<ref::Format::fp16>(Output::terms, plan, key, input, device);
+  return format == ref::Format::fp32 ? judgeFormat<ref::Format::fp32>(Output::terms, plan, key, input, device)
+                                     : judgeFormat<ref::Format::fp16>(Output::terms, plan, key, input, device);
+}
+
+JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings, bool workflowF0) {
+  JudgeSetup s;
+  s.key = resolvedKey;
+  s.plan = planFor(resolvedKey);
+  s.format = format;
+  s.workflowF0 = workflowF0;
+  if (equivalentSpellings)
+    for (auto& e : brdfgen::equivalentSpellings(resolvedKey))
+      s.alternatives.push_back({e.label, e.key, planFor(e.key), e.halfAngleFromL, e.hammonMix});
+  return s;
+}
+
+Judgement judge(const JudgeSetup& s, const vectors::BrdfInput& input, const float device[3]) {
+  const SetupView view{Output::direct, s.plan, s.key, s.workflowF0, &s.alternatives};
+  return s.format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(view, input, device)
+                                       : judgeIn<ref::Format::fp16>(view, input, device);
+}
+
+std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input) {
+  return s.format == ref::Format::fp32 ? unstableTermIn<ref::Format::fp32>(s, input)
+                                       : unstableTermIn<ref::Format::fp16>(s, input);
+}
+
+bool inContract(const vectors::BrdfInput& in, ref::Format format) {
+  const double ulp1 = std::ldexp(1.0, 1 - ref::traits(format).digits);
+  auto unit = [&](const float* x) {
+    const double len = std::sqrt(double(x[0]) * x[0] + double(x[1]) * x[1] + double(x[2]) * x[2]);
+    return std::fabs(len - 1.0) <= 2 * ulp1;
+  };
+  auto unitInterval = [](double x) { return x >= 0 && x <= 1; };
+  if (!unit(in.n) || !unit(in.v) || !unit(in.l)) return false;
+  if (!unitInterval(in.roughness) || !unitInterval(in.metalness)) return false;
+  for (int c = 0; c < 3; ++c)
+    if (!unitInterval(in.albedo[c]) || !unitInterval(in.f0[c])) return false;
+  return true;
 }
 
 std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,

@@ -2,6 +2,7 @@
 // interval a conforming device may return (Interval<F>), tiered pass / warn / fail.
 #pragma once
 #include <array>
+#include <limits>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ constexpr double warnLooseness(ref::Format f) { return f == ref::Format::fp16 ? 
 
 struct Judgement {
   Verdict verdict = Verdict::pass;
+  int spelling = -1;             // the JudgeSetup alternative that admitted it; -1: the key's own
   bool deviceNonFinite = false;  // the device returned NaN or inf in some channel
   bool modelNonFinite = false;   // the model itself (double) is NaN or inf here: a finding
   bool unbounded = false;        // the spec allows any result here (e.g. a divisor may be 0)
@@ -35,7 +37,48 @@ struct Judgement {
   double ulpError = 0;           // max over channels, in format spacings
   std::array<double, 3> reference{}, device{}, lo{}, hi{};
   std::array<bool, 3> admitsNan{};  // per channel: the spec allows NaN here
+  // Distance of the device value from the admitting interval's centre in half-widths
+  // (max over channels with a finite interval; <= 1 inside). NaN when no channel has one.
+  double margin = std::numeric_limits<double>::quiet_NaN();
+  // The interval's relative half-width at the largest channel: the smallest relative
+  // change of the result this vector can detect (inf: unbounded; NaN: the result is 0).
+  double resolution = std::numeric_limits<double>::quiet_NaN();
 };
+
+// One spelling of the judged key (gen/equivalence.h): the key it is written as, its plan,
+// and whether v.h is computed as l.h.
+struct Spelling {
+  std::string label;
+  VariantKey key;
+  TermPlan plan;
+  bool halfAngleFromL = false;
+  bool hammonMix = false;
+};
+
+// Everything the judge needs besides the vector: the key, its plan, the format, whether f0
+// comes from the include's own metallic workflow, and (include mode) the alternative
+// spellings whose intervals are also admitted.
+struct JudgeSetup {
+  VariantKey key;  // resolved
+  TermPlan plan;
+  ref::Format format = ref::Format::fp32;
+  bool workflowF0 = false;  // f0 = mix(0.04, albedo, metalness), computed by the include
+  std::vector<Spelling> alternatives;
+};
+JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings,
+                      bool workflowF0 = false);
+
+Judgement judge(const JudgeSetup& setup, const vectors::BrdfInput& input, const float device[3]);
+
+// The contract's domain: unit n, v, l (|x| within 2 ULPs of 1 in the format: what a
+// shader's normalize may return), roughness and metalness in [0, 1], albedo and f0 in
+// [0, 1]^3. Outside it a vector is a stress vector (docs/tolerance.md, "Domain").
+bool inContract(const vectors::BrdfInput& input, ref::Format format);
+
+// The first local of brdf_direct, in evaluation order, whose interval reaches an infinity
+// or NaN while the model's value of it is finite: the term that overflows or cancels on
+// this vector ("" when none does).
+std::string unstableTerm(const JudgeSetup& setup, const vectors::BrdfInput& input);
 
 // Evaluates the reference for one input (already rounded to the format) and judges `device`.
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,

@@ -13,6 +13,7 @@ add_library(brdfgen_gen STATIC
   auto_clamp.cpp
   compiler.cpp
   emitter.cpp
+  equivalence.cpp
   sections.cpp
   golden.cpp
   io.cpp

@@ -77,6 +77,7 @@ std::string breakage(const VariantResult& v, size_t c) {
     const auto& t = v.implementation->categories[c];
     if (t.fail) parts.push_back(fmt::format("device fail {}", t.fail));
     if (t.deviceNonFinite) parts.push_back(fmt::format("device NaN/inf {}", t.deviceNonFinite));
+    if (t.unstable) parts.push_back(fmt::format("unstable (device NaN/inf, model finite) {}", t.unstable));
   }
   if (parts.empty()) return "ok";
   std::string out;

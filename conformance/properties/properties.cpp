@@ -391,6 +391,7 @@ CountCheck PropertyRun::nonNegativity(uint64_t count, uint64_t seed) {
       // Overflow or NaN: the check counts it; here it breaks the property only where the
       // precision table forbids it (fp16's D overflows at small roughness, and may).
       ++c.deviceNonFinite;
+      c.unstable += std::isfinite(j.reference[0]) && std::isfinite(j.reference[1]) && std::isfinite(j.reference[2]);
       c.violations += j.verdict == Verdict::fail;
       continue;
     }

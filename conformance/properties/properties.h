@@ -60,6 +60,7 @@ struct CountCheck {
   uint64_t violations = 0;       // device results breaking the property beyond the allowance
   uint64_t admitted = 0;         // non-negativity: negative, but the precision table allows it
   uint64_t deviceNonFinite = 0;  // counted; a violation only where the precision table forbids it
+  uint64_t unstable = 0;         // of those, where the model is finite: a stability finding (check's)
   double worst = 0;              // reciprocity: largest |f(v,l) - f(l,v)| / allowance
   double modelAsymmetry = 0;     // reciprocity: the model's own, relative (input rounding only)
   bool modelHolds = true;        // the model itself has the property on these vectors

@@ -22,6 +22,19 @@ struct Inputs {
   Vec3<T> f0;
 };
 
+// Spellings of the same function that the shader's own terms.def rows do not fix: an
+// include may write them either way and compute the same BRDF in exact arithmetic on the
+// contract's domain (unit n, v, l). gen/equivalence.h declares them; the include-mode
+// judge takes the hull over them (docs/tolerance.md, "Equivalent spellings").
+struct Spelling {
+  // v.h and l.h are equal for unit v and l (h bisects them): Filament evaluates Fresnel,
+  // Burley and the glTF mix at l.h.
+  bool halfAngleFromL = false;
+  // Hammon's denominator n.l (n.v (1 - a) + a) + n.v (n.l (1 - a) + a) written as
+  // mix(2 n.v n.l, n.v + n.l, a), as Filament does (g=smith-correlated-fast only).
+  bool hammonMix = false;
+};
+
 // Every local of brdf_direct.tmpl, as the shader computes them (unset slots stay zero).
 template <class T>
 struct Locals {
@@ -30,7 +43,7 @@ struct Locals {
 };
 
 template <class T>
-Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
+Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling = {}) {
   using real = T;
   using real3 = Vec3<T>;
   const real3 n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
@@ -38,7 +51,7 @@ Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<
   real3 h = normalize(v + l);
   real NdotH = saturate(dot(n, h));
   real NdotL = saturate(dot(n, l));
-  real VdotH = saturate(dot(v, h));
+  real VdotH = saturate(dot(spelling.halfAngleFromL ? l : v, h));
   real NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
   real3 F, spec, diffuse;
   for (const TermRow* row : plan.rows) {
@@ -56,12 +69,32 @@ Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<
     }
   }
   (void)albedo;
+  if (spelling.hammonMix && key.is(Axis::g, "smith-correlated-fast")) {
+    // the plan's G or V row, re-spelled; the rows after it (spec, diffuse) read it again
+    const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
+    if (plan.has(Slot::V)) V = 0.5 / sum;
+    if (plan.has(Slot::G)) G = 2.0 * NdotV * NdotL / sum;
+    for (const TermRow* row : plan.rows) {
+      if (!row || (row->slot != Slot::spec && row->slot != Slot::diffuse)) continue;
+      [[maybe_unused]] const real param = real(key[row->axis].param.value_or(0.0));
+      switch (row->id) {
+#define BRDF_TERM(axis, value, tmpl, slot, expr) \
+  case __LINE__:                                 \
+    slot = expr;                                 \
+    break;
+#include "gen/terms.def"
+#undef BRDF_TERM
+        default:
+          break;
+      }
+    }
+  }
   return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
 }
 
 template <class T>
-Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
-  const Locals<T> L = brdf_locals(plan, key, in);
+Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling = {}) {
+  const Locals<T> L = brdf_locals(plan, key, in, spelling);
   if (plan.has(Slot::diffuse)) return L.diffuse * in.albedo + L.spec;
   return L.spec;
 }
@@ -69,8 +102,8 @@ Vec3<T> brdf_direct(const TermPlan& plan, const VariantKey& key, const Inputs<T>
 // What the term probe (conformance/properties/term_probe.h) makes brdf_direct return:
 // (D, G, F.x), or (D, V, F.x) for the variants that compute V = G / (4 n.v n.l) instead.
 template <class T>
-Vec3<T> brdf_terms(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in) {
-  const Locals<T> L = brdf_locals(plan, key, in);
+Vec3<T> brdf_terms(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling = {}) {
+  const Locals<T> L = brdf_locals(plan, key, in, spelling);
   return {L.D, plan.has(Slot::G) ? L.G : L.V, L.F.x};
 }
 

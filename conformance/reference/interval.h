@@ -399,8 +399,31 @@ template <Format F> Interval<F> pow(const Interval<F>& x, const Interval<F>& y) 
 }
 template <Format F> Interval<F> pow(const Interval<F>& x, double y) { return pow(x, Interval<F>(y)); }
 
+// ---- alternatives ----------------------------------------------------------------------
+// Where implementations lower a builtin in more than one way, the allowed set is the hull of
+// the alternatives' intervals (VK-GL-CTS's `alternatives(...)` node). hull() is that node.
+template <Format F> Interval<F> hull(const Interval<F>& a, const Interval<F>& b) {
+  return Interval<F>::exact(std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nan || b.nan);
+}
+template <Format F> Vec3<Interval<F>> hull(const Vec3<Interval<F>>& a, const Vec3<Interval<F>>& b) {
+  return {hull(a.x, b.x), hull(a.y, b.y), hull(a.z, b.z)};
+}
+
+// mix (FMix): the spec inherits its precision from "x * (1 - a) + y * a"; compilers also
+// emit x + (y - x) * a (lavapipe's LLVM does, and so does a fused fma(y - x, a, x), whose
+// single rounding lies inside the unfused form's interval). The CTS accepts both
+// (glsBuiltinPrecisionTests.cpp, Mix: alternatives(x * (1 - a) + y * a, x + (y - x) * a)).
 template <Format F> Interval<F> mix(const Interval<F>& a, const Interval<F>& b, const Interval<F>& t) {
-  return a * (1.0 - t) + b * t;
+  return hull(a * (1.0 - t) + b * t, a + (b - a) * t);
+}
+
+// normalize: the spec inherits it from x / length(x) = x / sqrt(dot(x, x)); drivers emit
+// x * inversesqrt(dot(x, x)) (lavapipe, most GPU compilers). Both are admitted. length and
+// distance have one definition each (sqrt(dot(x, x)), length(x - y)); reflect is
+// i - 2 dot(n, i) n in either association (the CTS's alternatives) but no template calls it;
+// smoothstep is not in the template vocabulary (docs/tolerance.md, "Alternatives").
+template <Format F> Vec3<Interval<F>> normalize(const Vec3<Interval<F>>& x) {
+  return hull(x / length(x), x * rsqrt(dot(x, x)));
 }
 
 // dot: products and sums in any order, possibly fused. Bound it as the exact sum widened

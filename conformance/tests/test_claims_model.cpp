@@ -47,8 +47,11 @@ TEST(ClaimsAgainstTheModel, EveryClaimedReciprocityAndNonNegativityHoldsAcrossTh
       const auto in = unitInputs(random.make(k, i));
       const double nl = ref::dot(in.n, in.l), nv = ref::dot(in.n, in.v);
       const auto f = ref::brdf_direct(plan, key, in);
+      // Non-negativity: no channel below zero. A NaN is not negative: the random endpoints
+      // (roughness = 0 exactly) reach the 0/0 of the unclamped NDFs, a model non-finite
+      // finding that check reports on its own (model-nan), not a broken claim.
       if (claims.nonNegative.claimed)
-        ASSERT_TRUE(f.x >= 0 && f.y >= 0 && f.z >= 0) << key.str() << " vector " << i;
+        ASSERT_FALSE(f.x < 0 || f.y < 0 || f.z < 0) << key.str() << " vector " << i;
       if (nl < 1e-3 || nv < 1e-3) continue;
       auto swapped = in;
       std::swap(swapped.v, swapped.l);

@@ -106,6 +106,9 @@ const conformance::CheckResult* resultFor(const Case& c, std::string& skipReason
     req.precision = c.precision;
     req.api = conformance::apiOf(path.backend);
     req.selection.randomCount = 20000;  // the CLI default is 100000; the suite runs 3 paths x 2 precisions
+    // the presets are held to the full interval on stress vectors too (huge, unnormalized):
+    // their own includes must conform there, whatever a user's include may do
+    req.strictDomain = true;
     it = s.results.emplace(id, conformance::runCheck(req, backend)).first;
   }
   return &it->second;
@@ -117,13 +120,17 @@ TEST_P(PresetSuite, CategoryPassesOnDevice) {
   std::string skip;
   const auto* result = resultFor(GetParam(), skip);
   if (!result) GTEST_SKIP() << skip;
-  const conformance::CategoryTally* tally = nullptr;
+  const conformance::CategoryTally *tally = nullptr, *stress = nullptr;
   for (const auto& t : result->categories)
     if (t.category == GetParam().category) tally = &t;
+  for (const auto& t : result->stressCategories)
+    if (t.category == GetParam().category) stress = &t;
   ASSERT_NE(tally, nullptr);
-  EXPECT_GT(tally->vectors, 0u);
-  EXPECT_EQ(tally->fail, 0u) << result->device.name << "\n"
-                             << conformance::formatCheckTable(*result) << conformance::formatFailures(*result);
+  ASSERT_NE(stress, nullptr);
+  EXPECT_GT(tally->vectors + stress->vectors, 0u);
+  EXPECT_EQ(tally->fail + stress->fail, 0u) << result->device.name << "\n"
+                                            << conformance::formatCheckTable(*result)
+                                            << conformance::formatFailures(*result);
   RecordProperty("vectors", std::to_string(tally->vectors));
   RecordProperty("warn", std::to_string(tally->warn));
   RecordProperty("model_non_finite", std::to_string(tally->modelNonFinite));

@@ -151,17 +151,17 @@ TEST(VectorCategories, GrazingDotsAreExact) {
   EXPECT_EQ(bothZero, 3 * 3);  // three roughnesses, three seeds
 }
 
-TEST(VectorCategories, BackfacingIsBelowTheHorizonOrUnnormalized) {
-  int below = 0, overOne = 0;
+TEST(VectorCategories, BackfacingIsBelowTheHorizonAndUnnormalizedAboveOne) {
   forEach("backfacing", [&](const BrdfInput& in, uint64_t i) {
     const LD nv = dotl(in.n, in.v), nl = dotl(in.n, in.l);
-    const bool b = nv < 0 || nl < 0, o = std::fabs(nv) > 1 || std::fabs(nl) > 1 || lengthl(in.n) > 1 + 1e-9L;
-    EXPECT_TRUE(b || o) << i;
-    below += b;
-    overOne += o;
+    EXPECT_TRUE(nv < 0 || nl < 0) << i;
+    EXPECT_LT(std::fabs(lengthl(in.v) - 1), 1e-6L) << i;
+    EXPECT_LT(std::fabs(lengthl(in.l) - 1), 1e-6L) << i;
   });
-  EXPECT_GT(below, 0);
-  EXPECT_GT(overOne, 0);
+  forEach("unnormalized", [&](const BrdfInput& in, uint64_t i) {
+    const LD nv = dotl(in.n, in.v), nl = dotl(in.n, in.l);
+    EXPECT_TRUE(std::fabs(nv) > 1 || std::fabs(nl) > 1 || lengthl(in.n) > 1 + 1e-9L) << i;
+  });
 }
 
 TEST(VectorCategories, OppositeRetroMirror) {

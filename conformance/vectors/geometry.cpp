@@ -47,7 +47,7 @@ constexpr std::array kBothNeg = {-0.01, -0.5};
 constexpr std::array kOverOne = {0x1p-23, 0x1p-20, 0x1p-16, 0x1p-10};  // |n.v| = 1 + this
 constexpr size_t kBackfacingA = kBackNeg.size() * kBackPos.size();     // n.v < 0 < n.l, and swapped
 constexpr size_t kBackfacingC = kBothNeg.size() * kBothNeg.size();    // both below
-constexpr size_t kBackfacingD = 4 * kOverOne.size();                   // |n.v| or |n.l| > 1
+constexpr size_t kUnnormalized = 4 * kOverOne.size();                  // |n.v| or |n.l| > 1
 
 // ---- opposite, mirror, retro --------------------------------------------------------------
 constexpr std::array kOppositeExact = {1.0, 0.7, 0.3, 0.01, 0.0};
@@ -70,7 +70,7 @@ BrdfInput makeGrazing(uint64_t seed, uint64_t i) {
   return in;
 }
 
-uint64_t backfacingCount() { return 2 * kBackfacingA + kBackfacingC + kBackfacingD; }
+uint64_t backfacingCount() { return 2 * kBackfacingA + kBackfacingC; }
 BrdfInput makeBackfacing(uint64_t seed, uint64_t i) {
   BrdfInput in = withMaterial(seed, i, between(seed, i, 4, 0.05, 1.0));
   const double psi = between(seed, i, 1, 0, 2 * M_PI), delta = between(seed, i, 2, 0.3 * M_PI, 0.8 * M_PI);
@@ -84,12 +84,18 @@ BrdfInput makeBackfacing(uint64_t seed, uint64_t i) {
     return in;
   }
   k -= 2 * kBackfacingA;
-  if (k < kBackfacingC) {
-    place(in, f, polar(kBothNeg[k / kBothNeg.size()], psi), polar(kBothNeg[k % kBothNeg.size()], psi + delta));
-    return in;
-  }
-  k -= kBackfacingC;
-  // unnormalized inputs: |n.v| (or n.l, or n itself) slightly above 1
+  place(in, f, polar(kBothNeg[k / kBothNeg.size()], psi), polar(kBothNeg[k % kBothNeg.size()], psi + delta));
+  return in;
+}
+
+// Outside the contract (unit n, v, l): judged for robustness only (docs/tolerance.md, "Domain").
+uint64_t unnormalizedCount() { return kUnnormalized; }
+BrdfInput makeUnnormalized(uint64_t seed, uint64_t i) {
+  BrdfInput in = withMaterial(seed, i, between(seed, i, 4, 0.05, 1.0));
+  const double psi = between(seed, i, 1, 0, 2 * M_PI), delta = between(seed, i, 2, 0.3 * M_PI, 0.8 * M_PI);
+  const Frame f = axisFrame(seed, i, 3);
+  const uint64_t k = i % unnormalizedCount();
+  // |n.v| (or n.l, or n itself) slightly above 1
   const double eps = kOverOne[k % kOverOne.size()], s = 1.0 + eps;
   const Dir up{0, 0, 1}, side = polar(0.6, psi + delta);
   switch (k / kOverOne.size()) {

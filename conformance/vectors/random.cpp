@@ -27,6 +27,31 @@ BrdfInput makeRandom(uint64_t seed, uint64_t i) {
   }
   in.roughness = static_cast<float>(uniform01(seed, i, 12));
   in.metalness = static_cast<float>(uniform01(seed, i, 13));
+  // Endpoints, each field on its own stream: a share of kEndpointShare at each end.
+  // metalness: 1/8 exactly 0 and 1/8 exactly 1 (pure dielectric / pure metal);
+  // roughness, albedo: 1/16 at 0 and 1/16 at 1; f0: 1/16 the dielectric 0.04 and 1/16
+  // f0 = albedo (a metal's F0 is its base colour).
+  auto end = [&](uint64_t stream, double share) {
+    const double u = uniform01(seed, i, stream);
+    return u < share ? 0 : u < 2 * share ? 1 : -1;
+  };
+  if (const int e = end(14, 1.0 / 8); e >= 0) in.metalness = static_cast<float>(e);
+  if (const int e = end(15, 1.0 / 16); e >= 0) in.roughness = static_cast<float>(e);
+  if (const int e = end(16, 1.0 / 16); e >= 0)
+    for (float& a : in.albedo) a = static_cast<float>(e);
+  if (const int e = end(17, 1.0 / 16); e >= 0)
+    for (int c = 0; c < 3; ++c) in.f0[c] = e == 0 ? 0.04f : in.albedo[c];
+  return in;
+}
+
+void applyWorkflow(BrdfInput& in) {
+  for (int c = 0; c < 3; ++c)
+    in.f0[c] = static_cast<float>(0.04 * (1.0 - in.metalness) + double(in.albedo[c]) * in.metalness);
+}
+
+BrdfInput makeWorkflow(uint64_t seed, uint64_t i) {
+  BrdfInput in = makeRandom(seed ^ 0x776F726B666C6F77ull, i);  // its own stream ("workflow")
+  applyWorkflow(in);
   return in;
 }
 

@@ -95,6 +95,7 @@ inline void randomMaterial(uint64_t seed, uint64_t index, BrdfInput& in) {
 }
 
 BrdfInput makeRandom(uint64_t seed, uint64_t index);
+BrdfInput makeWorkflow(uint64_t seed, uint64_t index);
 
 // The edge categories (peak.cpp, geometry.cpp, extremes.cpp): each defines a fixed
 // number of vectors; the seed varies what the category does not pin down (frames,
@@ -109,6 +110,8 @@ uint64_t grazingCount();
 BrdfInput makeGrazing(uint64_t seed, uint64_t index);
 uint64_t backfacingCount();
 BrdfInput makeBackfacing(uint64_t seed, uint64_t index);
+uint64_t unnormalizedCount();
+BrdfInput makeUnnormalized(uint64_t seed, uint64_t index);
 uint64_t oppositeCount();
 BrdfInput makeOpposite(uint64_t seed, uint64_t index);
 uint64_t mirrorCount();

@@ -9,8 +9,14 @@ namespace brdfgen::vectors {
 
 const std::vector<Category>& categories() {
   static const std::vector<Category> list = {
-      {"random", "n over the sphere; v, l stratified over its hemisphere; r, m, albedo, f0 in [0,1]",
+      {"random",
+       "n over the sphere; v, l stratified over its hemisphere; r, m, albedo, f0 in [0,1], with exact endpoints "
+       "(m = 0 and m = 1 1/8 each; r, albedo in {0, 1} and f0 in {0.04, albedo} 1/16 each)",
        0, makeRandom},
+      {"workflow",
+       "as random, with f0 = mix(0.04, albedo, metalness): the metallic workflow's F0, for includes that derive "
+       "F0 from the base colour (see check --inputs workflow)",
+       4096, makeWorkflow},
       {"roughness-zero",
        "r in {0, 1e-4, 0.045, 0.0469, 0.089} x n.h in {1, 1-2^-11, 1-2^-24} (l fitted to hit n.h): D's peak, "
        "where the a2 clamp is all that keeps 1/(pi a2) finite",
@@ -28,9 +34,12 @@ const std::vector<Category>& categories() {
        "limits and the lecture's 4 max(n.v, n.l) = 0, i.e. 0/0",
        grazingCount(), makeGrazing},
       {"backfacing",
-       "n.v < 0 or n.l < 0 (or both) as normal maps produce, and |n.v|, n.l or |n| slightly above 1 from "
-       "unnormalized inputs: the saturates and the raw dots of the denominator",
+       "n.v < 0 or n.l < 0 (or both) as normal maps produce: the saturates and the raw dots of the denominator",
        backfacingCount(), makeBackfacing},
+      {"unnormalized",
+       "|v|, |l| or |n| = 1 + 2^-23 .. 2^-10 (v, l along n): outside the contract (unit vectors), so judged "
+       "for robustness only unless --strict-domain",
+       unnormalizedCount(), makeUnnormalized},
       {"opposite",
        "l = -v exactly (v + l = 0, h = normalize(0)) and l within 2^-23..0.1 rad of -v: the half vector's "
        "0/0 and its near-singular normalize",

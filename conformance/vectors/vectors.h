@@ -56,6 +56,10 @@ class VectorStream {
   uint64_t index_ = 0;
 };
 
+// f0 of the metallic workflow, mix(0.04, albedo, metalness), in double and rounded once:
+// `check --inputs workflow` sets it in every vector.
+void applyWorkflow(BrdfInput& in);
+
 // Counter-based random numbers: a pure function of (seed, index, stream), identical on
 // every platform (std:: distributions are not).
 uint64_t hash64(uint64_t seed, uint64_t index, uint64_t stream);

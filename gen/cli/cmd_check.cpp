@@ -30,6 +30,9 @@ struct CheckOptions {
   std::optional<uint64_t> keySeed;
   unsigned jobs = 1;
   bool countGiven = false;
+  // the contract's domain, stability, include mode (docs/tolerance.md)
+  bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
+  std::string inputs = "given";
 };
 
 // The default random vectors of one check in a sweep: the stiff categories carry the
@@ -58,7 +61,35 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   req.includeText = include;
   req.selection = selectionOf(o);
   req.keepFailures = o.failures;
+  req.strictDomain = o.strictDomain;
+  req.requireStable = o.requireStable;
+  req.workflowInputs = o.inputs == "workflow";
+  req.equivalentSpellings = !include.empty() && !o.ownSpelling;
   return req;
+}
+
+// Include mode is stricter than driver mode: when the preset's own include runs on this
+// device without a warning, a warning on the user's include is the include's doing, so it
+// counts as a failure (unless --lenient).
+bool warningsFailForInclude(const CheckOptions& o, const Selected& s, conformance::Api api, backends::Backend& backend) {
+  if (o.lenient) {
+    fmt::print("include mode: --lenient: warnings on your include stay warnings\n");
+    return false;
+  }
+  conformance::CheckRequest own = requestFor(o, s, api, "");
+  Progress bar(fmt::format("{} [{}, {}] (the preset's own include first)", s.label(), name(s.lang), name(s.precision)));
+  const auto r = conformance::runCheck(own, backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+  bar.finish();
+  if (r.total.warn == 0 && r.total.fail == 0) {
+    fmt::print("include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
+               "your include counts as a failure (--lenient: warnings pass)\n",
+               s.label());
+    return true;
+  }
+  fmt::print("include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
+             "stay warnings\n",
+             s.label(), r.total.warn, r.total.fail);
+  return false;
 }
 
 // One backend: a table per preset x language x precision.
@@ -72,8 +103,10 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
       continue;
     }
+    conformance::CheckRequest req = requestFor(o, s, api, include);
+    if (!include.empty()) req.warnIsFail = warningsFailForInclude(o, s, api, *backend);
     Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
-    const auto result = conformance::runCheck(requestFor(o, s, api, include), *backend,
+    const auto result = conformance::runCheck(req, *backend,
                                               [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
     fmt::print("{}", conformance::formatCheckTable(result));
@@ -267,6 +300,19 @@ void addCheck(CLI::App& app, Runner& run) {
   full->excludes(limit);
   cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
   cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)");
+  cmd->add_flag("--strict-domain", o->strictDomain,
+                "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "
+                "outside [0, 1]) for conformance too, not for robustness only");
+  cmd->add_flag("--require-stable", o->requireStable,
+                "fail when the device returns NaN/inf on an in-contract vector where the model is finite");
+  cmd->add_flag("--lenient", o->lenient,
+                "with --include: warnings stay warnings even when the preset's own include has none");
+  cmd->add_flag("--own-spelling", o->ownSpelling,
+                "with --include: admit only the key's own spelling, not its equivalent ones (gen/equivalence.cpp)");
+  cmd->add_option("--inputs", o->inputs,
+                  "given (default): f0 is an input; workflow: f0 = mix(0.04, albedo, metalness) in every vector and "
+                  "in the model, for includes that derive F0 from the base colour")
+      ->check(CLI::IsMember({"given", "workflow"}));
   auto* vectorsOption = cmd->get_option("--vectors");
   cmd->callback([&run, o, vectorsOption] {
     o->countGiven = vectorsOption->count() > 0;

@@ -48,6 +48,7 @@ std::string resultOf(const conformance::PropertyRow& r) {
     s = fmt::format("{} negative ({} more within precision){}", c.violations, c.admitted,
                     c.modelHolds ? "" : "; the model itself is negative");
   if (c.deviceNonFinite) s += fmt::format("; {} non-finite (counted by check)", c.deviceNonFinite);
+  if (c.unstable) s += fmt::format("; stability: {} NaN/inf where the model is finite", c.unstable);
   return s;
 }
 
@@ -64,7 +65,7 @@ nlohmann::json toJson(const conformance::PropertyRow& r) {
     const auto& c = r.count;
     j.update({{"at", c.at}, {"samples", c.samples}, {"violations", c.violations}, {"admitted", c.admitted},
               {"worst", c.worst}, {"model_asymmetry", c.modelAsymmetry}, {"model_holds", c.modelHolds},
-              {"device_non_finite", c.deviceNonFinite}});
+              {"device_non_finite", c.deviceNonFinite}, {"unstable", c.unstable}});
   }
   return j;
 }

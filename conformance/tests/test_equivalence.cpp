@@ -1,0 +1,175 @@
+// The model side of issue 17: builtin alternatives (mix, normalize) in the interval model,
+// the equivalence claims of gen/equivalence.h on the double model, the contract's domain,
+// and the random category's endpoints. No device needed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "conformance/reference/brdf_direct.h"
+#include "conformance/reference/format.h"
+#include "conformance/reference/interval.h"
+#include "conformance/verdict.h"
+#include "conformance/vectors/vectors.h"
+#include "gen/equivalence.h"
+#include "gen/presets.h"
+#include "gen/terms.h"
+
+namespace brdfgen {
+namespace {
+
+using ref::Format;
+using I16 = ref::Interval16;
+
+double r16(double x) { return ref::roundNearest(x, Format::fp16); }
+
+// mix(x, y, a) lowered as x + (y - x) * a, each operation rounded to fp16 as a device does:
+// inside the model's mix for every sample, and (the reason for the alternative) outside the
+// spec's own form x * (1 - a) + y * a for some: without the hull this test fails.
+TEST(MixAlternatives, TheLoweringXPlusYMinusXTimesAIsAdmittedInFp16) {
+  int outsideSpecForm = 0, samples = 0;
+  for (double x : {0.0078125, 0.03, 0.25, 0.3, 0.6, 1.5})
+    for (double y : {0.01, 0.2, 0.7, 0.9, 1.0, 2.0})
+      for (int k = 1; k <= 64; ++k) {
+        const double a = r16(1.0 - k * 0x1p-11), xr = r16(x), yr = r16(y);
+        const double lowered = r16(xr + r16(r16(yr - xr) * a));
+        const I16 ix(xr), iy(yr), ia(a);
+        EXPECT_TRUE(mix(ix, iy, ia).contains(lowered)) << x << " " << y << " " << a;
+        const I16 specForm = ix * (1.0 - ia) + iy * ia;
+        outsideSpecForm += !specForm.contains(lowered);
+        ++samples;
+      }
+  std::printf("  x + (y - x) a outside x (1 - a) + y a's interval on %d of %d fp16 samples\n", outsideSpecForm,
+              samples);
+  EXPECT_GT(outsideSpecForm, 0) << "the alternative is not needed on these samples: pick others";
+}
+
+TEST(MixAlternatives, BothFormsAreInsideAndTheHullIsNoWiderThanTheirUnion) {
+  const ref::Interval32 x(0.3), y(0.9), a(0.75);
+  const auto m = mix(x, y, a);
+  const auto f1 = x * (1.0 - a) + y * a, f2 = x + (y - x) * a;
+  EXPECT_EQ(m.lo, std::min(f1.lo, f2.lo));
+  EXPECT_EQ(m.hi, std::max(f1.hi, f2.hi));
+  EXPECT_FALSE(m.contains(0.3 * 0.25 + 0.9 * 0.75 + 1e-5)) << "mix must stay a few ULPs wide";
+}
+
+// normalize as x * inversesqrt(dot(x, x)), in fp32 round-to-nearest (what lavapipe emits):
+// inside the model's normalize.
+TEST(NormalizeAlternatives, RsqrtLoweringIsAdmitted) {
+  for (int i = 0; i < 2000; ++i) {
+    const float x[3] = {float(std::sin(i * 0.37) * 3), float(std::cos(i * 1.3)), float(0.1 + i * 1e-3)};
+    const float d = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    const float rs = 1.0f / std::sqrt(d);  // within inversesqrt's 2 ULP
+    const ref::Vec3<ref::Interval32> iv{ref::Interval32(x[0]), ref::Interval32(x[1]), ref::Interval32(x[2])};
+    const auto n = normalize(iv);
+    EXPECT_TRUE(n.x.contains(x[0] * rs) && n.y.contains(x[1] * rs) && n.z.contains(x[2] * rs)) << i;
+  }
+}
+
+// Every declared equivalence holds on the model: the key and each spelling of it agree to
+// double rounding on random in-contract vectors (where both are finite and n.v, n.l > 0).
+TEST(Equivalences, EverySpellingComputesTheSameFunctionOnTheDomain) {
+  std::set<std::string> exercised;
+  const auto& random = vectors::findCategory("random");
+  for (const auto& pr : presets()) {
+    const std::string preset(pr.name);
+    for (Precision p : {Precision::fp32, Precision::fp16}) {
+      const VariantKey key = resolvedFor(presetKey(preset), p);
+      const TermPlan plan = planFor(key);
+      for (const Spelled& s : equivalentSpellings(key)) {
+        exercised.insert(s.label);
+        const TermPlan alt = planFor(s.key);
+        double worst = 0;
+        for (uint64_t i = 0; i < 3000; ++i) {
+          const auto in = random.make(7, i);
+          ref::Inputs<double> x;
+          x.n = {in.n[0], in.n[1], in.n[2]};
+          x.v = {in.v[0], in.v[1], in.v[2]};
+          x.l = {in.l[0], in.l[1], in.l[2]};
+          x.albedo = {in.albedo[0], in.albedo[1], in.albedo[2]};
+          x.f0 = {in.f0[0], in.f0[1], in.f0[2]};
+          x.roughness = in.roughness;
+          x.metalness = in.metalness;
+          if (dot(x.n, x.v) <= 1e-6 || dot(x.n, x.l) <= 1e-6) continue;
+          // unit to double precision: the claim is about exact arithmetic on unit vectors
+          x.n = normalize(x.n), x.v = normalize(x.v), x.l = normalize(x.l);
+          const auto a = ref::brdf_direct(plan, key, x);
+          const auto b = ref::brdf_direct(alt, s.key, x, ref::Spelling{s.halfAngleFromL, s.hammonMix});
+          for (double d : {std::fabs(a.x - b.x) / std::fmax(1e-300, std::fabs(a.x)),
+                           std::fabs(a.z - b.z) / std::fmax(1e-300, std::fabs(a.z))})
+            if (std::isfinite(d)) worst = std::fmax(worst, d);
+        }
+        EXPECT_LT(worst, 1e-9) << preset << " as " << s.label;
+      }
+    }
+  }
+  // the presets exercise every declared equivalence
+  EXPECT_TRUE(exercised.count("ndf=ggx")) << "filament-mobile's Lagrange D as the textbook one";
+  EXPECT_TRUE(exercised.count("ndf=ggx-lagrange"));
+  EXPECT_TRUE(exercised.count("l.h for v.h"));
+  EXPECT_TRUE(exercised.count("denom=clamped:0 (G form)"));
+  EXPECT_TRUE(exercised.count("Hammon's sum as mix()"));
+}
+
+// A spelling that is not the same function must not be declared: clamp=lecture clamps a2,
+// which the Lagrange form never reads, so the lecture gets no Lagrange spelling.
+TEST(Equivalences, NoLagrangeSpellingWhereTheA2ClampActs) {
+  const VariantKey lecture = resolvedFor(presetKey("lecture"), Precision::fp32);
+  for (const Spelled& s : equivalentSpellings(lecture)) EXPECT_EQ(s.label.find("lagrange"), std::string::npos);
+}
+
+TEST(ContractDomain, UnitVectorsAndUnitMaterialsAreInsideTheRestIsStress) {
+  for (Format f : {Format::fp32, Format::fp16}) {
+    for (uint64_t i = 0; i < 5000; ++i) {
+      auto in = conformance::roundInput(vectors::findCategory("random").make(1, i), f);
+      EXPECT_TRUE(conformance::inContract(in, f)) << i;
+    }
+    const auto& un = vectors::findCategory("unnormalized");
+    int stress = 0;
+    for (uint64_t i = 0; i < un.fixedCount; ++i)
+      stress += !conformance::inContract(conformance::roundInput(un.make(1, i), f), f);
+    // 1 + 2^-23 is within 2 ULPs of 1 in fp32 (a shader's normalize may return it): in
+    // contract; 1 + 2^-20 .. 2^-10 are not. In fp16 (ULP 2^-10) all of them are unit.
+    EXPECT_EQ(stress, f == Format::fp32 ? static_cast<int>(un.fixedCount / 4 * 3) : 0) << int(f);
+    const auto& huge = vectors::findCategory("huge");
+    for (uint64_t i = 0; i < huge.fixedCount; ++i)
+      EXPECT_FALSE(conformance::inContract(conformance::roundInput(huge.make(1, i), f), f)) << "huge " << i;
+  }
+  // backfacing keeps only unit vectors now
+  const auto& back = vectors::findCategory("backfacing");
+  for (uint64_t i = 0; i < back.fixedCount; ++i)
+    EXPECT_TRUE(conformance::inContract(back.make(1, i), Format::fp32)) << "backfacing " << i;
+}
+
+// The random category hits the endpoints with the stated shares (1/8 for each metalness end,
+// 1/16 for the others), so a special case that is wrong only there meets vectors.
+TEST(Endpoints, RandomHasExactEndpointsWithTheirShares) {
+  const auto& random = vectors::findCategory("random");
+  const int n = 40000;
+  int m0 = 0, m1 = 0, r0 = 0, r1 = 0, a0 = 0, a1 = 0, fd = 0, fa = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto in = random.make(1, i);
+    m0 += in.metalness == 0.0f, m1 += in.metalness == 1.0f;
+    r0 += in.roughness == 0.0f, r1 += in.roughness == 1.0f;
+    a0 += in.albedo[0] == 0.0f && in.albedo[2] == 0.0f, a1 += in.albedo[0] == 1.0f && in.albedo[1] == 1.0f;
+    fd += in.f0[0] == 0.04f && in.f0[2] == 0.04f;
+    fa += in.f0[0] == in.albedo[0] && in.f0[1] == in.albedo[1] && in.f0[2] == in.albedo[2];
+  }
+  auto near = [&](int count, double share) { return std::fabs(count / double(n) - share) < 0.01; };
+  EXPECT_TRUE(near(m0, 1.0 / 8) && near(m1, 1.0 / 8)) << m0 << " " << m1;
+  EXPECT_TRUE(near(r0, 1.0 / 16) && near(r1, 1.0 / 16)) << r0 << " " << r1;
+  EXPECT_TRUE(near(a0, 1.0 / 16) && near(a1, 1.0 / 16)) << a0 << " " << a1;
+  EXPECT_TRUE(near(fd, 1.0 / 16)) << fd;
+  EXPECT_GT(fa, n / 16 - n / 100) << fa;
+  // workflow: f0 follows the metallic workflow
+  const auto& wf = vectors::findCategory("workflow");
+  for (uint64_t i = 0; i < wf.fixedCount; ++i) {
+    const auto in = wf.make(1, i);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(in.f0[c], static_cast<float>(0.04 * (1.0 - in.metalness) + double(in.albedo[c]) * in.metalness));
+  }
+}
+
+}  // namespace
+}  // namespace brdfgen

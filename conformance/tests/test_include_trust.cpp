@@ -1,0 +1,219 @@
+// Verdicts on code brdfgen did not write (issue 17): legitimate rewrites of a preset's
+// include must pass `check --include`, and real differences must fail. Each rewrite is a
+// string replacement on the preset's emitted include, written in the templates' neutral
+// vocabulary and spelled per target by the emitter's own spell(), as an engine would
+// write it by hand.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "conformance/check.h"
+#include "conformance/check_report.h"
+#include "conformance/tests/device_test.h"
+#include "gen/emitter.h"
+#include "gen/presets.h"
+
+namespace brdfgen {
+namespace {
+
+struct Rewrite {
+  const char* from;
+  const char* to;
+};
+
+class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
+ protected:
+  static std::string rewritten(const std::string& preset, Language lang, Precision p,
+                               std::initializer_list<Rewrite> rewrites) {
+    std::string text = emitInclude(presetKey(preset), {lang, p, preset}).text;
+    const Syntax syntax(lang, p);
+    for (const Rewrite& r : rewrites) {
+      const std::string from = spell(r.from, syntax), to = spell(r.to, syntax);
+      const size_t at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << preset << ": the emitted include no longer contains: " << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    return text;
+  }
+  // include mode as `check --include` runs it: equivalent spellings admitted, and warnings
+  // fail when the preset's own include has none on these vectors (unless lenient)
+  static conformance::CheckResult check(const std::string& preset, const std::string& include, Language lang,
+                                        Precision p, bool lenient = false, bool strictDomain = false) {
+    conformance::CheckRequest req;
+    req.key = presetKey(preset);
+    req.label = preset;
+    req.lang = lang;
+    req.precision = p;
+    req.selection = vectors::defaultSelection();
+    req.selection.randomCount = 20000;
+    req.strictDomain = strictDomain;
+    if (!lenient) {
+      const auto own = conformance::runCheck(req, *backend_);
+      req.warnIsFail = own.total.warn == 0 && own.total.fail == 0;
+    }
+    req.includeText = include;
+    req.equivalentSpellings = true;
+    return conformance::runCheck(req, *backend_);
+  }
+  static bool fp16() { return backend_->device().shaderFloat16; }
+  static std::string table(const conformance::CheckResult& r) {
+    return conformance::formatCheckTable(r) + conformance::formatFailures(r);
+  }
+};
+
+// ---- legitimate rewrites: each must pass ----------------------------------------------
+
+// Filament evaluates Fresnel at l.h; for unit v, l the half vector bisects them, so v.h = l.h.
+TEST_F(IncludeTrust, FresnelAtLdotHPasses) {
+  for (const char* preset : {"filament", "lecture", "gltf"})
+    for (Language lang : {Language::glsl, Language::hlsl}) {
+      const auto inc = rewritten(preset, lang, Precision::fp32,
+                                 {{"real VdotH = saturate(dot(v, h));", "real VdotH = saturate(dot(l, h));"}});
+      const auto r = check(preset, inc, lang, Precision::fp32);
+      EXPECT_TRUE(r.passed()) << preset << " " << name(lang) << "\n" << table(r);
+    }
+}
+
+// UE4's own code saturates |n.v| + 1e-5; the preset writes |n.v| + 1e-5. Equal wherever
+// |n.v| <= 1 - 1e-5, and within its interval above (on unit vectors, n.v <= 1).
+TEST_F(IncludeTrust, Ue4SaturatedAbsNdotVPasses) {
+  const auto inc = rewritten("ue4", Language::glsl, Precision::fp32,
+                             {{"real NdotV = abs(dot(n, v)) + (1e-05);",
+                               "real NdotV = saturate(abs(dot(n, v)) + (1e-05));"}});
+  const auto r = check("ue4", inc, Language::glsl, Precision::fp32);
+  EXPECT_TRUE(r.passed()) << table(r);
+}
+
+// The textbook GGX D written into filament-mobile's include (which spells D in the Lagrange
+// form): the same function, admitted as the equivalent spelling ndf=ggx.
+TEST_F(IncludeTrust, TextbookDAgainstFilamentMobilePasses) {
+  for (Precision p : {Precision::fp32, Precision::fp16}) {
+    if (p == Precision::fp16 && !fp16()) continue;
+    const auto inc = rewritten("filament-mobile", Language::glsl, p,
+                               {{"real3 NxH = cross(n, h);\n    real a = NdotH * alpha;\n"
+                                 "    real k = alpha / (dot(NxH, NxH) + a * a);\n    return k * k * (1.0 / PI);",
+                                 "real a2x = alpha * alpha;\n    real d = NdotH * NdotH * (a2x - 1.0) + 1.0;\n"
+                                 "    return a2x / (PI * d * d);"}});
+    const auto r = check("filament-mobile", inc, Language::glsl, p);
+    EXPECT_TRUE(r.passed()) << name(p) << "\n" << table(r);
+    if (p == Precision::fp32) EXPECT_GT(r.total.spellings.count("ndf=ggx"), 0u) << table(r);
+  }
+}
+
+// Filament writes Hammon's visibility as 0.5 / mix(2 n.l n.v, n.l + n.v, a); the preset's
+// template expands the sum. In fp16 the driver lowers mix as x + (y - x) a, which the spec's
+// x (1 - a) + y a interval does not hold (MixAlternatives): both the spelling and the
+// lowering must be admitted.
+TEST_F(IncludeTrust, HammonWrittenWithMixPassesInFp16) {
+  for (Precision p : {Precision::fp32, Precision::fp16}) {
+    if (p == Precision::fp16 && !fp16()) continue;
+    const auto inc = rewritten("filament-mobile", Language::glsl, p,
+                               {{"return 0.5 / (GGXV + GGXL);",
+                                 "return 0.5 / mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);"}});
+    const auto r = check("filament-mobile", inc, Language::glsl, p);
+    EXPECT_TRUE(r.passed()) << name(p) << "\n" << table(r);
+  }
+}
+
+// Another multiplication order of the lecture's diffuse lobe, (1 - F) albedo n.l (1 - m) (the
+// lecture's Lambert has no 1/pi: docs/lecture-model.md): the
+// same function; on HDR albedo and f0 (the `huge` category, outside the contract) it may
+// overflow elsewhere, which is a robustness finding, not a conformance failure.
+TEST_F(IncludeTrust, AnotherMultiplicationOrderPassesOnTheContract) {
+  const auto inc = rewritten("lecture", Language::glsl, Precision::fp32,
+                             {{"real3 diffuse = DiffuseEnergyConserve(Fd, F, metalness);\n    return diffuse * albedo + spec;",
+                               "real3 diffuse = (1.0 - F) * albedo * NdotL * (1.0 - metalness);\n"
+                               "    return diffuse + spec;"}});
+  const auto r = check("lecture", inc, Language::glsl, Precision::fp32);
+  EXPECT_TRUE(r.passed()) << table(r);
+  EXPECT_GT(r.stressTotal.vectors, 0u);
+}
+
+// ---- real differences: each must fail --------------------------------------------------
+
+// A pure-metal fast path that tints the specular lobe by the base colour again: wrong only
+// at metalness = 1 exactly, which the random category's endpoints now reach.
+TEST_F(IncludeTrust, WrongOnlyAtMetalnessOneFails) {
+  const auto inc = rewritten("filament", Language::glsl, Precision::fp32,
+                             {{"return diffuse * albedo + spec;",
+                               "if (metalness >= 1.0) return spec * albedo;\n    return diffuse * albedo + spec;"}});
+  const auto r = check("filament", inc, Language::glsl, Precision::fp32);
+  EXPECT_FALSE(r.passed()) << table(r);
+  EXPECT_GT(r.categories[vectors::categoryIndex("random")].fail, 0u) << table(r);
+}
+
+// A 1 % bias in fp16: inside the fp16 warn tier, so before include mode it passed with
+// warnings; the preset's own include has no warning here, so the bias must fail.
+TEST_F(IncludeTrust, OnePercentBiasInFp16Fails) {
+  if (!fp16()) GTEST_SKIP() << "the device has no shaderFloat16";
+  for (const char* preset : {"filament", "lecture"}) {
+    const auto inc = rewritten(preset, Language::glsl, Precision::fp16,
+                               {{"return diffuse * albedo + spec;", "return (diffuse * albedo + spec) * 1.01;"}});
+    const auto r = check(preset, inc, Language::glsl, Precision::fp16);
+    EXPECT_FALSE(r.passed()) << preset << "\n" << table(r);
+    EXPECT_TRUE(r.warnIsFail) << preset << ": the preset's own include warned on these vectors";
+    EXPECT_GT(r.total.warnAsFail + r.total.fail, 0u);
+  }
+}
+
+// Stability: lecture in fp16 overflows D at roughness 0 (conformant: the fp16 interval
+// admits the overflow), reported as its own finding and failed with --require-stable.
+TEST_F(IncludeTrust, Fp16OverflowIsAStabilityFindingAndFailsWhenRequired) {
+  if (!fp16()) GTEST_SKIP() << "the device has no shaderFloat16";
+  conformance::CheckRequest req;
+  req.key = presetKey("lecture");
+  req.label = "lecture";
+  req.lang = Language::glsl;
+  req.precision = Precision::fp16;
+  req.selection.categories = {vectors::categoryIndex("roughness-zero")};
+  auto r = conformance::runCheck(req, *backend_);
+  EXPECT_TRUE(r.passed()) << table(r);
+  EXPECT_GT(r.total.unstable, 0u) << table(r);
+  bool namesD = false;
+  for (const auto& [term, count] : r.total.unstableTerms) namesD = namesD || term.rfind("D ", 0) == 0;
+  EXPECT_TRUE(namesD) << table(r);
+  EXPECT_NE(conformance::formatCheckTable(r).find("stability:"), std::string::npos);
+  req.requireStable = true;
+  r = conformance::runCheck(req, *backend_);
+  EXPECT_FALSE(r.passed()) << table(r);
+}
+
+// Margin <= 1 on every vector that passed; the stress rows hold the unnormalized vectors.
+TEST_F(IncludeTrust, MarginIsWithinOneWhenEverythingPassesAndStressRowsAreSeparate) {
+  conformance::CheckRequest req;
+  req.key = presetKey("gltf");
+  req.label = "gltf";
+  req.selection.randomCount = 5000;
+  const auto r = conformance::runCheck(req, *backend_);
+  ASSERT_TRUE(r.passed()) << table(r);
+  EXPECT_GT(r.total.marginVectors, 0u);
+  EXPECT_LE(r.total.maxMargin, 1.0) << table(r);
+  const auto& un = r.stressCategories[vectors::categoryIndex("unnormalized")];
+  EXPECT_GT(un.vectors, 0u);
+  EXPECT_EQ(un.vectors + r.categories[vectors::categoryIndex("unnormalized")].vectors,
+            vectors::findCategory("unnormalized").fixedCount);
+  const double med = r.total.resolution.quantile(0.5);
+  EXPECT_GT(med, 0.0);
+  EXPECT_LT(med, 1e-3) << "fp32 intervals on random vectors are a few ULPs wide";
+}
+
+// --strict-domain judges stress vectors for conformance: the huge category's vectors then
+// count, and the check reports them in the verdict.
+TEST_F(IncludeTrust, StrictDomainCountsStressVectors) {
+  conformance::CheckRequest req;
+  req.key = presetKey("lecture");
+  req.label = "lecture";
+  req.selection.categories = {vectors::categoryIndex("huge"), vectors::categoryIndex("unnormalized")};
+  auto r = conformance::runCheck(req, *backend_);
+  EXPECT_EQ(r.total.vectors + r.stressTotal.vectors,
+            vectors::findCategory("huge").fixedCount + vectors::findCategory("unnormalized").fixedCount);
+  EXPECT_GT(r.stressTotal.vectors, 0u);
+  EXPECT_TRUE(r.passed());
+  req.strictDomain = true;
+  r = conformance::runCheck(req, *backend_);
+  EXPECT_TRUE(r.strictDomain);
+  EXPECT_EQ(r.passed(), r.total.fail == 0 && r.stressTotal.fail == 0);
+}
+
+}  // namespace
+}  // namespace brdfgen
