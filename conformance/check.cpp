@@ -131,6 +131,7 @@ struct PathRun::State {
   std::vector<uint64_t> indexInCategory;
   std::vector<Judgement> judgements;
   std::vector<uint8_t> inContract;
+  std::vector<uint32_t> sampledFail, sampledPass;  // samples kept per category
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 };
 
@@ -166,6 +167,8 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
     s.tallies[2 * c + 1].stress = true;
   }
   s.indexInCategory.assign(cats.size(), 0);
+  s.sampledFail.assign(cats.size(), 0);
+  s.sampledPass.assign(cats.size(), 0);
 }
 
 PathRun::~PathRun() = default;
@@ -230,6 +233,16 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
     }
     const uint64_t index = s.indexInCategory[c]++;
     const bool counts = !stress || s.req.strictDomain;
+    if (counts) {
+      // a quarter of the samples at most from one category, so every failing one is seen
+      const bool failed = j.verdict == Verdict::fail;
+      auto& samples = failed ? s.result.failSamples : s.result.passSamples;
+      uint32_t& fromHere = (failed ? s.sampledFail : s.sampledPass)[c];
+      if (samples.size() < s.req.keepSamples && fromHere < std::max<size_t>(s.req.keepSamples / 4, 1)) {
+        ++fromHere;
+        samples.push_back({t.category, inputs[i], {float(j.device[0]), float(j.device[1]), float(j.device[2])}});
+      }
+    }
     if (counts && j.verdict == Verdict::fail && s.result.failures.size() < s.req.keepFailures)
       s.result.failures.push_back({t.category, index, inputs[i], j});
   }

@@ -29,6 +29,7 @@ struct CheckRequest {
   vectors::Selection selection = vectors::defaultSelection();
   size_t chunk = 1 << 16;   // vectors per dispatch
   size_t keepFailures = 8;  // first failures kept with their inputs
+  size_t keepSamples = 256; // failing and passing vectors kept for explainFailures
   // Include mode (docs/tolerance.md): the key's equivalent spellings are admitted too, and
   // a warning counts as a failure when the preset's own include ran without one.
   bool equivalentSpellings = false;
@@ -75,6 +76,14 @@ struct Failure {
   Judgement judgement;
 };
 
+// A judged vector kept for explanation (conformance/explain.h): its input as the device saw
+// it, the device's output and its category.
+struct Sample {
+  std::string category;
+  vectors::BrdfInput input{};
+  std::array<float, 3> device{};
+};
+
 struct CheckResult {
   std::string label, key, lang, precision;
   backends::DeviceInfo device;
@@ -85,6 +94,7 @@ struct CheckResult {
   bool strictDomain = false, requireStable = false, warnIsFail = false, equivalentSpellings = false;
   bool workflowInputs = false;
   std::vector<Failure> failures;          // the first keepFailures, in order
+  std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
   bool passed() const {
     return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);

@@ -8,6 +8,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/check.h"
 #include "conformance/check_report.h"
+#include "conformance/explain.h"
 #include "conformance/sweep.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
@@ -110,7 +111,11 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
                                               [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
     fmt::print("{}", conformance::formatCheckTable(result));
-    if (!result.passed()) fmt::print("{}", conformance::formatFailures(result));
+    if (!result.passed()) {
+      fmt::print("{}", conformance::formatFailures(result));
+      fmt::print("{}", conformance::formatExplanation(
+                           conformance::explainFailures(result, resolvedFor(s.key, s.precision), s.precision)));
+    }
     fmt::print("\n");
     allPassed = allPassed && result.passed();
     report.push_back(conformance::toJson(result));
