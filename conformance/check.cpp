@@ -9,6 +9,7 @@
 #include "conformance/parallel.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
+#include "gen/error.h"
 #include "gen/terms.h"
 
 namespace brdfgen::conformance {
@@ -72,8 +73,14 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
       req.includeText.empty() ? emitInclude(req.key, {req.lang, req.precision, req.label}).text : req.includeText;
   const std::string kernelLabel =
       fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, s.result.lang, s.result.precision);
-  s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
-                                               : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
+  if (req.stage == Stage::fragment) {
+    if (req.api != Api::vulkan)
+      throw UserError("the fragment stage runs on the vulkan backend only; use --backend vulkan or --stage compute");
+    s.program = backends::fragmentCheckProgram(backend, buildFragmentCheckKernel(include, req.lang, req.precision, kernelLabel));
+  } else {
+    s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
+                                                 : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
+  }
   s.plan = planFor(s.req.key);
   s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
   const auto& cats = vectors::categories();

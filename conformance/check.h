@@ -24,6 +24,7 @@ struct CheckRequest {
   Language lang = Language::glsl;
   Precision precision = Precision::fp32;
   Api api = Api::vulkan;
+  Stage stage = Stage::compute;  // fragment: the same vectors through a fragment shader (Vulkan only)
   std::string includeText;  // when empty: emitted from the key; else the user's own include
   vectors::Selection selection = vectors::defaultSelection();
   size_t chunk = 1 << 16;   // vectors per dispatch

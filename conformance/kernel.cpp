@@ -99,4 +99,99 @@ backends::KernelSource buildCheckKernel(const std::string& includeText, Language
   return k;
 }
 
+std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName) {
+  const Syntax s(lang, prec);
+  const std::string r3 = s.identifier("real3"), r = s.identifier("real");
+  if (lang == Language::glsl)
+    return fmt::format(R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "{inc}"
+
+layout(std430, set = 0, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
+layout(push_constant) uniform BrdfPush {{ uint count; uint width; }} brdf_push;
+layout(location = 0) out vec4 brdf_colour;
+
+{r3} brdf_load3(uint at) {{ return {r3}(vec3(brdf_in[at], brdf_in[at + 1u], brdf_in[at + 2u])); }}
+
+void main()
+{{
+    uint i = uint(gl_FragCoord.y) * brdf_push.width + uint(gl_FragCoord.x);
+    if (i >= brdf_push.count) {{ brdf_colour = vec4(0.0); return; }}
+    uint b = i * 17u;
+    vec3 c = vec3(brdf_direct(brdf_load3(b), brdf_load3(b + 3u), brdf_load3(b + 6u), brdf_load3(b + 9u),
+                              {r}(brdf_in[b + 12u]), {r}(brdf_in[b + 13u]), brdf_load3(b + 14u)));
+    brdf_colour = vec4(c, 1.0);
+}}
+)",
+                       fmt::arg("inc", includeName), fmt::arg("r3", r3), fmt::arg("r", r));
+  return fmt::format(R"(#include "{inc}"
+
+struct BrdfPush {{ uint count; uint width; }};
+[[vk::push_constant]] BrdfPush brdf_push;
+[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
+
+{r3} brdf_load3(uint at) {{ return ({r3})float3(brdf_in[at], brdf_in[at + 1], brdf_in[at + 2]); }}
+
+float4 main(float4 brdf_position : SV_Position) : SV_Target0
+{{
+    uint i = uint(brdf_position.y) * brdf_push.width + uint(brdf_position.x);
+    if (i >= brdf_push.count) return float4(0.0, 0.0, 0.0, 0.0);
+    uint b = i * 17;
+    float3 c = (float3)brdf_direct(brdf_load3(b), brdf_load3(b + 3), brdf_load3(b + 6), brdf_load3(b + 9),
+                                   ({r})brdf_in[b + 12], ({r})brdf_in[b + 13], brdf_load3(b + 14));
+    return float4(c, 1.0);
+}}
+)",
+                     fmt::arg("inc", includeName), fmt::arg("r3", r3), fmt::arg("r", r));
+}
+
+const std::vector<uint32_t>& fullScreenVertexSpirv() {
+  static const std::vector<uint32_t> words = [] {
+    CompileRequest req;
+    req.lang = Language::glsl;
+    req.stage = Stage::vertex;
+    req.label = "full-screen triangle";
+    req.source = R"(#version 450
+void main()
+{
+    vec2 p = vec2(float((gl_VertexIndex << 1) & 2), float(gl_VertexIndex & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+    return compile(req).words;
+  }();
+  return words;
+}
+
+backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
+                                                  const std::string& label) {
+  const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+  CompileRequest req;
+  req.lang = lang;
+  req.stage = Stage::fragment;
+  req.source = fragmentCheckSource(lang, prec, includeName);
+  req.label = label + " [fragment]";
+  req.includes[includeName] = includeText;
+  backends::GraphicsSource g;
+  g.vertexSpirv = fullScreenVertexSpirv();
+  g.fragmentSpirv = compile(req).words;
+  g.colourTargets = 1;
+  g.pushBytes = 16;
+  g.usesFloat16 = prec == Precision::fp16;
+  g.label = req.label;
+  return g;
+}
+
+const char* name(Stage stage) {
+  switch (stage) {
+    case Stage::compute:
+      return "compute";
+    case Stage::fragment:
+      return "fragment";
+    case Stage::vertex:
+      return "vertex";
+  }
+  return "?";
+}
+
 }  // namespace brdfgen::conformance

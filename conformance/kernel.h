@@ -5,6 +5,8 @@
 #include <string>
 
 #include "conformance/backends/backend.h"
+#include "conformance/backends/vulkan_graphics.h"
+#include "gen/compiler.h"
 #include "gen/syntax.h"
 
 namespace brdfgen::conformance {
@@ -20,5 +22,21 @@ std::string checkKernelSource(Language lang, Precision prec, Api api, const std:
 // Compiles (Vulkan: glslang + SPIRV-Tools) or assembles (OpenGL: text) the check kernel.
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
                                         Api api, const std::string& label);
+
+// The same evaluation in a fragment shader (Vulkan): vector i is the pixel
+// (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to
+// location 0 (push block { uint count; uint width; }; see backends/vulkan_graphics.h).
+std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName);
+
+// The full-screen triangle every graphics program draws: gl_VertexIndex 0, 1, 2 ->
+// clip (-1,-1), (3,-1), (-1,3); validated SPIR-V, compiled once.
+const std::vector<uint32_t>& fullScreenVertexSpirv();
+
+// The fragment check kernel compiled with glslang as a fragment stage, the include
+// #included byte for byte as in the compute kernel.
+backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
+                                                  const std::string& label);
+
+const char* name(Stage stage);  // "compute", "fragment", "vertex"
 
 }  // namespace brdfgen::conformance

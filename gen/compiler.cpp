@@ -70,7 +70,9 @@ const spv_target_env kTargetEnv = SPV_ENV_VULKAN_1_1;
 SpirvModule compile(const CompileRequest& req) {
   ensureGlslangInitialized();
   auto t0 = Clock::now();
-  const EShLanguage stage = req.stage == Stage::compute ? EShLangCompute : EShLangFragment;
+  const EShLanguage stage = req.stage == Stage::compute    ? EShLangCompute
+                            : req.stage == Stage::fragment ? EShLangFragment
+                                                           : EShLangVertex;
   glslang::TShader shader(stage);
   const char* text = req.source.c_str();
   const char* name = req.label.c_str();

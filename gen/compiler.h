@@ -11,7 +11,7 @@
 
 namespace brdfgen {
 
-enum class Stage { compute, fragment };
+enum class Stage { compute, fragment, vertex };
 
 struct CompileRequest {
   Language lang = Language::glsl;

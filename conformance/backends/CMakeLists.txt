@@ -1,5 +1,5 @@
 # Device backends. Each backend is one .cpp; the suite above sees only backend.h.
-add_library(brdfgen_backends STATIC vulkan_backend.cpp cpu_backend.cpp select.cpp)
+add_library(brdfgen_backends STATIC vulkan_backend.cpp vulkan_graphics.cpp cpu_backend.cpp select.cpp)
 target_include_directories(brdfgen_backends PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt)
 # The GL backend resolves every GL function through eglGetProcAddress, so libEGL is all

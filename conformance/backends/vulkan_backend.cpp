@@ -2,6 +2,7 @@
 // (device, queue, pipeline layout, pipeline cache); each Program owns its pipeline,
 // buffers, command buffer and fence, so programs share nothing at run time but the queue.
 #include "conformance/backends/vulkan_backend.h"
+#include "conformance/backends/vulkan_device.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -976,6 +977,7 @@ class VulkanBackend final : public Backend {
   ~VulkanBackend() override { ctx_->saveCache(this); }
 
   const DeviceInfo& device() const override { return ctx_->probe.info; }
+  const std::shared_ptr<Context>& context() const { return ctx_; }  // for vulkanDeviceOf
 
   std::unique_ptr<Program> load(const KernelSource& kernel) override {
     const DeviceInfo& info = ctx_->probe.info;
@@ -1023,6 +1025,34 @@ std::unique_ptr<Backend> openVulkan(const std::string& selector) {
                     "its driver or pick another device",
                     chosen.info.name, chosen.info.apiVersion));
   return std::make_unique<VulkanBackend>(std::make_shared<Context>(std::move(instance), chosen));
+}
+
+// The graphics path (vulkan_graphics.cpp) shares this device: see vulkan_device.h.
+std::optional<VulkanDeviceView> vulkanDeviceOf(Backend& backend) {
+  auto* vulkan = dynamic_cast<VulkanBackend*>(&backend);
+  if (!vulkan) return std::nullopt;
+  const std::shared_ptr<Context>& ctx = vulkan->context();
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx->probe.handle, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx->probe.handle, &n, families.data());
+  VulkanDeviceView view;
+  view.physical = ctx->probe.handle;
+  view.device = ctx->device.get();
+  view.queue = ctx->queue;
+  view.queueFamily = ctx->queueFamily;
+  view.queueFlags = ctx->queueFamily < n ? families[ctx->queueFamily].queueFlags : 0;
+  view.queueMutex = &ctx->queueMutex;
+  view.cache = ctx->cache.get();
+  view.cacheDirty = &ctx->cacheDirty;
+  view.props = &ctx->probe.props;
+  view.info = &ctx->probe.info;
+  const Context* raw = ctx.get();
+  view.findMemoryType = [raw](uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer) {
+    return raw->findMemoryType(allowed, need, prefer);
+  };
+  view.keepAlive = ctx;
+  return view;
 }
 
 }  // namespace brdfgen::backends

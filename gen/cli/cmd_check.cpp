@@ -21,6 +21,7 @@ namespace {
 struct CheckOptions {
   VariantOptions variants;
   std::string backend = "vulkan", device, include, json;
+  std::string stage = "compute";  // compute, fragment or all
   std::vector<std::string> categories;
   uint64_t count = 100000, seed = 1;
   size_t failures = 8;
@@ -47,9 +48,18 @@ vectors::Selection selectionOf(const CheckOptions& o) {
   return sel;
 }
 
+// --stage: unknown names are bad input.
+std::vector<Stage> stagesOf(const CheckOptions& o) {
+  if (o.stage == "compute") return {Stage::compute};
+  if (o.stage == "fragment") return {Stage::fragment};
+  if (o.stage == "all") return {Stage::compute, Stage::fragment};
+  throw UserError("unknown stage '" + o.stage + "'; --stage takes compute, fragment or all");
+}
+
 conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, conformance::Api api,
-                                     const std::string& include) {
+                                     const std::string& include, Stage stage = Stage::compute) {
   conformance::CheckRequest req;
+  req.stage = stage;
   req.key = s.key;
   req.label = s.label();
   req.lang = s.lang;
@@ -61,8 +71,46 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   return req;
 }
 
+// --stage all: compute and fragment over one vector stream, side by side, with how far
+// apart the two stages land on the same vectors.
+bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& backend, const std::string& include,
+                 nlohmann::json& report) {
+  const auto api = conformance::apiOf(o.backend);
+  const std::vector<conformance::CheckRequest> requests = {requestFor(o, s, api, include, Stage::compute),
+                                                           requestFor(o, s, api, include, Stage::fragment)};
+  const std::vector<std::string> names = {"compute shader", "fragment shader"};
+  Progress bar(fmt::format("{} [{}, {}] compute vs fragment", s.label(), name(s.lang), name(s.precision)));
+  const auto cross = conformance::runCross(requests, {&backend, &backend}, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+  bar.finish();
+  fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}, {}] compute vs fragment stage\n  variant {}",
+                                                             s.label(), name(s.lang), name(s.precision), s.key.str()),
+                                                 cross, names, {}));
+  const double apart = cross.maxDisagreementUlps.back().second;
+  if (apart > 0) {
+    std::string where;
+    for (const auto& [category, ulps] : cross.maxDisagreementUlps)
+      if (ulps > 0 && category != "all") where += fmt::format("{}{} ({:.1f} ulp)", where.empty() ? "" : ", ", category, ulps);
+    fmt::print("  the stages disagree in: {} (each stage is judged against the reference above)\n", where);
+  } else {
+    fmt::print("  the stages agree bit for bit on every vector\n");
+  }
+  bool passed = true;
+  for (size_t p = 0; p < cross.paths.size(); ++p) {
+    if (!cross.paths[p].passed()) fmt::print("  {}:\n{}", names[p], conformance::formatFailures(cross.paths[p]));
+    passed = passed && cross.paths[p].passed();
+    nlohmann::json j = conformance::toJson(cross.paths[p]);
+    j["stage"] = p == 0 ? "compute" : "fragment";
+    report.push_back(j);
+  }
+  fmt::print("\n");
+  return passed;
+}
+
 // One backend: a table per preset x language x precision.
 int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& selections, const std::string& include) {
+  const std::vector<Stage> stages = stagesOf(o);
+  if (o.backend != "vulkan" && stages.back() == Stage::fragment)
+    throw UserError("--stage " + o.stage + " runs on the vulkan backend only; use --backend vulkan or --stage compute");
   auto backend = backends::openBackend(o.backend, o.device);
   const auto api = conformance::apiOf(o.backend);
   bool allPassed = true;
@@ -72,10 +120,16 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
       continue;
     }
-    Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
-    const auto result = conformance::runCheck(requestFor(o, s, api, include), *backend,
+    if (stages.size() > 1) {
+      allPassed = checkStages(o, s, *backend, include, report) && allPassed;
+      continue;
+    }
+    const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
+    Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
+    const auto result = conformance::runCheck(requestFor(o, s, api, include, stages[0]), *backend,
                                               [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
+    if (stages[0] != Stage::compute) fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
     fmt::print("{}", conformance::formatCheckTable(result));
     if (!result.passed()) fmt::print("{}", conformance::formatFailures(result));
     fmt::print("\n");
@@ -92,9 +146,12 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     std::string backend;
     Language lang;
     std::string name;
+    Stage stage = Stage::compute;
   };
   const std::vector<Path> allPaths = {{"vulkan", Language::glsl, "glsl -> glslang -> vulkan"},
                                       {"vulkan", Language::hlsl, "hlsl -> glslang -> vulkan"},
+                                      {"vulkan", Language::glsl, "glsl -> vulkan fragment", Stage::fragment},
+                                      {"vulkan", Language::hlsl, "hlsl -> vulkan fragment", Stage::fragment},
                                       {"opengl", Language::glsl, "glsl -> GL driver"},
                                       {"cpu", Language::glsl, "cpu reference"}};
   std::map<std::string, std::unique_ptr<backends::Backend>> opened;
@@ -131,7 +188,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
         skipped.push_back(p.name + ": " + why);
         continue;
       }
-      requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), ""));
+      requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), "", p.stage));
       devices.push_back(opened[p.backend].get());
       names.push_back(p.name);
     }
@@ -233,13 +290,20 @@ int checkKeySpace(const CheckOptions& o) {
 }
 
 int runChecks(const CheckOptions& o) {
+  const std::vector<Stage> stages = stagesOf(o);  // an unknown stage is bad input before anything runs
+  if ((o.full || o.limit > 0) && stages.back() != Stage::compute)
+    throw UserError("--full/--limit run the compute stage; drop --stage");
   if (o.full || o.limit > 0) return checkKeySpace(o);
   const auto selections = o.variants.expand();
   if (!o.include.empty() && selections.size() != 1)
     throw UserError("--include checks one include: give one --preset or --variant, one --lang and one --precision");
   if (!o.include.empty() && (o.backend == "all" || o.backend == "cpu"))
     throw UserError("--include runs your include on a device: use --backend vulkan or opengl");
-  if (o.backend == "all") return checkAcrossBackends(o, selections);
+  if (o.backend == "all") {
+    if (o.stage != "compute")
+      throw UserError("--backend all already runs the fragment stage as a path of its own; drop --stage");
+    return checkAcrossBackends(o, selections);
+  }
   return checkOnOneBackend(o, selections, o.include.empty() ? "" : readTextFile(o.include, "include"));
 }
 }  // namespace
@@ -251,6 +315,9 @@ void addCheck(CLI::App& app, Runner& run) {
   cmd->add_option("--backend", o->backend,
                   "vulkan (default), opengl, cpu (the reference itself: checks the harness), or all (every path "
                   "side by side)");
+  cmd->add_option("--stage", o->stage,
+                  "compute (default), fragment (the same vectors through a fragment shader of a graphics pipeline, "
+                  "one per pixel; vulkan only) or all (both, and where they disagree)");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
   cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
