@@ -26,6 +26,7 @@ brdfgen_require(CLI11 libcli11-dev CONFIG)
 brdfgen_require(nlohmann_json nlohmann-json3-dev CONFIG)
 brdfgen_require(tomlplusplus libtomlplusplus-dev CONFIG)
 brdfgen_require(GTest libgtest-dev CONFIG)
+brdfgen_require(PNG libpng-dev)
 find_package(benchmark CONFIG QUIET)   # optional: only the bench target needs it
 find_package(OpenGL QUIET COMPONENTS EGL OpenGL)  # optional: the opengl backend
 

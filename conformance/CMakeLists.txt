@@ -10,5 +10,8 @@ target_link_libraries(brdfgen_conformance PUBLIC brdfgen_gen brdfgen_reference b
 # `compare`: error against run time (adds its sources to brdfgen_conformance).
 add_subdirectory(compare)
 
+# Pictures (`brdfgen render`): sphere charts through the graphics path, lobes, error maps.
+add_subdirectory(render)
+
 # Physical properties on the device: claims, term probe, integrals (adds to brdfgen_conformance).
 add_subdirectory(properties)

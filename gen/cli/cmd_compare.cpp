@@ -11,10 +11,12 @@
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/compare/compare.h"
 #include "conformance/compare/report.h"
+#include "conformance/render/compare_pictures.h"
 #include "conformance/scene_kernel.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/progress.h"
 #include "gen/error.h"
+#include "gen/io.h"
 #include "gen/presets.h"
 
 namespace brdfgen::cli {
@@ -165,7 +167,13 @@ void addCompare(CLI::App& app, Runner& run) {
       progress.finish();
       fmt::print("{}", compare::formatTable(result));
       compare::writeReports(result, o->out, commandLine(*o));
-      fmt::print("\nwrote {0}/report.md, {0}/report.json, {0}/report.csv, {0}/error-vs-time.svg\n", o->out);
+      // The sphere grids and difference maps beside report.md, linked from it (docs/pictures.md).
+      const std::string pictures = render::writeComparePictures(result, *backend, o->out);
+      writeFileAtomically((std::filesystem::path(o->out) / "report.md").string(),
+                          compare::toMarkdown(result, commandLine(*o)) + pictures);
+      fmt::print("\nwrote {0}/report.md, {0}/report.json, {0}/report.csv, {0}/error-vs-time.svg, and the sphere "
+                 "grids and difference maps (spheres-*.png, diff-*.png)\n",
+                 o->out);
       return 0;
     };
   });

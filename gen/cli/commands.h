@@ -16,5 +16,6 @@ void addCompare(CLI::App& app, Runner& run);
 void addCompile(CLI::App& app, Runner& run);
 void addGolden(CLI::App& app, Runner& run);
 void addProperties(CLI::App& app, Runner& run);
+void addRender(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

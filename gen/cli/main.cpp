@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   brdfgen::cli::addCompile(app, run);
   brdfgen::cli::addGolden(app, run);
   brdfgen::cli::addProperties(app, run);
+  brdfgen::cli::addRender(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
