@@ -51,6 +51,7 @@ int runRender(const RenderOptions& o) {
   const Stage stage = stageOf(o.stage);
   if (o.out.empty()) throw UserError("render needs --out DIR: where the PNG and PFM files go");
   render::Target target;
+  std::string includeStem;
   std::vector<render::Light> lights = render::defaultLights();
   std::string lightNote = "default lights (key upper left, fill right)";
   render::SphereChart grid = render::roughnessMetalnessGrid();
@@ -106,13 +107,14 @@ int runRender(const RenderOptions& o) {
   }
   if (!o.include.empty()) {
     target.includeText = readTextFile(o.include, "include");
+    includeStem = std::filesystem::path(o.include).stem().string();
     target.label += " (" + std::filesystem::path(o.include).filename().string() + ")";
   }
   ensureDirectory(o.out);
   auto backend = backends::openBackend("vulkan", o.device);
   const std::string device = backend->device().name;
   const std::string who = fmt::format("{} ({} {}) on {}", target.label, name(target.lang), name(target.precision), device);
-  const std::string stem = safe(target.label);
+  const std::string stem = safe(includeStem.empty() ? target.label : target.label.substr(0, target.label.find(" (")) + "-" + includeStem);
   std::vector<std::string> written;
 
   // 1. roughness x metalness grid, 2. the lecture's F0 chart: fragment shader, ray-sphere.
@@ -163,9 +165,9 @@ int runRender(const RenderOptions& o) {
                  diff, written);
   }
   for (const auto& w : written) fmt::print("wrote {} (and .pfm)\n", w);
-  fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage)\n", errors.pass, errors.warn, errors.fail,
-             errors.units.size(), conformance::name(stage));
-  return 0;
+  fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage){}\n", errors.pass, errors.warn, errors.fail,
+             errors.units.size(), conformance::name(stage), errors.fail ? ": FAIL (see the error map)" : "");
+  return errors.fail ? 1 : 0;  // the error map is a check: exit 1 when a vector failed
 }
 
 }  // namespace
