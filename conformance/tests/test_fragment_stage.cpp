@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "conformance/backends/vulkan_graphics.h"
@@ -165,6 +166,12 @@ TEST(FragmentStageCli, StageAllReportsBothStagesAndBadStageIsExit2) {
   EXPECT_NE(all.out.find("compute vs fragment stage"), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("fragment shader"), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("PASS on every path"), std::string::npos) << all.out;
+  const std::string json = (std::filesystem::temp_directory_path() / ("brdfgen_stage_" + std::to_string(::getpid()) + ".json")).string();
+  const auto frag = testing::runCli("check --preset gltf --lang hlsl --precision fp32 --stage fragment --vectors 1000 --json " + json);
+  EXPECT_EQ(frag.status, 0) << frag.out << frag.err;
+  EXPECT_NE(frag.out.find("stage: fragment"), std::string::npos) << frag.out;
+  EXPECT_NE(testing::slurp(json).find("\"stage\": \"fragment\""), std::string::npos) << testing::slurp(json);
+  std::filesystem::remove(json);
 }
 
 }  // namespace

@@ -134,7 +134,9 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     if (!result.passed()) fmt::print("{}", conformance::formatFailures(result));
     fmt::print("\n");
     allPassed = allPassed && result.passed();
-    report.push_back(conformance::toJson(result));
+    nlohmann::json j = conformance::toJson(result);
+    j["stage"] = conformance::name(stages[0]);
+    report.push_back(j);
   }
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
   return allPassed ? 0 : 1;
@@ -203,6 +205,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
       allPassed = allPassed && cross.paths[p].passed();
       nlohmann::json j = conformance::toJson(cross.paths[p]);
       j["path"] = names[p];
+      j["stage"] = conformance::name(requests[p].stage);
       report.push_back(j);
     }
     fmt::print("\n");
