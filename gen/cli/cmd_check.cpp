@@ -8,6 +8,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/check.h"
 #include "conformance/check_report.h"
+#include "conformance/junit.h"
 #include "conformance/sweep.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
@@ -20,7 +21,7 @@ namespace brdfgen::cli {
 namespace {
 struct CheckOptions {
   VariantOptions variants;
-  std::string backend = "vulkan", device, include, json;
+  std::string backend = "vulkan", device, include, json, junit;
   std::vector<std::string> categories;
   uint64_t count = 100000, seed = 1;
   size_t failures = 8;
@@ -67,9 +68,11 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
   const auto api = conformance::apiOf(o.backend);
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
+  conformance::junit::Report junit("check");
   for (const auto& s : selections) {
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
+      junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
       continue;
     }
     Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
@@ -81,8 +84,10 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     fmt::print("\n");
     allPassed = allPassed && result.passed();
     report.push_back(conformance::toJson(result));
+    junit.addCheck(result, o.backend);
   }
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.junit.empty()) junit.write(o.junit);
   return allPassed ? 0 : 1;
 }
 
@@ -113,6 +118,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
   std::vector<std::pair<Selected, std::string>> seen;
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
+  conformance::junit::Report junit("check");
   for (const auto& sel : selections) {
     const std::string id = sel.key.str() + std::string(name(sel.precision));
     if (std::any_of(seen.begin(), seen.end(), [&](const auto& x) { return x.second == id; })) continue;
@@ -123,12 +129,11 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     for (const auto& p : allPaths) {
       Selected s = sel;
       s.lang = p.lang;
-      if (unavailable.count(p.backend)) {
-        skipped.push_back(p.name + ": " + unavailable[p.backend]);
-        continue;
-      }
-      if (const std::string why = whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision); !why.empty()) {
+      std::string why = unavailable.count(p.backend) ? unavailable[p.backend]
+                                                      : whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision);
+      if (!why.empty()) {
         skipped.push_back(p.name + ": " + why);
+        junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, p.backend, selectionOf(o), why);
         continue;
       }
       requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), ""));
@@ -147,10 +152,12 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
       nlohmann::json j = conformance::toJson(cross.paths[p]);
       j["path"] = names[p];
       report.push_back(j);
+      junit.addCheck(cross.paths[p], cross.paths[p].device.backend);
     }
     fmt::print("\n");
   }
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.junit.empty()) junit.write(o.junit);
   return allPassed ? 0 : 1;
 }
 
@@ -166,17 +173,20 @@ int checkKeySpace(const CheckOptions& o) {
   req.keys = keySpace(o.full, o.limit, o.keySeed, what);
   req.api = conformance::apiOf(o.backend);
   req.jobs = o.jobs;
-  req.keepFailures = o.failures;
+  // JUnit has a case per key: keep every failing check (only --failures of them are printed).
+  req.keepFailures = o.junit.empty() ? o.failures : req.keys.size() * 4;
   CheckOptions sel = o;
   if (!o.countGiven) sel.count = kSweepRandomVectors;
   req.selection = selectionOf(sel);
   std::vector<std::string> skipped;
   std::string names;
+  conformance::junit::Report junit("check");
   for (Language lang : o.variants.languageList())
     for (Precision prec : o.variants.precisionList()) {
       const std::string t = fmt::format("{} {}", name(lang), name(prec));
       if (const std::string why = whyCannotRun(o.backend, *backend, lang, prec); !why.empty()) {
         skipped.push_back(t + ": " + why);
+        junit.addSkippedSweepTarget(req, lang, prec, o.backend, why);
         continue;
       }
       req.targets.push_back({lang, prec});
@@ -191,7 +201,8 @@ int checkKeySpace(const CheckOptions& o) {
   Progress bar("check");
   const auto r = conformance::runSweep(req, *backend, [&](size_t d, size_t t) { bar.update(d, t); });
   bar.finish();
-  for (const auto& f : r.failures) {
+  const size_t shown = std::min(r.failures.size(), o.failures);
+  for (const auto& f : std::span(r.failures).first(shown)) {
     const std::string target = fmt::format("{} {}", name(f.target.lang), name(f.target.precision));
     if (!f.error.empty()) {
       fmt::print("ERROR {} {}: {}\n", target, f.key.str(), f.error);
@@ -202,8 +213,8 @@ int checkKeySpace(const CheckOptions& o) {
       if (c.fail) cats += fmt::format("{}{} ({} of {})", cats.empty() ? "" : ", ", c.category, c.fail, c.vectors);
     fmt::print("FAIL {} {}: {}\n{}", target, f.key.str(), cats, conformance::formatFailures(f.result));
   }
-  if (r.failed + r.errors > r.failures.size())
-    fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - r.failures.size());
+  if (r.failed + r.errors > shown)
+    fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - shown);
   const double perMinute = r.checksPerMinute(), keysPerMinute = perMinute / req.targets.size();
   fmt::print("checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
              "could not run\n",
@@ -228,6 +239,10 @@ int checkKeySpace(const CheckOptions& o) {
                                    {"checks_per_minute", perMinute}, {"valid_keys", countValidKeys()},
                                    {"device", backend->device().name}, {"failures", failures}};
     writeFileAtomically(o.json, report.dump(2) + "\n");
+  }
+  if (!o.junit.empty()) {
+    junit.addSweep(req, r, o.backend, backend->device().name);
+    junit.write(o.junit);
   }
   return r.failed + r.errors == 0 ? 0 : 1;
 }
@@ -259,6 +274,9 @@ void addCheck(CLI::App& app, Runner& run) {
                   "check your own include (defining brdf_direct) against --preset/--variant's reference");
   cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
+  cmd->add_option("--junit", o->junit,
+                  "also write the results as JUnit XML to FILE: a testsuite per preset/variant x target, a testcase "
+                  "per vector category (per key with --full/--limit)");
   auto* full = cmd->add_flag("--full", o->full,
                              "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
                              "prints the rate and the projected time");

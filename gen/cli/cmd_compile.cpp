@@ -6,6 +6,7 @@
 
 
 #include "conformance/compile_matrix.h"
+#include "conformance/junit.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
 #include "gen/cli/progress.h"
@@ -23,6 +24,7 @@ struct CompileOptions {
   std::vector<std::string> langs, precisions;
   unsigned jobs = 0;
   size_t failures = 20;
+  std::string junit;
 };
 
 // --lang x --precision ("all" or nothing: both), in allTargets() order.
@@ -62,6 +64,7 @@ void addCompile(CLI::App& app, Runner& run) {
   cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
   cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)");
   cmd->add_option("--failures", o->failures, "failures to print (default: 20)");
+  cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key");
   cmd->callback([&run, o] {
     run = [o] {
       const auto targets = targetsOf(*o);
@@ -103,6 +106,11 @@ void addCompile(CLI::App& app, Runner& run) {
       if (projects && keysPerSecond > 0)
         fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
                    targets.size(), formatDuration(validCount / keysPerSecond));
+      if (!o->junit.empty()) {
+        conformance::junit::Report junit("compile");
+        junit.addCompile(keys, targets, s);
+        junit.write(o->junit);
+      }
       return s.failures.empty() ? 0 : 1;
     };
   });

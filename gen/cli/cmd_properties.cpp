@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "conformance/backends/select.h"
+#include "conformance/junit.h"
 #include "conformance/properties/properties.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
@@ -18,7 +19,7 @@ namespace {
 
 struct PropertiesOptions {
   VariantOptions variants;
-  std::string backend = "vulkan", device, json, include;
+  std::string backend = "vulkan", device, json, include, junit;
   uint64_t vectors = 20000, seed = 1;
 };
 
@@ -86,10 +87,12 @@ int runProperties(const PropertiesOptions& o) {
   points.seed = o.seed;
   bool allHold = true;
   nlohmann::json report = nlohmann::json::array();
+  conformance::junit::Report junit("properties");
   for (const auto& s : selections) {
     const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{}: skipped: {}\n\n", title, why);
+      junit.addSkippedProperties(s.label(), s.key, s.lang, s.precision, o.backend, why);
       continue;
     }
     conformance::PropertyTarget target;
@@ -102,6 +105,7 @@ int runProperties(const PropertiesOptions& o) {
     target.hasProbe = include.empty();
     conformance::PropertyRun run(target, *backend);
     const auto rows = conformance::measureProperties(run, points);
+    junit.addProperties(s.label(), s.key, s.lang, s.precision, o.backend, backend->device().name, rows);
     fmt::print("{} on {}\n  variant {}\n", title, backend->device().name, s.key.str());
     std::vector<std::string> notes;
     for (const auto& r : rows) {
@@ -122,6 +126,7 @@ int runProperties(const PropertiesOptions& o) {
     fmt::print("\n");
   }
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.junit.empty()) junit.write(o.junit);
   return allHold ? 0 : 1;
 }
 
@@ -137,6 +142,9 @@ void addProperties(CLI::App& app, Runner& run) {
   cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
   cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
+  cmd->add_option("--junit", o->junit,
+                  "also write JUnit XML to FILE: a testsuite per preset/variant x target, a testcase per property "
+                  "(unclaimed ones skipped, as measurements)");
   cmd->add_option("--include", o->include,
                   "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
   cmd->callback([&run, o] { run = [o] { return runProperties(*o); }; });

@@ -1,0 +1,36 @@
+// The templates embedded into the binary (gen/embed_templates.cmake, gen/template_store.h) are
+// exactly the source tree's templates/**.tmpl: the same names and the same bytes. An installed
+// brdfgen reads nothing else, so this is what makes its output the source tree's.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "conformance/tests/cli_runner.h"
+#include "gen/template_store.h"
+
+namespace brdfgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(EmbeddedTemplates, EqualTheSourceTree) {
+  const fs::path root = fs::path(BRDFGEN_SOURCE_DIR) / "templates";
+  std::set<std::string> onDisk;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file() || e.path().extension() != ".tmpl") continue;
+    const std::string name = e.path().lexically_relative(root).generic_string();
+    onDisk.insert(name);
+    std::string_view embedded;
+    ASSERT_NO_THROW(embedded = templateText(name)) << name << " is in templates/ but not embedded: rebuild";
+    EXPECT_EQ(std::string(embedded), testing::slurp(e.path().string())) << name << " differs from its embedded copy";
+  }
+  std::set<std::string> names;
+  for (std::string_view n : templateNames()) names.insert(std::string(n));
+  EXPECT_EQ(names, onDisk);
+  EXPECT_GE(onDisk.size(), 30u);
+}
+
+}  // namespace
+}  // namespace brdfgen
