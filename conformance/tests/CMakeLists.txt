@@ -36,15 +36,20 @@ endif()
 # The CMake package in an engine's build (conformance/tests/consumer/): install into a
 # temporary prefix, configure and build a tiny consumer against it (two includes, a GLSL and
 # an HLSL shader through glslangValidator), its rebuild rules, bad arguments, and a vendored
-# configure. ConsumerVendoredBuild (label full) also builds brdfgen inside the consumer.
+# configure. Opt-in (-DBRDFGEN_VENDORED_BUILD_TEST=ON, then `ctest -L full`): ConsumerVendoredBuild
+# also builds brdfgen inside the consumer, as add_subdirectory(brdfgen) does.
 set(BRDFGEN_CONSUMER_ARGS -DBRDFGEN_BINARY_DIR=${PROJECT_BINARY_DIR} -DBRDFGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     "-DGENERATOR=${CMAKE_GENERATOR}")
 add_test(NAME ConsumerProject
          COMMAND ${CMAKE_COMMAND} ${BRDFGEN_CONSUMER_ARGS} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(ConsumerProject PROPERTIES TIMEOUT 300)
-add_test(NAME ConsumerVendoredBuild
-         COMMAND ${CMAKE_COMMAND} ${BRDFGEN_CONSUMER_ARGS} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-vendored
-                 -DVENDORED_BUILD=ON "-DVENDORED_ARGS=-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(ConsumerVendoredBuild PROPERTIES LABELS full TIMEOUT 3600)
+set_tests_properties(ConsumerProject PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "ConsumerProject: SKIPPED")
+option(BRDFGEN_VENDORED_BUILD_TEST "add ConsumerVendoredBuild (label full): the consumer builds brdfgen itself (~12 min on 2 loaded cores)" OFF)
+if(BRDFGEN_VENDORED_BUILD_TEST)
+  add_test(NAME ConsumerVendoredBuild
+           COMMAND ${CMAKE_COMMAND} ${BRDFGEN_CONSUMER_ARGS} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-vendored
+                   -DVENDORED_BUILD=ON "-DVENDORED_ARGS=-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(ConsumerVendoredBuild PROPERTIES LABELS full TIMEOUT 3600
+                       SKIP_REGULAR_EXPRESSION "ConsumerProject: SKIPPED")
+endif()

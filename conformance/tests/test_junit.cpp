@@ -13,6 +13,7 @@
 #include "gen/emitter.h"
 #include "gen/io.h"
 #include "gen/presets.h"
+#include "gen/variant_key.h"
 
 namespace brdfgen {
 namespace {
@@ -127,6 +128,52 @@ TEST(Junit, SyntheticReportValidatesAndCountsMatch) {
             sel.categories.size());
   // Escaped, so it parses (the schema check above), and reads back as written.
   EXPECT_NE(xml.find("llvmpipe &lt;test &amp; &quot;device&quot;&gt;"), std::string::npos);
+}
+
+TEST(Junit, SweepAndCompileHaveACasePerKeyWithTheirFailures) {
+  const auto keys = allValidKeys();
+  ASSERT_GE(keys.size(), 3u);
+  conformance::SweepRequest req;
+  req.keys = {keys[0], keys[1], keys[2]};
+  req.targets = {{Language::glsl, Precision::fp32}, {Language::hlsl, Precision::fp32}};
+  conformance::SweepResult r;
+  r.checks = 6;
+  r.seconds = 2;
+  conformance::CheckResult failing = syntheticResult();
+  r.failures = {{keys[1], {Language::glsl, Precision::fp32}, "", failing},
+                {keys[2], {Language::hlsl, Precision::fp32}, "kernel did not compile: 'x' : undeclared", {}}};
+  conformance::junit::Report report("check");
+  report.addSweep(req, r, "vulkan", "llvmpipe");
+  report.addSkippedSweepTarget(req, Language::glsl, Precision::fp16, "vulkan", "no shaderFloat16");
+  std::string xml = report.xml();
+  fs::path file = scratch("sweep.xml");
+  writeFileAtomically(file.string(), xml);
+  EXPECT_EQ(schemaErrors(file), "") << xml;
+  EXPECT_EQ(countsMismatch(xml), "") << xml;
+  EXPECT_EQ(countOf(xml, "<testsuite "), 3u);
+  EXPECT_EQ(countOf(xml, "<testcase "), 9u);
+  EXPECT_EQ(countOf(xml, "<failure "), 1u);
+  EXPECT_EQ(countOf(xml, "<error "), 1u);
+  EXPECT_EQ(countOf(xml, "<skipped message=\"no shaderFloat16\"/>"), 3u);
+  // The failure is on keys[1] in the glsl suite, named by its categories, with its vectors.
+  const size_t at = xml.find("name=\"" + keys[1].str() + "\">\n      <failure message=\"outside the tolerance: grazing (3 of 100)\"");
+  EXPECT_NE(at, std::string::npos) << xml;
+  EXPECT_LT(at, xml.find("[hlsl, fp32, vulkan]"));
+  EXPECT_NE(xml.find("<error message=\"kernel did not compile: &apos;x&apos; : undeclared\" type=\"could-not-run\">"),
+            std::string::npos) << xml;
+
+  conformance::CompileSummary s;
+  s.failures = {{keys[0], {Language::hlsl, Precision::fp16}, "ERROR: 0:12: 'half' : undeclared"}};
+  conformance::junit::Report compile("compile");
+  compile.addCompile(req.keys, conformance::allTargets(), s);
+  xml = compile.xml();
+  file = scratch("compile.xml");
+  writeFileAtomically(file.string(), xml);
+  EXPECT_EQ(schemaErrors(file), "") << xml;
+  EXPECT_EQ(countsMismatch(xml), "") << xml;
+  EXPECT_EQ(countOf(xml, "<testcase "), 12u);
+  EXPECT_EQ(countOf(xml, "<failure "), 1u);
+  EXPECT_NE(xml.find("compile-keys [hlsl, fp16, glslang+spirv-val]"), std::string::npos) << xml;
 }
 
 TEST(Junit, EscapesMarkupAndControlCharacters) {

@@ -227,7 +227,7 @@ int checkKeySpace(const CheckOptions& o) {
                req.targets.size(), formatDuration(countValidKeys() / keysPerMinute * 60));
   if (!o.json.empty()) {
     nlohmann::json failures = nlohmann::json::array();
-    for (const auto& f : r.failures) {
+    for (const auto& f : std::span(r.failures).first(shown)) {
       nlohmann::json j = f.error.empty() ? conformance::toJson(f.result) : nlohmann::json::object();
       j.update({{"key", f.key.str()}, {"lang", name(f.target.lang)}, {"precision", name(f.target.precision)}});
       if (!f.error.empty()) j["error"] = f.error;
