@@ -73,7 +73,10 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
   const std::string kernelLabel =
       fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, s.result.lang, s.result.precision);
   s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
-                                               : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
+                                               : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel,
+                                                                  req.includeText.empty() || !req.includeOrigin
+                                                                      ? nullptr
+                                                                      : &*req.includeOrigin));
   s.plan = planFor(s.req.key);
   s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
   const auto& cats = vectors::categories();

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct CheckRequest {
   Precision precision = Precision::fp32;
   Api api = Api::vulkan;
   std::string includeText;  // when empty: emitted from the key; else the user's own include
+  std::optional<IncludeOrigin> includeOrigin;  // the user's include's file and -I directories
   vectors::Selection selection = vectors::defaultSelection();
   size_t chunk = 1 << 16;   // vectors per dispatch
   size_t keepFailures = 8;  // first failures kept with their inputs

@@ -2,8 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <mutex>
+
 #include "gen/compiler.h"
 #include "gen/error.h"
+#include "gen/include_file.h"
 
 namespace brdfgen::conformance {
 
@@ -47,7 +53,7 @@ void main()
   return fmt::format(R"(#include "{inc}"
 
 struct BrdfPush {{ uint count; uint seed; }};
-[[vk::push_constant]] BrdfPush brdf_push;
+[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;
 [[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
 [[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
 
@@ -76,26 +82,267 @@ Api apiOf(const std::string& backend) {
   return Api::vulkan;
 }
 
+std::string entryPointSignature(Language lang, Precision prec) {
+  const Syntax s(lang, prec);
+  const std::string r3 = s.identifier("real3"), r = s.identifier("real");
+  return fmt::format("{0} brdf_direct({0} n, {0} v, {0} l, {0} albedo, {1} roughness, {1} metalness, {0} f0)", r3, r);
+}
+
+namespace {
+
+// The include's text with comments blanked (newlines kept), for scanning declarations.
+std::string withoutComments(const std::string& t) {
+  std::string out = t;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out.compare(i, 2, "//") == 0) {
+      while (i < out.size() && out[i] != '\n') out[i++] = ' ';
+    } else if (out.compare(i, 2, "/*") == 0) {
+      const size_t end = out.find("*/", i + 2);
+      const size_t stop = end == std::string::npos ? out.size() : end + 2;
+      for (; i < stop; ++i)
+        if (out[i] != '\n') out[i] = ' ';
+      --i;
+    }
+  }
+  return out;
+}
+
+bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+int lineAt(const std::string& t, size_t at) {
+  return 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// Where `word` first occurs as a whole word, followed (after blanks) by `then` when given.
+size_t findWord(const std::string& code, const std::string& word, const std::string& then = "") {
+  for (size_t at = code.find(word); at != std::string::npos; at = code.find(word, at + 1)) {
+    if (at > 0 && isWordChar(code[at - 1])) continue;
+    size_t end = at + word.size();
+    if (end < code.size() && isWordChar(code[end])) continue;
+    if (!then.empty()) {
+      while (end < code.size() && std::isspace(static_cast<unsigned char>(code[end]))) ++end;
+      if (code.compare(end, then.size(), then) != 0) continue;
+    }
+    return at;
+  }
+  return std::string::npos;
+}
+
+// An include that brings its own entry point: main(), or an HLSL entry point attribute.
+void rejectEntryPoints(const std::string& text, const std::string& shown) {
+  const std::string code = withoutComments(text);
+  if (const size_t at = findWord(code, "main", "("); at != std::string::npos)
+    throw UserError(fmt::format("{}:{}: the include defines main(); the check kernel (and the engine's "
+                                "shader) has its own: remove it",
+                                shown, lineAt(code, at)));
+  for (const char* attr : {"numthreads", "shader"})
+    if (const size_t at = findWord(code, attr, "("); at != std::string::npos && at > 0 &&
+                                                      code.find_last_not_of(" \t", at - 1) != std::string::npos &&
+                                                      code[code.find_last_not_of(" \t", at - 1)] == '[')
+      throw UserError(fmt::format("{}:{}: the include declares an entry point ([{}(...)]); an include "
+                                  "defines functions only: remove it",
+                                  shown, lineAt(code, at), attr));
+}
+
+// A stand-in include with the entry point only: what the kernel declares by itself.
+std::string stubInclude(Language lang, Precision prec) {
+  const Syntax s(lang, prec);
+  return s.prelude() + entryPointSignature(lang, prec) + " { return n; }\n";
+}
+
+CompileRequest kernelRequest(const std::string& includeText, Language lang, Precision prec, const std::string& label,
+                             const std::string& includeName) {
+  CompileRequest req;
+  req.lang = lang;
+  req.source = checkKernelSource(lang, prec, Api::vulkan, includeName);
+  req.label = label;
+  req.includes[includeName] = includeText;
+  // fp32 HLSL as DXC compiles it by default: min16float/half are 32-bit, relaxed precision.
+  req.hlsl16BitTypes = prec == Precision::fp16;
+  return req;
+}
+
+// The kernel's own interface (buffers, push constants, the invocation id): compiled once
+// per target with the stub include.
+const ModuleInterface& kernelInterface(Language lang, Precision prec) {
+  static std::mutex mutex;
+  static std::map<std::pair<Language, Precision>, ModuleInterface> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find({lang, prec});
+  if (it == cache.end()) {
+    const std::string name = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+    const auto words = compile(kernelRequest(stubInclude(lang, prec), lang, prec, "check kernel", name)).words;
+    it = cache.emplace(std::make_pair(lang, prec), moduleInterface(words)).first;
+  }
+  return it->second;
+}
+
+std::string describeStorage(const std::string& sc) {
+  if (sc == "Uniform" || sc == "StorageBuffer") return "a buffer or uniform block";
+  if (sc == "UniformConstant") return "a uniform (sampler, image or texture)";
+  if (sc == "PushConstant") return "a push constant block";
+  if (sc == "Input") return "a shader input";
+  if (sc == "Output") return "a shader output";
+  if (sc == "Workgroup") return "shared (workgroup) memory";
+  return "a variable of storage class " + sc;
+}
+
+// Every interface variable the kernel does not declare itself is the include's.
+void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision prec, const std::string& text,
+                const std::string& shown) {
+  const ModuleInterface& mine = kernelInterface(lang, prec);
+  const ModuleInterface got = moduleInterface(words);
+  if (got.entryPoints.size() > mine.entryPoints.size())
+    throw UserError(shown + ": the include declares an entry point of its own; an include defines "
+                            "functions only: remove it");
+  std::vector<InterfaceVariable> expected = mine.variables;
+  const std::string code = withoutComments(text);
+  for (const auto& v : got.variables) {
+    auto same = std::find(expected.begin(), expected.end(), v);
+    if (same != expected.end()) {
+      expected.erase(same);
+      continue;
+    }
+    // Locate it: the variable's name, else (HLSL globals in $Global, nameless blocks) a member's.
+    std::string shownName = v.name;
+    size_t at = v.name.empty() || v.name[0] == '$' ? std::string::npos : findWord(code, v.name);
+    for (size_t m = 0; at == std::string::npos && m < v.memberNames.size(); ++m)
+      if (!v.memberNames[m].empty() && (at = findWord(code, v.memberNames[m])) != std::string::npos)
+        shownName = v.memberNames[m];
+    if (shownName.empty() || shownName[0] == '$')
+      shownName = v.memberNames.empty() ? v.name : v.memberNames.front();
+    const std::string where = at == std::string::npos ? shown : fmt::format("{}:{}", shown, lineAt(code, at));
+    const bool hlslGlobal = lang == Language::hlsl && v.name.rfind("$Global", 0) == 0;
+    throw UserError(fmt::format(
+        "{}: the include declares {} '{}'; an include may declare no resource, push constant, input or "
+        "output (the kernel ABI: brdf_direct's arguments in, its result out){}",
+        where, hlslGlobal ? "a uniform (an HLSL global without static)" : describeStorage(v.storageClass), shownName,
+        hlslGlobal ? ": make it static const" : ": remove it"));
+  }
+}
+
+// glslang's HLSL front end types several intrinsics as float on half arguments (dot,
+// saturate, lerp, clamp, max, min, pow, sqrt, length, normalize ...): the fp16 include then
+// fails on a conversion or an overload. Say so instead of glslang's raw message.
+bool looksLikeHlslHalfTyping(const std::string& message) {
+  for (const char* m : {"cannot convert", "no matching overloaded function", "ambiguous", "can't convert"})
+    if (message.find(m) != std::string::npos) return true;
+  return false;
+}
+
+std::string compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
+                              const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
+                              std::vector<uint32_t>& words) {
+  CompileRequest req = kernelRequest(includeText, lang, prec, label, includeName);
+  req.userFile = CompileRequest::UserFile{includeName, shown, origin ? origin->dirs : std::vector<std::string>{}};
+  try {
+    words = compile(req).words;
+  } catch (const CompileError& e) {
+    if (e.file == label || e.file.empty()) {
+      // glslang's linker: the kernel's push constant block plus the include's.
+      if (e.message.find("push_constant") != std::string::npos) {
+        const std::string code = withoutComments(includeText);
+        const size_t at = findWord(code, "push_constant");
+        throw UserError(fmt::format("{}{}: the include declares a push constant block; an include may declare no "
+                                    "resource, push constant, input or output (the kernel ABI): remove it",
+                                    shown, at == std::string::npos ? "" : ":" + std::to_string(lineAt(code, at))));
+      }
+      if (e.message.find("brdf_direct") != std::string::npos)
+        throw UserError(shown + " defines no " + entryPointSignature(lang, prec) +
+                        "; the check kernel calls it with these types (" + std::string(name(lang)) + ", " +
+                        std::string(name(prec)) + "): define it with this signature (" + e.message + ")");
+      throw UserError(shown + ": the kernel after the include does not compile: " + e.message +
+                      " (is a brace or #if left open at the end of the include, or does it use a kernel name: "
+                      "brdf_in, brdf_out, brdf_push, brdf_load3?)");
+    }
+    if (lang == Language::hlsl && prec == Precision::fp16 && looksLikeHlslHalfTyping(e.message))
+      throw UserError(e.file + ":" + std::to_string(e.line) + ": " + e.message +
+                      ": glslang's HLSL front end returns float from dot, saturate, lerp, clamp, max, min, pow, "
+                      "sqrt, length and normalize on half arguments: cast the result ((half)dot(a, b)) or write "
+                      "the operation in half (as brdfgen's brdf_dot/brdf_saturate helpers do; docs/backends.md)");
+    throw;
+  }
+  return {};
+}
+
+// The user's text with its nested #include "x" expanded in place, each file between #line
+// directives naming its source-string number (names[n]), for the GL driver, which has no
+// #include. `line0` is the kernel line after the include.
+std::string lineDirective(size_t source, int line) {
+  return fmt::format("#line {} {}\n", source * backends::kPastedLineBase + static_cast<unsigned>(line), source);
+}
+
+std::string expandForGl(const std::string& text, IncludeResolver& resolver, int depth, size_t source,
+                        std::vector<std::string>& names, const std::string& shown) {
+  std::string out = lineDirective(source, 1);
+  size_t start = 0;
+  int line = 1;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    const bool last = end == std::string::npos;
+    if (last) end = text.size();
+    const std::string ln = text.substr(start, end - start);
+    size_t i = ln.find_first_not_of(" \t");
+    bool expanded = false;
+    if (i != std::string::npos && ln[i] == '#') {
+      i = ln.find_first_not_of(" \t", i + 1);
+      if (i != std::string::npos && ln.compare(i, 7, "include") == 0) {
+        const size_t q = ln.find_first_of("\"<", i + 7);
+        const size_t e = q == std::string::npos ? q : ln.find_first_of("\">", q + 1);
+        if (e == std::string::npos)
+          throw UserError(fmt::format("{}:{}: malformed #include", shown, line));
+        const std::string inc = ln.substr(q + 1, e - q - 1);
+        auto r = resolver.resolve(inc, depth + 1);
+        if (!r.error.empty()) throw UserError(fmt::format("{}:{}: {}", shown, line, r.error));
+        if (names.size() >= backends::kMaxPastedFiles)
+          throw UserError(fmt::format("{}:{}: more than {} #include files in all", shown, line,
+                                      backends::kMaxPastedFiles - 2));
+        const size_t child = names.size();
+        names.push_back(r.path);
+        out += expandForGl(r.text, resolver, depth + 1, child, names, r.path);
+        out += "\n" + lineDirective(source, line + 1);
+        expanded = true;
+      }
+    }
+    if (!expanded) out += ln + (last ? "" : "\n");
+    if (last) break;
+    start = end + 1;
+    ++line;
+  }
+  return out;
+}
+
+}  // namespace
+
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
-                                        Api api, const std::string& label) {
+                                        Api api, const std::string& label, const IncludeOrigin* origin) {
   const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+  const std::string shown = origin ? origin->path : includeName;
   backends::KernelSource k;
   k.localSizeX = kLocalSize;
   k.usesFloat16 = prec == Precision::fp16;
   k.label = label;
-  std::string source = checkKernelSource(lang, prec, api, includeName);
-  if (api == Api::opengl) {
-    const std::string directive = "#include \"" + includeName + "\"\n";
-    source.replace(source.find(directive), directive.size(), includeText);
-    k.glsl = std::move(source);
+  if (api == Api::opengl && lang != Language::glsl)
+    throw UserError("the opengl backend runs GLSL only; use --lang glsl");
+  rejectEntryPoints(includeText, shown);
+  // glslang for every api: its errors are located, and the ABI is read from the SPIR-V.
+  std::vector<uint32_t> words;
+  compileUserKernel(includeText, lang, prec, label, includeName, shown, origin, words);
+  enforceAbi(words, lang, prec, includeText, shown);
+  if (api != Api::opengl) {
+    k.spirv = std::move(words);
     return k;
   }
-  CompileRequest req;
-  req.lang = lang;
-  req.source = std::move(source);
-  req.label = label;
-  req.includes[includeName] = includeText;
-  k.spirv = compile(req).words;
+  std::string source = checkKernelSource(lang, prec, api, includeName);
+  const std::string directive = "#include \"" + includeName + "\"\n";
+  const size_t at = source.find(directive);
+  const int after = lineAt(source, at) + 1;  // the kernel's line after the directive
+  IncludeResolver resolver(shown, origin ? origin->dirs : std::vector<std::string>{});
+  k.sourceNames = {label, shown};
+  std::string pasted = expandForGl(includeText, resolver, 0, 1, k.sourceNames, shown);
+  pasted += fmt::format("\n#line {} 0\n", after);
+  source.replace(at, directive.size(), pasted);
+  k.glsl = std::move(source);
   return k;
 }
 

@@ -3,6 +3,7 @@
 // no #include). See conformance/backends/backend.h for the buffer ABI.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "conformance/backends/backend.h"
 #include "gen/syntax.h"
@@ -17,8 +18,25 @@ constexpr uint32_t kLocalSize = 64;
 // A compute shader evaluating brdf_direct once per input record (vectors::BrdfInput).
 std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& includeName);
 
+// Where a user's include came from (check --include FILE -I DIR): errors name `path` and
+// its lines, and its own #include "x" resolve inside `dirs` only (gen/include_file.h).
+struct IncludeOrigin {
+  std::string path;
+  std::vector<std::string> dirs;
+};
+
+// "vec3 brdf_direct(vec3 n, ..., vec3 f0)" spelled for the target.
+std::string entryPointSignature(Language lang, Precision prec);
+
 // Compiles (Vulkan: glslang + SPIRV-Tools) or assembles (OpenGL: text) the check kernel.
+// The include (from `origin`, or the generator when null) is compiled by glslang for
+// every api and held to the kernel ABI: it must define brdf_direct with the entry point's
+// signature and declare no resource, push constant, input, output, entry point or main
+// of its own. Errors are UserErrors "FILE:LINE: ..." naming the include's lines.
+// OpenGL: the include (its nested includes expanded) is pasted between #line directives,
+// so the GL driver's errors name the include's lines too.
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
-                                        Api api, const std::string& label);
+                                        Api api, const std::string& label,
+                                        const IncludeOrigin* origin = nullptr);
 
 }  // namespace brdfgen::conformance

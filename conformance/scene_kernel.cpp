@@ -54,7 +54,7 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
     decl += "layout(std430, binding = 1) writeonly buffer BrdfOutputs { float brdf_out[]; };\n";
     decl += "layout(push_constant) uniform BrdfPush { uint count; uint seed; } brdf_push;\n";
   } else {
-    decl += "struct BrdfPush { uint count; uint seed; };\n[[vk::push_constant]] BrdfPush brdf_push;\n";
+    decl += "struct BrdfPush { uint count; uint seed; };\n[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;\n";
     decl += "[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;\n";
     decl += "[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;\n";
   }

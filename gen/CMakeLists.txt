@@ -15,6 +15,7 @@ add_library(brdfgen_gen STATIC
   emitter.cpp
   sections.cpp
   golden.cpp
+  include_file.cpp
   io.cpp
   pairwise.cpp
   presets.cpp

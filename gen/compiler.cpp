@@ -7,11 +7,14 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include <cctype>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <mutex>
 
 #include "gen/error.h"
+#include "gen/include_file.h"
 
 namespace brdfgen {
 namespace {
@@ -43,24 +46,67 @@ std::string firstError(const std::string& log) {
   return oneLine(log.substr(at, end == std::string::npos ? std::string::npos : end - at));
 }
 
-class VirtualIncluder : public glslang::TShader::Includer {
+// The kernel's virtual includes (from the kernel source only, at depth 1), and the user's
+// nested includes through an IncludeResolver (from the user's file and below).
+class KernelIncluder : public glslang::TShader::Includer {
  public:
-  explicit VirtualIncluder(const std::map<std::string, std::string>& files) : files_(files) {}
-  IncludeResult* includeLocal(const char* name, const char*, size_t) override { return find(name); }
-  IncludeResult* includeSystem(const char* name, const char*, size_t) override { return find(name); }
-  void releaseInclude(IncludeResult* r) override { delete r; }
+  explicit KernelIncluder(const CompileRequest& req) : req_(req) {
+    if (req.userFile) resolver_.emplace(req.userFile->path, req.userFile->dirs);
+  }
+  IncludeResult* includeLocal(const char* name, const char*, size_t depth) override { return find(name, depth); }
+  IncludeResult* includeSystem(const char* name, const char*, size_t depth) override { return find(name, depth); }
+  void releaseInclude(IncludeResult* r) override {
+    if (r) delete static_cast<std::string*>(r->userData);
+    delete r;
+  }
+  std::string lastError;  // the reason of the last include that failed
 
  private:
-  IncludeResult* find(const char* name) {
-    auto it = files_.find(name);
-    if (it == files_.end()) return nullptr;
-    return new IncludeResult(it->first, it->second.data(), it->second.size(), nullptr);
+  IncludeResult* find(const char* name, size_t depth) {
+    if (depth <= 1) {
+      auto it = req_.includes.find(name);
+      if (it != req_.includes.end()) {
+        const bool user = req_.userFile && req_.userFile->name == it->first;
+        return new IncludeResult(user ? req_.userFile->path : it->first, it->second.data(), it->second.size(),
+                                 nullptr);
+      }
+    }
+    if (!resolver_ || depth <= 1) return fail("#include "" + std::string(name) + "": no such file");
+    auto r = resolver_->resolve(name, static_cast<int>(depth) - 1);
+    if (!r.error.empty()) return fail(r.error);
+    auto* text = new std::string(std::move(r.text));
+    return new IncludeResult(r.path, text->data(), text->size(), text);
   }
-  const std::map<std::string, std::string>& files_;
+  IncludeResult* fail(std::string why) {
+    lastError = why;
+    auto* text = new std::string(std::move(why));
+    return new IncludeResult("", text->data(), text->size(), text);
+  }
+  const CompileRequest& req_;
+  std::optional<IncludeResolver> resolver_;
 };
 
-std::string fmt_compile_error(const std::string& label, const std::string& message) {
-  return label + ": glslang: " + message;
+// "ERROR: NAME:LINE: message" -> (NAME, LINE, message).
+CompileError compileError(const std::string& label, const std::string& first, const std::string& includeError) {
+  std::string body = first;
+  if (body.rfind("ERROR: ", 0) == 0) body.erase(0, 7);
+  std::string file;
+  int line = 0;
+  for (size_t at = body.find(':'); at != std::string::npos; at = body.find(':', at + 1)) {
+    size_t d = at + 1;
+    while (d < body.size() && std::isdigit(static_cast<unsigned char>(body[d]))) ++d;
+    if (d > at + 1 && d < body.size() && body[d] == ':') {
+      file = body.substr(0, at);
+      line = std::stoi(body.substr(at + 1, d - at - 1));
+      body.erase(0, d + 1);
+      while (!body.empty() && body.front() == ' ') body.erase(0, 1);
+      break;
+    }
+  }
+  // An include that failed: our reason, not glslang's "Could not process include directive".
+  if (!includeError.empty() && body.find("#include") != std::string::npos) body = includeError;
+  const std::string where = file.empty() ? label : (line ? file + ":" + std::to_string(line) : file);
+  return CompileError(where + ": " + body, file, line, body);
 }
 
 const spv_target_env kTargetEnv = SPV_ENV_VULKAN_1_1;
@@ -82,16 +128,17 @@ SpirvModule compile(const CompileRequest& req) {
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   shader.setEntryPoint("main");
   int messages = EShMsgSpvRules | EShMsgVulkanRules;
-  if (hlsl) messages |= EShMsgReadHlsl | EShMsgHlslEnable16BitTypes | EShMsgHlslLegalization;
-  VirtualIncluder includer(req.includes);
+  if (hlsl) messages |= EShMsgReadHlsl | EShMsgHlslLegalization;
+  if (hlsl && req.hlsl16BitTypes) messages |= EShMsgHlslEnable16BitTypes;
+  KernelIncluder includer(req);
   if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 450, ENoProfile, false, false,
                     static_cast<EShMessages>(messages), includer)) {
-    throw UserError(fmt_compile_error(req.label, firstError(shader.getInfoLog())));
+    throw compileError(req.label, firstError(shader.getInfoLog()), includer.lastError);
   }
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(static_cast<EShMessages>(messages)))
-    throw UserError(fmt_compile_error(req.label, firstError(program.getInfoLog())));
+    throw compileError(req.label, firstError(program.getInfoLog()), "");
   SpirvModule out;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions options;
@@ -128,6 +175,99 @@ std::vector<uint32_t> optimize(const std::vector<uint32_t>& words, const std::st
     throw UserError(label + ": spirv-opt failed: " + oneLine(first));
   validate(out, label + " (optimized)");
   return out;
+}
+
+namespace {
+
+const char* storageClassName(spv::StorageClass c) {
+  switch (c) {
+    case spv::StorageClassUniformConstant: return "UniformConstant";
+    case spv::StorageClassInput: return "Input";
+    case spv::StorageClassUniform: return "Uniform";
+    case spv::StorageClassOutput: return "Output";
+    case spv::StorageClassWorkgroup: return "Workgroup";
+    case spv::StorageClassCrossWorkgroup: return "CrossWorkgroup";
+    case spv::StorageClassPrivate: return "Private";
+    case spv::StorageClassFunction: return "Function";
+    case spv::StorageClassGeneric: return "Generic";
+    case spv::StorageClassPushConstant: return "PushConstant";
+    case spv::StorageClassAtomicCounter: return "AtomicCounter";
+    case spv::StorageClassImage: return "Image";
+    case spv::StorageClassStorageBuffer: return "StorageBuffer";
+    default: return "other";
+  }
+}
+
+struct InterfaceState {
+  std::map<uint32_t, std::string> names;
+  std::map<uint32_t, std::vector<std::string>> members;
+  std::map<uint32_t, uint32_t> pointee;  // pointer type -> pointed-to type
+  std::vector<std::pair<uint32_t, spv::StorageClass>> variables;  // (variable id, pointer type id) order kept
+  std::vector<uint32_t> variableTypes;
+  ModuleInterface out;
+  bool inFunction = false;
+};
+
+std::string literalString(const spv_parsed_instruction_t* inst, uint16_t operand) {
+  return reinterpret_cast<const char*>(inst->words + inst->operands[operand].offset);
+}
+
+spv_result_t interfaceOne(void* user, const spv_parsed_instruction_t* inst) {
+  auto* st = static_cast<InterfaceState*>(user);
+  switch (static_cast<spv::Op>(inst->opcode)) {
+    case spv::OpName:
+      st->names[inst->words[1]] = literalString(inst, 1);
+      break;
+    case spv::OpMemberName: {
+      auto& m = st->members[inst->words[1]];
+      const uint32_t index = inst->words[2];
+      if (m.size() <= index) m.resize(index + 1);
+      m[index] = literalString(inst, 2);
+      break;
+    }
+    case spv::OpEntryPoint:
+      st->out.entryPoints.push_back(literalString(inst, 2));
+      break;
+    case spv::OpTypePointer:
+      st->pointee[inst->result_id] = inst->words[3];
+      break;
+    case spv::OpFunction:
+      st->inFunction = true;
+      break;
+    case spv::OpFunctionEnd:
+      st->inFunction = false;
+      break;
+    case spv::OpVariable: {
+      const auto sc = static_cast<spv::StorageClass>(inst->words[3]);
+      if (st->inFunction || sc == spv::StorageClassFunction || sc == spv::StorageClassPrivate) break;
+      st->variables.emplace_back(inst->result_id, sc);
+      st->variableTypes.push_back(inst->type_id);
+      break;
+    }
+    default:
+      break;
+  }
+  return SPV_SUCCESS;
+}
+
+}  // namespace
+
+ModuleInterface moduleInterface(const std::vector<uint32_t>& words) {
+  InterfaceState st;
+  spv_context ctx = spvContextCreate(kTargetEnv);
+  spvBinaryParse(ctx, &st, words.data(), words.size(), nullptr, interfaceOne, nullptr);
+  spvContextDestroy(ctx);
+  for (size_t i = 0; i < st.variables.size(); ++i) {
+    InterfaceVariable v;
+    v.storageClass = storageClassName(st.variables[i].second);
+    uint32_t type = st.variableTypes[i];
+    if (auto p = st.pointee.find(type); p != st.pointee.end()) type = p->second;
+    if (auto m = st.members.find(type); m != st.members.end()) v.memberNames = m->second;
+    v.name = st.names[st.variables[i].first];
+    if (v.name.empty()) v.name = st.names[type];
+    st.out.variables.push_back(std::move(v));
+  }
+  return st.out;
 }
 
 std::string disassemble(const std::vector<uint32_t>& words) {

@@ -4,9 +4,11 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gen/error.h"
 #include "gen/syntax.h"
 
 namespace brdfgen {
@@ -18,8 +20,31 @@ struct CompileRequest {
   Stage stage = Stage::compute;
   std::string source;            // a complete shader (wrapper + include text)
   std::string label = "shader";  // names the shader in error messages
-  // Virtual files for #include "name" (GLSL) / #include "name" (HLSL).
+  // Virtual files for #include "name" (GLSL) / #include "name" (HLSL), resolvable from
+  // `source` only (not from one another).
   std::map<std::string, std::string> includes;
+  // The user's include (check --include FILE -I DIR): the virtual include `name` is shown
+  // as `path` in errors, and its own #include "x" resolve inside `dirs` only, bounded in
+  // depth and free of cycles (gen/include_file.h).
+  struct UserFile {
+    std::string name, path;
+    std::vector<std::string> dirs;
+  };
+  std::optional<UserFile> userFile;
+  // HLSL: half/min16float as 16-bit types (DXC's -enable-16bit-types). Off, they are
+  // 32-bit floats with RelaxedPrecision, as DXC compiles them by default.
+  bool hlsl16BitTypes = true;
+};
+
+// A front-end error, located: the file glslang names (a virtual include's shown name, a
+// nested include's path, or the label) and its line (0 when glslang gives none).
+class CompileError : public UserError {
+ public:
+  CompileError(const std::string& what, std::string file, int line, std::string message)
+      : UserError(what), file(std::move(file)), line(line), message(std::move(message)) {}
+  std::string file;
+  int line;
+  std::string message;  // glslang's text after the location
 };
 
 struct SpirvModule {
@@ -38,6 +63,21 @@ void validate(const std::vector<uint32_t>& words, const std::string& label);
 
 // spirv-opt's performance recipe (-O), then validated again.
 std::vector<uint32_t> optimize(const std::vector<uint32_t>& words, const std::string& label);
+
+// Module-scope variables a shader shares with the outside (every storage class but
+// Function and Private: buffers, uniforms, samplers, images, push constants, inputs,
+// outputs, workgroup memory), read from the SPIR-V.
+struct InterfaceVariable {
+  std::string name;          // OpName of the variable; for a nameless block, its type's
+  std::string storageClass;  // "Uniform", "PushConstant", "Input", ...
+  std::vector<std::string> memberNames;  // of a block, for locating `$Global` members
+  bool operator==(const InterfaceVariable& o) const { return name == o.name && storageClass == o.storageClass; }
+};
+struct ModuleInterface {
+  std::vector<InterfaceVariable> variables;
+  std::vector<std::string> entryPoints;
+};
+ModuleInterface moduleInterface(const std::vector<uint32_t>& words);
 
 std::string disassemble(const std::vector<uint32_t>& words);
 

@@ -34,12 +34,20 @@ struct DeviceInfo {
   bool shaderFloat16 = false;  // can run the fp16 variants
 };
 
+constexpr unsigned kPastedLineBase = 10000000;  // above any include's line count (1 MiB cap)
+constexpr size_t kMaxPastedFiles = 200;         // 200 * kPastedLineBase < 2^31
+
 struct KernelSource {
   std::vector<uint32_t> spirv;  // Vulkan: a validated compute module, entry point "main"
   std::string glsl;             // OpenGL: a complete "#version 450" compute shader
   uint32_t localSizeX = 64;
   bool usesFloat16 = false;     // needs shaderFloat16 (Vulkan) — the GL backend refuses
   std::string label;            // for error messages and the pipeline cache
+  // OpenGL: the files pasted into `glsl` (0: the kernel itself). File k's line L is
+  // numbered k * kPastedLineBase + L by a #line directive (Mesa reports the line of a
+  // #line but not its source-string number), so the driver's "0:LINE(COL): error" names
+  // the user's include and its line.
+  std::vector<std::string> sourceNames;
   // CPU backend: the computation itself, on the host (inputs, outputs, count).
   std::function<void(std::span<const float>, std::span<float>, uint32_t)> host;
 };

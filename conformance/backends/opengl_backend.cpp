@@ -95,6 +95,36 @@ std::string lower(std::string s) {
   return s;
 }
 
+// Mesa's "S:LINE(COL): error: message" where LINE (or S) comes from the #line directives
+// around the kernel's include (conformance/kernel.cpp, backend.h's kPastedLineBase): "FILE:LINE: message". Empty when the
+// first error is in the kernel itself or the log has another form.
+std::string locatedError(std::string_view log, const std::vector<std::string>& names) {
+  const size_t at = log.find("error:");
+  if (at == std::string_view::npos) return "";
+  size_t begin = log.rfind('\n', at);
+  begin = begin == std::string_view::npos ? 0 : begin + 1;
+  size_t end = log.find('\n', at);
+  std::string_view line = log.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin);
+  unsigned source = 0, number = 0;
+  size_t i = 0;
+  auto digits = [&](unsigned& v) {
+    const size_t s0 = i;
+    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) v = v * 10 + (line[i++] - '0');
+    return i > s0;
+  };
+  if (!digits(source) || i >= line.size() || line[i++] != ':' || !digits(number)) return "";
+  if (source == 0) {
+    source = number / kPastedLineBase;
+    number %= kPastedLineBase;
+  }
+  if (source == 0 || source >= names.size()) return "";
+  size_t msg = line.find("error:") + 6;
+  while (msg < line.size() && line[msg] == ' ') ++msg;
+  std::string text(line.substr(msg));
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return names[source] + ":" + std::to_string(number) + ": " + text;
+}
+
 // Info logs are multi-line and the CLI prints errors on one line: keep the first few
 // non-empty lines, joined, and cap the length.
 std::string condenseLog(std::string_view log) {
@@ -600,6 +630,8 @@ class GlBackend final : public Backend {
     if (!ok) {
       std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
       gl.DeleteShader(shader);
+      if (std::string located = locatedError(log, kernel.sourceNames); !located.empty())
+        throw UserError(located + " (OpenGL '" + ctx_->info.name + "')");
       throw UserError(fmt::format("kernel '{}' does not compile on OpenGL '{}': {}", kernel.label,
                                   ctx_->info.name, condenseLog(log)));
     }

@@ -60,7 +60,7 @@ void main()
   return fmt::format(R"(#include "{inc}"
 
 struct BrdfPush {{ uint count; uint seed; uint base; }};
-[[vk::push_constant]] BrdfPush brdf_push;
+[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;
 [[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
 [[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
 

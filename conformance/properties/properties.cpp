@@ -58,10 +58,11 @@ double allowance(const Judgement& j, int c) {
 // One include loaded on the device, run without judging.
 class DeviceEval {
  public:
-  DeviceEval(const std::string& include, const PropertyTarget& t, backends::Backend& b, const std::string& what) {
+  DeviceEval(const std::string& include, const PropertyTarget& t, backends::Backend& b, const std::string& what,
+             const IncludeOrigin* origin = nullptr) {
     const std::string label = fmt::format("{} {} ({}, {})", t.label.empty() ? "variant" : t.label, what,
                                           name(t.lang), name(t.precision));
-    program_ = b.load(buildCheckKernel(include, t.lang, t.precision, t.api, label));
+    program_ = b.load(buildCheckKernel(include, t.lang, t.precision, t.api, label, origin));
   }
   std::vector<float> operator()(std::span<const vectors::BrdfInput> in) {
     std::vector<float> out(in.size() * vectors::kOutputFloats);
@@ -148,7 +149,8 @@ struct PropertyRun::State {
       direct = std::make_unique<DeviceEval>(
           target.includeText.empty() ? emitInclude(key, {target.lang, target.precision, target.label}).text
                                      : target.includeText,
-          target, *backend, "brdf_direct");
+          target, *backend, "brdf_direct",
+          target.includeText.empty() || !target.includeOrigin ? nullptr : &*target.includeOrigin);
     return *direct;
   }
   DeviceEval& termsEval() {

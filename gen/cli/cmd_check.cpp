@@ -20,7 +20,9 @@ namespace brdfgen::cli {
 namespace {
 struct CheckOptions {
   VariantOptions variants;
-  std::string backend = "vulkan", device, include, json;
+  std::string backend = "vulkan", device, json;
+  IncludeOptions include;
+  bool allowSkip = false;
   std::vector<std::string> categories;
   uint64_t count = 100000, seed = 1;
   size_t failures = 8;
@@ -56,6 +58,7 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   req.precision = s.precision;
   req.api = api;
   req.includeText = include;
+  if (!include.empty()) req.includeOrigin = o.include.origin();
   req.selection = selectionOf(o);
   req.keepFailures = o.failures;
   return req;
@@ -67,9 +70,11 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
   const auto api = conformance::apiOf(o.backend);
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
+  std::vector<std::string> skipped;
   for (const auto& s : selections) {
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
+      skipped.push_back(fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
       continue;
     }
     Progress bar(fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision)));
@@ -82,6 +87,7 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     allPassed = allPassed && result.passed();
     report.push_back(conformance::toJson(result));
   }
+  if (report.empty()) return nothingRan(skipped, o.allowSkip);
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
   return allPassed ? 0 : 1;
 }
@@ -111,6 +117,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     throw UserError("no device backend is available (" + unavailable["vulkan"] + ")");
   // One table per key x precision; the language of a selection is replaced by the paths'.
   std::vector<std::pair<Selected, std::string>> seen;
+  std::vector<std::string> allSkipped;
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
   for (const auto& sel : selections) {
@@ -125,10 +132,12 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
       s.lang = p.lang;
       if (unavailable.count(p.backend)) {
         skipped.push_back(p.name + ": " + unavailable[p.backend]);
+        allSkipped.push_back(fmt::format("{} [{}] {}", sel.label(), name(sel.precision), skipped.back()));
         continue;
       }
       if (const std::string why = whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision); !why.empty()) {
         skipped.push_back(p.name + ": " + why);
+        allSkipped.push_back(fmt::format("{} [{}] {}", sel.label(), name(sel.precision), skipped.back()));
         continue;
       }
       requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), ""));
@@ -150,6 +159,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     }
     fmt::print("\n");
   }
+  if (report.empty()) return nothingRan(allSkipped, o.allowSkip);
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
   return allPassed ? 0 : 1;
 }
@@ -157,7 +167,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
 // --full / --limit N: every (key, target) checked on several threads; the rate and the
 // projected time for the whole key space.
 int checkKeySpace(const CheckOptions& o) {
-  if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || !o.include.empty())
+  if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || o.include.given())
     throw UserError("--full/--limit pick the keys themselves: drop --preset, --variant and --include");
   if (o.backend == "all") throw UserError("--full/--limit run on one backend: use --backend vulkan, opengl or cpu");
   auto backend = backends::openBackend(o.backend, o.device);
@@ -182,7 +192,10 @@ int checkKeySpace(const CheckOptions& o) {
       req.targets.push_back({lang, prec});
       names += (names.empty() ? "" : ", ") + t;
     }
-  if (req.targets.empty()) throw UserError("no target can run on " + backend->device().name + ": " + skipped[0]);
+  if (req.targets.empty()) {
+    for (auto& s : skipped) s += " on " + backend->device().name;
+    return nothingRan(skipped, o.allowSkip);
+  }
   const uint64_t perCheck = vectors::VectorStream(req.selection).total();
   fmt::print("check: {} keys ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n",
              req.keys.size(), what, countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
@@ -235,12 +248,14 @@ int checkKeySpace(const CheckOptions& o) {
 int runChecks(const CheckOptions& o) {
   if (o.full || o.limit > 0) return checkKeySpace(o);
   const auto selections = o.variants.expand();
-  if (!o.include.empty() && selections.size() != 1)
+  if (!o.include.given() && !o.include.dirs.empty())
+    throw UserError("-I DIR goes with --include FILE: it is where FILE's own #include files are");
+  if (o.include.given() && selections.size() != 1)
     throw UserError("--include checks one include: give one --preset or --variant, one --lang and one --precision");
-  if (!o.include.empty() && (o.backend == "all" || o.backend == "cpu"))
+  if (o.include.given() && (o.backend == "all" || o.backend == "cpu"))
     throw UserError("--include runs your include on a device: use --backend vulkan or opengl");
   if (o.backend == "all") return checkAcrossBackends(o, selections);
-  return checkOnOneBackend(o, selections, o.include.empty() ? "" : readTextFile(o.include, "include"));
+  return checkOnOneBackend(o, selections, o.include.given() ? o.include.load(selections.front()).text : "");
 }
 }  // namespace
 
@@ -255,8 +270,9 @@ void addCheck(CLI::App& app, Runner& run) {
   cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
   cmd->add_option("--category", o->categories, "vector categories to run, repeatable (default: all)");
-  cmd->add_option("--include", o->include,
-                  "check your own include (defining brdf_direct) against --preset/--variant's reference");
+  o->include.add(*cmd, "check your own include (defining brdf_direct) against --preset/--variant's reference");
+  cmd->add_flag("--allow-skip", o->allowSkip,
+                "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
   cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
   auto* full = cmd->add_flag("--full", o->full,
@@ -267,6 +283,7 @@ void addCheck(CLI::App& app, Runner& run) {
   full->excludes(limit);
   cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
   cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)");
+  cmd->footer(kExitCodesHelp);
   auto* vectorsOption = cmd->get_option("--vectors");
   cmd->callback([&run, o, vectorsOption] {
     o->countGiven = vectorsOption->count() > 0;

@@ -18,7 +18,9 @@ namespace {
 
 struct PropertiesOptions {
   VariantOptions variants;
-  std::string backend = "vulkan", device, json, include;
+  std::string backend = "vulkan", device, json;
+  IncludeOptions include;
+  bool allowSkip = false;
   uint64_t vectors = 20000, seed = 1;
 };
 
@@ -74,10 +76,12 @@ int runProperties(const PropertiesOptions& o) {
     throw UserError("properties run on a device: use --backend vulkan or opengl, not '" + o.backend + "'");
   const auto selections = o.variants.expand();
   std::string include;
-  if (!o.include.empty()) {
+  if (!o.include.given() && !o.include.dirs.empty())
+    throw UserError("-I DIR goes with --include FILE: it is where FILE's own #include files are");
+  if (o.include.given()) {
     if (selections.size() != 1)
       throw UserError("--include measures one include: give one --preset or --variant, one --lang and one --precision");
-    include = readTextFile(o.include, "include");
+    include = o.include.load(selections.front()).text;
   }
   auto backend = backends::openBackend(o.backend, o.device);
   const auto api = conformance::apiOf(o.backend);
@@ -86,12 +90,16 @@ int runProperties(const PropertiesOptions& o) {
   points.seed = o.seed;
   bool allHold = true;
   nlohmann::json report = nlohmann::json::array();
+  std::vector<std::string> skipped;
+  size_t ran = 0;
   for (const auto& s : selections) {
     const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{}: skipped: {}\n\n", title, why);
+      skipped.push_back(title + " on " + o.backend + ": " + why);
       continue;
     }
+    ++ran;
     conformance::PropertyTarget target;
     target.key = s.key;
     target.label = s.label();
@@ -99,6 +107,7 @@ int runProperties(const PropertiesOptions& o) {
     target.precision = s.precision;
     target.api = api;
     target.includeText = include;
+    if (!include.empty()) target.includeOrigin = o.include.origin();
     target.hasProbe = include.empty();
     conformance::PropertyRun run(target, *backend);
     const auto rows = conformance::measureProperties(run, points);
@@ -121,6 +130,7 @@ int runProperties(const PropertiesOptions& o) {
     for (const auto& n : notes) fmt::print("    {}\n", n);
     fmt::print("\n");
   }
+  if (ran == 0) return nothingRan(skipped, o.allowSkip);
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
   return allHold ? 0 : 1;
 }
@@ -137,8 +147,10 @@ void addProperties(CLI::App& app, Runner& run) {
   cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)");
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
   cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
-  cmd->add_option("--include", o->include,
-                  "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
+  o->include.add(*cmd, "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
+  cmd->add_flag("--allow-skip", o->allowSkip,
+                "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
+  cmd->footer(kExitCodesHelp);
   cmd->callback([&run, o] { run = [o] { return runProperties(*o); }; });
 }
 

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "gen/cli/commands.h"
+#include "gen/cli/options.h"
 #include "gen/error.h"
 #include "gen/version.h"
 
@@ -22,6 +23,13 @@ int main(int argc, char** argv) {
   brdfgen::cli::addCompile(app, run);
   brdfgen::cli::addGolden(app, run);
   brdfgen::cli::addProperties(app, run);
+  app.footer(brdfgen::cli::kExitCodesHelp);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_footer().empty())
+      sub->footer(sub->get_name() == "compile" || sub->get_name() == "golden" || sub->get_name() == "compare"
+                      ? "Exit status: 0 done and every check passed; 1 a check failed; 2 bad input or error (one "
+                        "line on stderr, nothing written)."
+                      : "Exit status: 0 done; 2 bad input or error (one line on stderr, nothing written).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -43,6 +51,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fflush(stdout);
     fmt::print(stderr, "brdfgen: internal error: {}\n", e.what());
-    return 3;
+    return 2;  // an error; 3 means nothing ran (every run skipped)
   }
 }

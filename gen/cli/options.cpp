@@ -125,6 +125,41 @@ std::string formatDuration(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
+void IncludeOptions::add(CLI::App& cmd, const std::string& help) {
+  cmd.add_option("--include", file, help);
+  cmd.add_option("-I", dirs,
+                 "directory for the #include \"x\" of your include, repeatable; nothing outside these directories "
+                 "is read")
+      ->type_name("DIR");
+}
+
+UserInclude IncludeOptions::load(const Selected& sel) const {
+  UserInclude u = loadUserInclude(file, dirs);
+  for (const auto& n : u.notes) fmt::print(stderr, "brdfgen: {}\n", n);
+  const conformance::IncludeOrigin o = origin();
+  conformance::buildCheckKernel(u.text, sel.lang, sel.precision, conformance::Api::vulkan,
+                                fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
+  return u;
+}
+
+int nothingRan(const std::vector<std::string>& skipped, bool allowSkip) {
+  std::string list;
+  for (const auto& s : skipped) list += (list.empty() ? "" : "; ") + s;
+  std::fflush(stdout);
+  if (allowSkip) {
+    fmt::print(stderr, "brdfgen: note: nothing ran (--allow-skip): {}\n", list);
+    return 0;
+  }
+  fmt::print(stderr, "brdfgen: nothing ran: every requested run was skipped: {} (exit 3; --allow-skip accepts this)\n",
+             list);
+  return 3;
+}
+
+const char* const kExitCodesHelp =
+    "Exit status: 0 at least one run executed and every run passed; 1 a run failed (a vector outside its "
+    "tolerance, a claimed property that does not hold); 2 bad input or error (one line on stderr, nothing "
+    "written); 3 nothing ran: every requested run was skipped (--allow-skip makes that 0).";
+
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel) {
   return conformance::buildCheckKernel(includeText, sel.lang, sel.precision, conformance::Api::vulkan,
                                        sel.label() + "." + std::string(name(sel.lang)))

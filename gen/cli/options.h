@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
+#include "conformance/kernel.h"
+#include "gen/include_file.h"
 #include "gen/syntax.h"
 #include "gen/variant_key.h"
 
@@ -43,6 +45,26 @@ std::string formatDuration(double seconds);
 // Why `backend` (its name, as --backend takes it) cannot run this language and precision
 // on its device, or "" when it can.
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
+
+// --include FILE and -I DIR (check, properties): the user's include, read and compiled
+// up front (gen/include_file.h, conformance/kernel.h), so bad input is exit 2 before any
+// device work, even when every run would be skipped.
+struct IncludeOptions {
+  std::string file;
+  std::vector<std::string> dirs;
+  void add(CLI::App& cmd, const std::string& help);
+  bool given() const { return !file.empty(); }
+  // Reads FILE, prints its notes on stderr, and compiles it for `sel`'s target.
+  UserInclude load(const Selected& sel) const;
+  conformance::IncludeOrigin origin() const { return {file, dirs}; }
+};
+
+// Runs that could not run: exit 3 with one line on stderr naming them, or 0 with
+// --allow-skip. `ran` runs executed; `skipped` "what: why" for each skipped one.
+int nothingRan(const std::vector<std::string>& skipped, bool allowSkip);
+
+// The exit status paragraph of --help.
+extern const char* const kExitCodesHelp;
 
 // Wraps the include in the check kernel and compiles + validates it (no device needed).
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
