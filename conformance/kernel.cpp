@@ -230,7 +230,7 @@ bool looksLikeHlslHalfTyping(const std::string& message) {
   return false;
 }
 
-std::string compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
+void compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
                               const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
                               std::vector<uint32_t>& words) {
   CompileRequest req = kernelRequest(includeText, lang, prec, label, includeName);
@@ -262,7 +262,6 @@ std::string compileUserKernel(const std::string& includeText, Language lang, Pre
                       "the operation in half (as brdfgen's brdf_dot/brdf_saturate helpers do; docs/backends.md)");
     throw;
   }
-  return {};
 }
 
 // The user's text with its nested #include "x" expanded in place, each file between #line

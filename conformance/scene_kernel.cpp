@@ -136,6 +136,7 @@ backends::KernelSource buildSceneKernel(const Scene& scene, const SceneInclude& 
   req.source = sceneKernelSource(scene, inc, includeName, table);
   req.label = label;
   req.includes[includeName] = inc.emitted.text;
+  req.hlsl16BitTypes = inc.precision == Precision::fp16;  // fp32 HLSL as DXC compiles it by default
   k.spirv = compile(req).words;
   return k;
 }

@@ -110,6 +110,7 @@ backends::KernelSource buildTimingKernel(const std::string& includeText, Languag
   req.source = timingKernelSource(lang, prec, includeName);
   req.label = label;
   req.includes[includeName] = includeText;
+  req.hlsl16BitTypes = prec == Precision::fp16;  // fp32 HLSL as DXC compiles it by default
   backends::KernelSource k;
   k.spirv = optimize(compile(req).words, label);
   k.localSizeX = kTimingLocalSize;

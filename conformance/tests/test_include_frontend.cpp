@@ -327,8 +327,8 @@ TEST_F(IncludeFrontEnd, HlslHalfIntrinsicTypingIsExplained) {
   const auto r = runCli("check --preset lecture --lang hlsl --precision fp16 --vectors 64 --include " + f);
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
-  if (r.err.find("glslang's HLSL front end returns float") == std::string::npos)
-    GTEST_SKIP() << "this glslang types the expression: " << r.err;  // see docs/backends.md
+  // Debian 12's glslang (12.0) has the gap (docs/backends.md); a newer one may not.
+  EXPECT_NE(r.err.find("glslang's HLSL front end returns float"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(f + ":4: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(half)dot(a, b)"), std::string::npos) << r.err;
 }
