@@ -90,11 +90,14 @@ std::string entryPointSignature(Language lang, Precision prec) {
 
 namespace {
 
-// The include's text with comments blanked (newlines kept), for scanning declarations.
+// The include's text with comments and "strings" (#include names) blanked, newlines
+// kept, for scanning declarations.
 std::string withoutComments(const std::string& t) {
   std::string out = t;
   for (size_t i = 0; i < out.size(); ++i) {
-    if (out.compare(i, 2, "//") == 0) {
+    if (out[i] == '"') {
+      for (++i; i < out.size() && out[i] != '"' && out[i] != '\n'; ++i) out[i] = ' ';
+    } else if (out.compare(i, 2, "//") == 0) {
       while (i < out.size() && out[i] != '\n') out[i++] = ' ';
     } else if (out.compare(i, 2, "/*") == 0) {
       const size_t end = out.find("*/", i + 2);
@@ -113,9 +116,10 @@ int lineAt(const std::string& t, size_t at) {
   return 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
-// Where `word` first occurs as a whole word, followed (after blanks) by `then` when given.
-size_t findWord(const std::string& code, const std::string& word, const std::string& then = "") {
-  for (size_t at = code.find(word); at != std::string::npos; at = code.find(word, at + 1)) {
+// Where `word` first occurs as a whole word at or after `from`, followed (after blanks) by
+// `then` when given.
+size_t findWordFrom(const std::string& code, const std::string& word, size_t from, const std::string& then = "") {
+  for (size_t at = code.find(word, from); at != std::string::npos; at = code.find(word, at + 1)) {
     if (at > 0 && isWordChar(code[at - 1])) continue;
     size_t end = at + word.size();
     if (end < code.size() && isWordChar(code[end])) continue;
@@ -126,6 +130,9 @@ size_t findWord(const std::string& code, const std::string& word, const std::str
     return at;
   }
   return std::string::npos;
+}
+size_t findWord(const std::string& code, const std::string& word, const std::string& then = "") {
+  return findWordFrom(code, word, 0, then);
 }
 
 // An include that brings its own entry point: main(), or an HLSL entry point attribute.
@@ -189,7 +196,7 @@ std::string describeStorage(const std::string& sc) {
 
 // Every interface variable the kernel does not declare itself is the include's.
 void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision prec, const std::string& text,
-                const std::string& shown) {
+                const std::string& shown, const std::vector<std::pair<std::string, std::string>>& nested) {
   const ModuleInterface& mine = kernelInterface(lang, prec);
   const ModuleInterface got = moduleInterface(words);
   if (got.entryPoints.size() > mine.entryPoints.size())
@@ -203,15 +210,43 @@ void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision pre
       expected.erase(same);
       continue;
     }
-    // Locate it: the variable's name, else (HLSL globals in $Global, nameless blocks) a member's.
-    std::string shownName = v.name;
-    size_t at = v.name.empty() || v.name[0] == '$' ? std::string::npos : findWord(code, v.name);
-    for (size_t m = 0; at == std::string::npos && m < v.memberNames.size(); ++m)
-      if (!v.memberNames[m].empty() && (at = findWord(code, v.memberNames[m])) != std::string::npos)
-        shownName = v.memberNames[m];
-    if (shownName.empty() || shownName[0] == '$')
+    // Locate it: the variable's name, else (HLSL globals in $Global, nameless blocks) a
+    // member's, in the user's file, then in its nested includes.
+    std::string shownName = v.name, where = shown;
+    std::vector<std::pair<std::string, std::string>> files = {{shown, code}};
+    for (const auto& [path, t] : nested) files.emplace_back(path, withoutComments(t));
+    // First pass: an occurrence on a line that declares storage; second: any occurrence.
+    bool found = false;
+    for (int pass = 0; pass < 2 && !found; ++pass)
+      for (const auto& [path, c] : files) {
+        auto accept = [&](size_t at) {
+          if (pass == 1) return true;
+          const size_t b = c.rfind('\n', at), e = c.find('\n', at);
+          const std::string line = c.substr(b == std::string::npos ? 0 : b + 1,
+                                            e == std::string::npos ? std::string::npos : e - (b == std::string::npos ? 0 : b + 1));
+          for (const char* kw : {"uniform", "buffer", "shared", "in", "out", "push_constant", "cbuffer", "tbuffer",
+                                 "groupshared", "Buffer", "Texture", "Sampler", "sampler", "image"})
+            if (line.find(kw) != std::string::npos && findWord(line, kw) != std::string::npos) return true;
+          return line.find("Texture") != std::string::npos || line.find("Buffer<") != std::string::npos;
+        };
+        size_t at = std::string::npos;
+        auto search = [&](const std::string& word) {
+          for (size_t from = 0; (from = findWordFrom(c, word, from)) != std::string::npos; ++from)
+            if (accept(from)) return from;
+          return std::string::npos;
+        };
+        if (!v.name.empty() && v.name[0] != '$') at = search(v.name);
+        for (size_t m = 0; at == std::string::npos && m < v.memberNames.size(); ++m)
+          if (!v.memberNames[m].empty() && (at = search(v.memberNames[m])) != std::string::npos)
+            shownName = v.memberNames[m];
+        if (at != std::string::npos) {
+          where = fmt::format("{}:{}", path, lineAt(c, at));
+          found = true;
+          break;
+        }
+      }
+    if (!found && (shownName.empty() || shownName[0] == '$'))
       shownName = v.memberNames.empty() ? v.name : v.memberNames.front();
-    const std::string where = at == std::string::npos ? shown : fmt::format("{}:{}", shown, lineAt(code, at));
     const bool hlslGlobal = lang == Language::hlsl && v.name.rfind("$Global", 0) == 0;
     throw UserError(fmt::format(
         "{}: the include declares {} '{}'; an include may declare no resource, push constant, input or "
@@ -232,11 +267,13 @@ bool looksLikeHlslHalfTyping(const std::string& message) {
 
 void compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
                               const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
-                              std::vector<uint32_t>& words) {
+                              std::vector<uint32_t>& words, std::vector<std::pair<std::string, std::string>>& nested) {
   CompileRequest req = kernelRequest(includeText, lang, prec, label, includeName);
   req.userFile = CompileRequest::UserFile{includeName, shown, origin ? origin->dirs : std::vector<std::string>{}};
   try {
-    words = compile(req).words;
+    auto module = compile(req);
+    words = std::move(module.words);
+    nested = std::move(module.nestedFiles);
   } catch (const CompileError& e) {
     if (e.file == label || e.file.empty()) {
       // glslang's linker: the kernel's push constant block plus the include's.
@@ -326,8 +363,9 @@ backends::KernelSource buildCheckKernel(const std::string& includeText, Language
   rejectEntryPoints(includeText, shown);
   // glslang for every api: its errors are located, and the ABI is read from the SPIR-V.
   std::vector<uint32_t> words;
-  compileUserKernel(includeText, lang, prec, label, includeName, shown, origin, words);
-  enforceAbi(words, lang, prec, includeText, shown);
+  std::vector<std::pair<std::string, std::string>> nested;
+  compileUserKernel(includeText, lang, prec, label, includeName, shown, origin, words, nested);
+  enforceAbi(words, lang, prec, includeText, shown, nested);
   if (api != Api::opengl) {
     k.spirv = std::move(words);
     return k;

@@ -60,6 +60,7 @@ class KernelIncluder : public glslang::TShader::Includer {
     delete r;
   }
   std::string lastError;  // the reason of the last include that failed
+  std::vector<std::pair<std::string, std::string>> nested;  // (shown path, text) read
 
  private:
   IncludeResult* find(const char* name, size_t depth) {
@@ -74,6 +75,7 @@ class KernelIncluder : public glslang::TShader::Includer {
     if (!resolver_ || depth <= 1) return fail("#include "" + std::string(name) + "": no such file");
     auto r = resolver_->resolve(name, static_cast<int>(depth) - 1);
     if (!r.error.empty()) return fail(r.error);
+    nested.emplace_back(r.path, r.text);
     auto* text = new std::string(std::move(r.text));
     return new IncludeResult(r.path, text->data(), text->size(), text);
   }
@@ -144,6 +146,7 @@ SpirvModule compile(const CompileRequest& req) {
   glslang::SpvOptions options;
   options.validate = false;  // we run SPIRV-Tools ourselves, with its message
   glslang::GlslangToSpv(*program.getIntermediate(stage), out.words, &logger, &options);
+  out.nestedFiles = std::move(includer.nested);
   out.compileMs = msSince(t0);
   auto t1 = Clock::now();
   validate(out.words, req.label);

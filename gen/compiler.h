@@ -51,6 +51,8 @@ struct SpirvModule {
   std::vector<uint32_t> words;
   double compileMs = 0;   // front end + SPIR-V generation
   double validateMs = 0;
+  // The user's nested includes that were read (shown path, text), in order.
+  std::vector<std::pair<std::string, std::string>> nestedFiles;
 };
 
 // Vulkan 1.1 / SPIR-V 1.3 for both languages: glslang's HLSL front end emits

@@ -268,6 +268,13 @@ TEST_F(IncludeFrontEnd, DeclaredResourcesAreRejectedWithTheirLine) {
     expectError(r, f + ":" + std::to_string(lineOf(text, c.decl)) + ": ");
     EXPECT_NE(r.err.find(c.error), std::string::npos) << r.err;
   }
+  // in a nested include: located there
+  write("lib/extra.glsl", "// extra\nlayout(set = 0, binding = 2) uniform BrdfExtra { float k; } extra;\n");
+  std::string nested = lecture();
+  nested.insert(nested.rfind("return ") + 7, "extra.k * ");
+  const std::string fn = write("nested.glsl", "#include \"extra.glsl\"\n" + nested);
+  expectError(runCli(check(fn, "-I " + (dir_ / "lib").string())),
+              (dir_ / "lib" / "extra.glsl").string() + ":2: the include declares a buffer or uniform block 'extra'");
   // main() of its own, and in HLSL a non-static global (a uniform in $Global) or an entry point
   std::string withMain = lecture() + "\nvoid main() {}\n";
   const std::string fm = write("main.glsl", withMain);
