@@ -156,7 +156,10 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
     s.program = backends::fragmentCheckProgram(backend, buildFragmentCheckKernel(include, req.lang, req.precision, kernelLabel));
   } else {
     s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
-                                                 : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel));
+                                                 : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel,
+                                                                    req.includeText.empty() || !req.includeOrigin
+                                                                        ? nullptr
+                                                                        : &*req.includeOrigin));
   }
   s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
   s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs);

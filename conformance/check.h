@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@ struct CheckRequest {
   Api api = Api::vulkan;
   Stage stage = Stage::compute;  // fragment: the same vectors through a fragment shader (Vulkan only)
   std::string includeText;  // when empty: emitted from the key; else the user's own include
+  std::optional<IncludeOrigin> includeOrigin;  // the user's include's file and -I directories
   vectors::Selection selection = vectors::defaultSelection();
   size_t chunk = 1 << 16;   // vectors per dispatch
   size_t keepFailures = 8;  // first failures kept with their inputs

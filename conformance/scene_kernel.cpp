@@ -54,7 +54,7 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
     decl += "layout(std430, binding = 1) writeonly buffer BrdfOutputs { float brdf_out[]; };\n";
     decl += "layout(push_constant) uniform BrdfPush { uint count; uint seed; } brdf_push;\n";
   } else {
-    decl += "struct BrdfPush { uint count; uint seed; };\n[[vk::push_constant]] BrdfPush brdf_push;\n";
+    decl += "struct BrdfPush { uint count; uint seed; };\n[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;\n";
     decl += "[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;\n";
     decl += "[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;\n";
   }
@@ -136,6 +136,7 @@ backends::KernelSource buildSceneKernel(const Scene& scene, const SceneInclude& 
   req.source = sceneKernelSource(scene, inc, includeName, table);
   req.label = label;
   req.includes[includeName] = inc.emitted.text;
+  req.hlsl16BitTypes = inc.precision == Precision::fp16;  // fp32 HLSL as DXC compiles it by default
   k.spirv = compile(req).words;
   return k;
 }

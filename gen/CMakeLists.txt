@@ -16,6 +16,7 @@ add_library(brdfgen_gen STATIC
   equivalence.cpp
   sections.cpp
   golden.cpp
+  include_file.cpp
   io.cpp
   pairwise.cpp
   presets.cpp

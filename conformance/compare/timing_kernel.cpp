@@ -60,7 +60,7 @@ void main()
   return fmt::format(R"(#include "{inc}"
 
 struct BrdfPush {{ uint count; uint seed; uint base; }};
-[[vk::push_constant]] BrdfPush brdf_push;
+[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;
 [[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
 [[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
 
@@ -110,6 +110,7 @@ backends::KernelSource buildTimingKernel(const std::string& includeText, Languag
   req.source = timingKernelSource(lang, prec, includeName);
   req.label = label;
   req.includes[includeName] = includeText;
+  req.hlsl16BitTypes = prec == Precision::fp16;  // fp32 HLSL as DXC compiles it by default
   backends::KernelSource k;
   k.spirv = optimize(compile(req).words, label);
   k.localSizeX = kTimingLocalSize;
