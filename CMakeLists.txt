@@ -31,6 +31,21 @@ find_package(OpenGL QUIET COMPONENTS EGL OpenGL)  # optional: the opengl backend
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Sanitizers (`-DBRDFGEN_SANITIZE=address,undefined`, docs/fuzzing.md; `.ci/sanitize` builds
+# and runs the CLI and non-device suites with them). UBSan's vptr check needs RTTI for the
+# classes it sees, and Debian's glslang is built without it, so the units that include
+# glslang's headers (BRDFGEN_GLSLANG_UNITS) drop vptr; everything else keeps every check.
+set(BRDFGEN_SANITIZE "" CACHE STRING "build with these sanitizers, e.g. address,undefined")
+if(BRDFGEN_SANITIZE)
+  add_compile_options(-fsanitize=${BRDFGEN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${BRDFGEN_SANITIZE})
+endif()
+function(brdfgen_glslang_unit)
+  if(BRDFGEN_SANITIZE MATCHES "undefined")
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endif()
+endfunction()
+
 # Templates are read at run time from the source tree by default (so edits show up
 # without a rebuild) and can be overridden with BRDFGEN_TEMPLATES.
 set(BRDFGEN_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")
@@ -42,6 +57,9 @@ add_subdirectory(gen/cli)
 
 enable_testing()
 add_subdirectory(conformance/tests)
+# libFuzzer targets (fuzz/, docs/fuzzing.md): built, and run briefly by CTest, when the
+# compiler is clang (libFuzzer is clang's); with another compiler they are not registered.
+add_subdirectory(fuzz)
 if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/conformance/bench/CMakeLists.txt)
   add_subdirectory(conformance/bench)
 endif()

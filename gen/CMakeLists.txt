@@ -31,3 +31,4 @@ target_link_libraries(brdfgen_gen
           SPIRV-Tools-opt SPIRV-Tools-static)
 # Scene files (gen/scene.cpp) and their manifests (gen/specialize.cpp).
 target_link_libraries(brdfgen_gen PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+brdfgen_glslang_unit(${CMAKE_CURRENT_SOURCE_DIR}/compiler.cpp)

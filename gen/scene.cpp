@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -85,6 +86,9 @@ class Reader {
     else if (auto f = n.as_floating_point()) v = f->get();
     else fail(lineOf(n), field, "expected a number, got " + typeName(n));
     if (!std::isfinite(v)) fail(lineOf(n), field, "must be a finite number");
+    // Every value ends up in a 32-bit float (a brdf_Light field, a literal in the include).
+    if (std::fabs(v) > std::numeric_limits<float>::max())
+      fail(lineOf(n), field, fmt(v) + " is outside the 32-bit float range (magnitude at most 3.4028235e38)");
     return v;
   }
   double numberIn(const toml::node& n, const std::string& field, double lo, double hi) const {
@@ -284,10 +288,59 @@ SceneLight readLight(const Reader& r, const toml::table& t, size_t index) {
   return light;
 }
 
+// toml++ parses dotted keys and nested arrays / inline tables recursively: text deep
+// enough overflows the stack (50 000 dotted key parts did). Scanned before parsing, outside
+// strings and comments: at most kMaxDots dots on a line (a key cannot span lines) and
+// kMaxNesting open brackets and braces.
+constexpr int kMaxDots = 256, kMaxNesting = 128;
+void checkDepth(std::string_view t, const Reader& r) {
+  int line = 1, dots = 0, nesting = 0;
+  size_t i = 0;
+  while (i < t.size()) {
+    const char c = t[i];
+    if (c == '\n') {
+      ++line;
+      dots = 0;
+      ++i;
+    } else if (c == '#') {
+      while (i < t.size() && t[i] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const std::string_view quotes = c == '"' ? "\"\"\"" : "'''";
+      const bool multi = t.substr(i, 3) == quotes;
+      i += multi ? 3 : 1;
+      while (i < t.size()) {
+        if (c == '"' && t[i] == '\\') {
+          if (i + 1 < t.size() && t[i + 1] == '\n') ++line;
+          i += 2;
+          continue;
+        }
+        if (t[i] == '\n') {
+          ++line;
+          if (!multi) break;  // an unterminated string: toml++ reports it
+        }
+        if (multi ? t.substr(i, 3) == quotes : t[i] == c) {
+          i += multi ? 3 : 1;
+          break;
+        }
+        ++i;
+      }
+    } else {
+      if (c == '.' && ++dots > kMaxDots)
+        r.fail(line, "syntax", "more than " + std::to_string(kMaxDots) + " dots on one line; a dotted key has at most " +
+                                   std::to_string(kMaxDots) + " parts");
+      if ((c == '[' || c == '{') && ++nesting > kMaxNesting)
+        r.fail(line, "syntax", "arrays and tables nested more than " + std::to_string(kMaxNesting) + " deep");
+      if ((c == ']' || c == '}') && nesting > 0) --nesting;
+      ++i;
+    }
+  }
+}
+
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::string& path) {
   const Reader r(path);
+  checkDepth(text, r);
   toml::table doc;
   try {
     doc = toml::parse(text, path);

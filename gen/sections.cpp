@@ -1,6 +1,9 @@
 #include "gen/sections.h"
 
+#include <string>
 #include <vector>
+
+#include "gen/error.h"
 
 namespace brdfgen {
 
@@ -10,16 +13,24 @@ std::string expandSections(std::string_view text, const std::function<bool(std::
   std::string out;
   std::vector<bool> keep{true};
   size_t pos = 0;
+  int lineNo = 0;
+  auto bad = [&](const std::string& what) {
+    throw UserError("template line " + std::to_string(lineNo) + ": " + what + "; fix the template");
+  };
   while (pos < text.size()) {
+    ++lineNo;
     const size_t end = text.find('\n', pos);
     const std::string_view line = text.substr(pos, end == text.npos ? text.npos : end - pos + 1);
     pos = end == text.npos ? text.size() : end + 1;
     if (line.starts_with("{{#") || line.starts_with("{{^")) {
-      const bool on = isOn(line.substr(3, line.find("}}") - 3));
+      const size_t close = line.find("}}");
+      if (close == line.npos) bad("a section tag without its closing }}");
+      const bool on = isOn(line.substr(3, close - 3));
       keep.push_back(keep.back() && (line[2] == '#' ? on : !on));
       continue;
     }
     if (line.starts_with("{{/")) {
+      if (keep.size() == 1) bad("{{/...}} closes a section that was never opened");
       keep.pop_back();
       continue;
     }
@@ -32,7 +43,8 @@ std::string expandSections(std::string_view text, const std::function<bool(std::
         expanded += line.substr(at);
         break;
       }
-      const size_t close = line.find("}}", open);
+      const size_t close = line.find("}}", open + 2);
+      if (close == line.npos) bad("{{ without its closing }}");
       expanded += line.substr(at, open - at);
       expanded += valueOf(line.substr(open + 2, close - open - 2));
       at = close + 2;

@@ -18,10 +18,26 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace brdfgen::backends {
+
+// The device watchdog: every wait for a device (a Vulkan fence, a GL sync) gives up after
+// this many seconds (default 60, `--timeout S`) and throws DeviceFailure. A device that
+// timed out or was lost is abandoned: later runs on it throw at once, and its objects are
+// leaked rather than destroyed while it may still use them.
+void setDeviceTimeout(double seconds);
+double deviceTimeout();
+constexpr double kDefaultDeviceTimeout = 60;
+
+// A run that failed on the device (timeout, VK_ERROR_DEVICE_LOST): a failed check (exit
+// 1), not bad input. The message is "device did not finish in S s ..." or "device lost ...".
+class DeviceFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct DeviceInfo {
   std::string backend;      // "vulkan", "opengl", "cpu"

@@ -59,7 +59,10 @@ constexpr const char* kInstallHint =
   X(PFNGLDELETEQUERIESPROC, DeleteQueries)                       \
   X(PFNGLQUERYCOUNTERPROC, QueryCounter)                         \
   X(PFNGLGETQUERYIVPROC, GetQueryiv)                             \
-  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)          \
+  X(PFNGLFENCESYNCPROC, FenceSync)                               \
+  X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                     \
+  X(PFNGLDELETESYNCPROC, DeleteSync)
 
 struct Gl {
 #define BRDFGEN_GL_MEMBER(type, name) type name = nullptr;
@@ -177,7 +180,9 @@ struct Context {
   Context() = default;
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
+  bool abandoned = false;  // a wait timed out: the driver may still run it, destroy nothing
   ~Context() {
+    if (abandoned) return;
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
     if (display != EGL_NO_DISPLAY) releaseDisplay(display);
   }
@@ -385,6 +390,7 @@ class GlProgram final : public Program {
         localSizeX_(kernel.localSizeX), hasCount_(hasCount), hasSeed_(hasSeed) {}
 
   ~GlProgram() override {
+    if (ctx_->abandoned) return;
     try {
       Current current(*ctx_);
       const Gl& gl = ctx_->gl;
@@ -421,6 +427,7 @@ class GlProgram final : public Program {
     gl.DispatchCompute(groups, 1, 1);
     if (timed) gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // makes shader writes visible to the read
+    waitForDevice();
     if (outBytes) gl.GetNamedBufferSubData(output_.id, 0, outBytes, output.data());
     const double ns = timed ? elapsedNs(0) : -1.0;
     check("running");
@@ -447,6 +454,7 @@ class GlProgram final : public Program {
       // Successive dispatches write the same buffer.
       gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
+    waitForDevice();
     std::vector<double> ns(repeats);
     for (int i = 0; i < repeats; ++i) ns[i] = elapsedNs(i);
     check("timing");
@@ -526,6 +534,27 @@ class GlProgram final : public Program {
     ctx_->gl.GetQueryObjectui64v(queries_[2 * dispatch], GL_QUERY_RESULT, &begin);
     ctx_->gl.GetQueryObjectui64v(queries_[2 * dispatch + 1], GL_QUERY_RESULT, &end);
     return end > begin ? static_cast<double>(end - begin) : 0.0;
+  }
+
+  // The watchdog (backend.h): a fence after the dispatches, waited for at most
+  // deviceTimeout() seconds; on a timeout the context is abandoned, never destroyed.
+  void waitForDevice() {
+    const Gl& gl = ctx_->gl;
+    if (ctx_->abandoned)
+      throw DeviceFailure(fmt::format("OpenGL '{}' did not finish an earlier kernel in time; the run of kernel '{}' "
+                                      "failed", ctx_->info.name, label_));
+    GLsync sync = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (!sync) return;  // no fence: the read below waits, as before
+    const double seconds = deviceTimeout();
+    const GLenum r = gl.ClientWaitSync(sync, GL_SYNC_FLUSH_COMMANDS_BIT, static_cast<GLuint64>(seconds * 1e9));
+    if (r == GL_TIMEOUT_EXPIRED) {
+      ctx_->abandoned = true;
+      throw DeviceFailure(fmt::format("device did not finish in {:g} s running kernel '{}' on OpenGL '{}'; the run "
+                                      "failed (a kernel that does not end? raise --timeout for a slow device)",
+                                      seconds, label_, ctx_->info.name));
+    }
+    gl.DeleteSync(sync);
+    if (r == GL_WAIT_FAILED) check("waiting for");
   }
 
   void check(const char* doing) const {

@@ -1,5 +1,7 @@
 #include "conformance/backends/select.h"
 
+#include <atomic>
+
 #include "conformance/backends/cpu_backend.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "gen/error.h"
@@ -8,6 +10,12 @@
 #endif
 
 namespace brdfgen::backends {
+
+namespace {
+std::atomic<double> gDeviceTimeout{kDefaultDeviceTimeout};
+}
+void setDeviceTimeout(double seconds) { gDeviceTimeout.store(seconds); }
+double deviceTimeout() { return gDeviceTimeout.load(); }
 
 std::vector<std::string> backendNames() {
 #ifdef BRDFGEN_HAVE_OPENGL

@@ -63,9 +63,21 @@ std::string resultString(VkResult r) {
   }
 }
 
+// Set once a wait timed out or the device was lost: the device may still be running (or
+// reading) what it was given, so nothing is destroyed from then on (leaked until exit) and
+// every later submit fails at once.
+std::atomic<bool> gAbandoned{false};
+
+[[noreturn]] void deviceLost(std::string_view call, std::string_view label) {
+  gAbandoned.store(true);
+  throw DeviceFailure(fmt::format("device lost (VK_ERROR_DEVICE_LOST from {}) running kernel '{}'; the run failed",
+                                  call, label));
+}
+
 // Failures after a successful load (lost device, out of memory) are not the user's doing.
 void check(VkResult r, const char* call, std::string_view label = {}) {
   if (r == VK_SUCCESS) return;
+  if (r == VK_ERROR_DEVICE_LOST) deviceLost(call, label);
   if (label.empty()) throw std::runtime_error(fmt::format("{} failed: {}", call, resultString(r)));
   throw std::runtime_error(
       fmt::format("{} failed for kernel '{}': {}", call, label, resultString(r)));
@@ -95,7 +107,7 @@ class Owned {
   }
   ~Owned() { reset(); }
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE && !gAbandoned.load()) Destroy(device_, handle_, nullptr);
     handle_ = VK_NULL_HANDLE;
   }
   T get() const { return handle_; }
@@ -151,7 +163,7 @@ class Instance {
       : handle_(std::exchange(o.handle_, VK_NULL_HANDLE)), apiVersion_(o.apiVersion_) {}
   Instance& operator=(Instance&&) = delete;
   ~Instance() {
-    if (handle_ != VK_NULL_HANDLE) vkDestroyInstance(handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE && !gAbandoned.load()) vkDestroyInstance(handle_, nullptr);
   }
 
   uint32_t apiVersion() const { return apiVersion_; }
@@ -183,6 +195,7 @@ struct Probe {
   bool float16Extension = false;  // ...once VK_KHR_shader_float16_int8 is enabled
   bool storage16 = false;
   bool int16 = false;
+  bool robustBufferAccess = false;  // enabled when the device has it
 };
 
 bool hasExtension(VkPhysicalDevice device, const char* name) {
@@ -250,6 +263,7 @@ Probe probe(const Instance& instance, VkPhysicalDevice device, uint32_t index) {
   p.info.shaderFloat16 = p.float16Chainable && f16.shaderFloat16;
   p.storage16 = s16.storageBuffer16BitAccess;
   p.int16 = features.features.shaderInt16;
+  p.robustBufferAccess = features.features.robustBufferAccess;
   p.lavapipe = (hasDriver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) ||
                p.info.name.find("llvmpipe") != std::string::npos;
   return p;
@@ -372,7 +386,9 @@ class DeviceHandle {
   explicit DeviceHandle(VkDevice device) : device_(device) {}
   DeviceHandle(const DeviceHandle&) = delete;
   DeviceHandle& operator=(const DeviceHandle&) = delete;
-  ~DeviceHandle() { vkDestroyDevice(device_, nullptr); }
+  ~DeviceHandle() {
+    if (!gAbandoned.load()) vkDestroyDevice(device_, nullptr);
+  }
   VkDevice get() const { return device_; }
 
  private:
@@ -396,6 +412,10 @@ VkDevice createDevice(const Probe& p, uint32_t family) {
   VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
                                      .pNext = &s16};
   features.features.shaderInt16 = p.int16;
+  // Out-of-bounds buffer accesses of a kernel (e.g. an include that indexes past an array
+  // bound into a buffer) stay inside the buffer or read zero instead of being undefined
+  // (docs/backends.md says what this does not cover).
+  features.features.robustBufferAccess = p.robustBufferAccess;
   std::vector<const char*> extensions;
   if (p.float16Extension) extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
   const VkDeviceCreateInfo info{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
@@ -482,7 +502,7 @@ struct Context {
 
   // Never throws: losing the cache only costs compile time on the next start.
   void saveCache(const void* writer) noexcept {
-    if (!cacheDirty || cachePaths.empty() || cache.get() == VK_NULL_HANDLE) return;
+    if (!cacheDirty || cachePaths.empty() || cache.get() == VK_NULL_HANDLE || gAbandoned.load()) return;
     try {
       size_t size = 0;
       if (vkGetPipelineCacheData(device.get(), cache.get(), &size, nullptr) != VK_SUCCESS) return;
@@ -917,6 +937,9 @@ class VulkanProgram final : public Program {
   }
 
   void submitAndWait() {
+    if (gAbandoned.load())
+      throw DeviceFailure(fmt::format("device '{}' did not finish an earlier kernel in time or was lost; the run of "
+                                      "kernel '{}' failed", ctx_->probe.info.name, label_));
     check(vkEndCommandBuffer(commands_), "vkEndCommandBuffer", label_);
     VkDevice dev = ctx_->device.get();
     const VkFence fence = fence_.get();
@@ -928,9 +951,18 @@ class VulkanProgram final : public Program {
       std::lock_guard lock(ctx_->queueMutex);
       check(vkQueueSubmit(ctx_->queue, 1, &submit, fence), "vkQueueSubmit", label_);
     }
-    // No timeout: giving up would leave the buffers in use by the device. A kernel that
-    // never ends is reported by the driver's watchdog as a lost device.
-    check(vkWaitForFences(dev, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences", label_);
+    // The watchdog: a kernel that does not end (a GPU driver need not cut loops, as
+    // llvmpipe does at 65 535 iterations) fails the run after deviceTimeout() seconds. The
+    // device may still be using the buffers, so it is abandoned (nothing destroyed).
+    const double seconds = deviceTimeout();
+    const VkResult r = vkWaitForFences(dev, 1, &fence, VK_TRUE, static_cast<uint64_t>(seconds * 1e9));
+    if (r == VK_TIMEOUT) {
+      gAbandoned.store(true);
+      throw DeviceFailure(fmt::format("device did not finish in {:g} s running kernel '{}' on '{}'; the run failed "
+                                      "(a kernel that does not end? raise --timeout for a slow device)",
+                                      seconds, label_, ctx_->probe.info.name));
+    }
+    check(r, "vkWaitForFences", label_);
   }
 
   std::vector<double> readTimes(uint32_t pairs) {

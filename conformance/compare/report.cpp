@@ -593,8 +593,10 @@ std::string toSvg(const CompareResult& r) {
 void writeReports(const CompareResult& r, const std::string& dir, const std::string& command) {
   const std::string contents[] = {toMarkdown(r, command), toJson(r, command).dump(2) + "\n", toCsv(r), toSvg(r)};
   ensureDirectory(dir);
-  for (size_t i = 0; i < std::size(kReportFiles); ++i)
-    writeFileAtomically(dir + "/" + kReportFiles[i], contents[i]);
+  // One set (gen/io.h): a failure or a signal never leaves old and new reports mixed.
+  OutputSet set;
+  for (size_t i = 0; i < std::size(kReportFiles); ++i) set.add(dir + "/" + kReportFiles[i], contents[i]);
+  set.commit();
 }
 
 }  // namespace brdfgen::compare

@@ -7,6 +7,7 @@ target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_GOLDEN_DIR="${BRDFGEN_GOLDEN_DIR}"
   BRDFGEN_CLI="$<TARGET_FILE:brdfgen>")
 add_dependencies(brdfgen_tests brdfgen)
+brdfgen_glslang_unit(${CMAKE_CURRENT_SOURCE_DIR}/test_vulkan_backend.cpp)
 
 # CTest runs one process per GoogleTest *suite* (not per case): the device suites share a
 # Vulkan instance and their device runs between cases, which a process per case would

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,13 +25,20 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// The binary under test: the build's brdfgen, or $BRDFGEN_CLI_UNDER_TEST (e.g. an older
+// build, to see a new test fail against it, or a sanitizer build's).
+inline std::string cliPath() {
+  const char* other = std::getenv("BRDFGEN_CLI_UNDER_TEST");
+  return other && *other ? other : BRDFGEN_CLI;
+}
+
 // `env` is prefixed to the command line (VAR=value ...).
 inline CliResult runCli(const std::string& args, const std::string& env = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::string out = (dir / ("brdfgen_out_" + tag)).string(), err = (dir / ("brdfgen_err_" + tag)).string();
-  const std::string cmd = env + " '" + BRDFGEN_CLI + "' " + args + " >" + out + " 2>" + err;
+  const std::string cmd = env + " '" + cliPath() + "' " + args + " >" + out + " 2>" + err;
   const int raw = std::system(cmd.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -32,6 +32,9 @@ struct CheckOptions {
   bool countGiven = false;
 };
 
+// More random vectors than a check could run in a day on any device.
+constexpr uint64_t kMaxVectors = 10'000'000'000ull;
+
 // The default random vectors of one check in a sweep: the stiff categories carry the
 // edge cases; a few random ones keep the bulk of the domain in view.
 constexpr uint64_t kSweepRandomVectors = 1000;
@@ -233,6 +236,7 @@ int checkKeySpace(const CheckOptions& o) {
 }
 
 int runChecks(const CheckOptions& o) {
+  if (!o.json.empty()) requireOutputFile(o.json);  // before any work
   if (o.full || o.limit > 0) return checkKeySpace(o);
   const auto selections = o.variants.expand();
   if (!o.include.empty() && selections.size() != 1)
@@ -252,21 +256,25 @@ void addCheck(CLI::App& app, Runner& run) {
                   "vulkan (default), opengl, cpu (the reference itself: checks the harness), or all (every path "
                   "side by side)");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
-  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)");
-  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
+  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)")->check(wholeNumber(0, kMaxVectors));
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--category", o->categories, "vector categories to run, repeatable (default: all)");
   cmd->add_option("--include", o->include,
                   "check your own include (defining brdf_direct) against --preset/--variant's reference");
-  cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
+  cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)")->check(wholeNumber(0, 1000000));
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
   auto* full = cmd->add_flag("--full", o->full,
                              "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
                              "prints the rate and the projected time");
   auto* limit = cmd->add_option("--limit", o->limit, "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
-                    ->check(CLI::PositiveNumber);
+                    ->check(wholeNumber(1, 1000000000));
   full->excludes(limit);
-  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
-  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)");
+  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")
+      ->needs(limit)
+      ->check(wholeNumber(0, kAnyUint64));
+  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
+      ->check(wholeNumber(1, 1024));
+  addTimeout(*cmd);
   auto* vectorsOption = cmd->get_option("--vectors");
   cmd->callback([&run, o, vectorsOption] {
     o->countGiven = vectorsOption->count() > 0;

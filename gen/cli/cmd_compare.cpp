@@ -13,6 +13,7 @@
 #include "conformance/compare/report.h"
 #include "conformance/scene_kernel.h"
 #include "gen/cli/commands.h"
+#include "gen/cli/options.h"
 #include "gen/cli/progress.h"
 #include "gen/error.h"
 #include "gen/presets.h"
@@ -114,13 +115,15 @@ void addCompare(CLI::App& app, Runner& run) {
   cmd->add_option("--lang", o->lang, "glsl (default) or hlsl");
   cmd->add_option("--precision", o->precision, "fp32 (default) or fp16");
   cmd->add_option("--out", o->out, "directory for report.md/.json/.csv and error-vs-time.svg (default: out/compare)");
-  cmd->add_option("--vectors", o->vectors, "random vectors for the error measurements (default: 20000)");
-  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
+  cmd->add_option("--vectors", o->vectors, "random vectors for the error measurements (default: 20000)")
+      ->check(wholeNumber(1, 1000000000));
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--category", o->categories, "vector categories, repeatable (default: all)");
   cmd->add_option("--device", o->device, "Vulkan device name substring or index (see `brdfgen devices`)");
   cmd->add_option("--baseline", o->baseline, "variant or preset the run times are relative to (default: the first)");
-  cmd->add_option("--rounds", o->rounds, "timing rounds, variants interleaved (default: 21)");
-  cmd->add_option("--repeats", o->repeats, "timed dispatches per variant per round (default: 3)");
+  cmd->add_option("--rounds", o->rounds, "timing rounds, variants interleaved (default: 21)")->check(wholeNumber(1, 100000));
+  cmd->add_option("--repeats", o->repeats, "timed dispatches per variant per round (default: 3)")->check(wholeNumber(1, 100000));
+  addTimeout(*cmd);
   cmd->add_option("--clock", o->clock,
                   "rank run times by 'device' timestamps or, on a CPU device, the process's 'cpu' time (default "
                   "'auto': cpu on a CPU device, device elsewhere)");

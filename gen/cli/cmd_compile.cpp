@@ -53,15 +53,17 @@ void addCompile(CLI::App& app, Runner& run) {
                                   "every preset, and for every axis value a valid key with it");
   auto* full = cmd->add_flag("--full", o->full, "every valid key (see `brdfgen list` for how many)");
   auto* limit = cmd->add_option("--limit", o->limit, "the first N valid keys (with --seed: N drawn at random)")
-                    ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
+                    ->check(wholeNumber(1, 1000000000));
+  cmd->add_option("--seed", o->seed, "with --limit: draw the N keys uniformly with this seed")
+      ->needs(limit)
+      ->check(wholeNumber(0, kAnyUint64));
   pairwise->excludes(allValues, full, limit);
   allValues->excludes(full, limit);
   full->excludes(limit);
   cmd->add_option("--lang", o->langs, "glsl, hlsl or all, repeatable (default: all)");
   cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
-  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)");
-  cmd->add_option("--failures", o->failures, "failures to print (default: 20)");
+  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")->check(wholeNumber(0, 1024));
+  cmd->add_option("--failures", o->failures, "failures to print (default: 20)")->check(wholeNumber(0, 1000000));
   cmd->callback([&run, o] {
     run = [o] {
       const auto targets = targetsOf(*o);

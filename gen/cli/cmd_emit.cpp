@@ -1,7 +1,5 @@
 #include <fmt/core.h>
 
-#include <filesystem>
-
 #include "conformance/scene_kernel.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
@@ -21,19 +19,12 @@ struct SceneOptions {
   bool noSpecialize = false;
 };
 
-// Fails before anything is written when a target's directory is missing.
-void requireDirectoryFor(const std::string& path) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw UserError("cannot write " + path + ": directory " + dir.string() + " does not exist; create it first");
-}
-
 // `emit --scene FILE`: the include specialized to the scene (gen/specialize.h).
 int emitForScene(const VariantOptions& opts, const SceneOptions& so, const std::string& out, bool dis, bool noCompile) {
   if (!opts.presetNames.empty() || !opts.variants.empty())
     throw UserError("--scene takes the BRDF from the scene file (its preset or variant); drop --preset and --variant");
+  if (!out.empty()) requireOutputFile(out);  // before any work
+  if (!so.manifest.empty()) requireOutputFile(so.manifest);
   const Scene scene = loadScene(so.scene);
   const Language lang = opts.langs.empty() ? scene.lang : parseLanguage(opts.langs[0]);
   const Precision precision = opts.precisions.empty() ? scene.precision : parsePrecision(opts.precisions[0]);
@@ -45,13 +36,12 @@ int emitForScene(const VariantOptions& opts, const SceneOptions& so, const std::
     const auto kernel = conformance::buildSceneKernel(scene, inc, so.scene + "." + std::string(name(lang)));
     if (dis) text = disassemble(kernel.spirv);
   }
-  if (!out.empty()) requireDirectoryFor(out);
-  if (!so.manifest.empty()) requireDirectoryFor(so.manifest);
-  if (out.empty())
-    fmt::print("{}", text);
-  else
-    writeFileAtomically(out, text);
-  if (!so.manifest.empty()) writeFileAtomically(so.manifest, manifestJson(scene, inc, out));
+  // The include and its manifest are one set: both are written or neither (gen/io.h).
+  OutputSet files;
+  if (!out.empty()) files.add(out, text);
+  if (!so.manifest.empty()) files.add(so.manifest, manifestJson(scene, inc, out));
+  files.commit();
+  if (out.empty()) fmt::print("{}", text);
   return 0;
 }
 
@@ -79,6 +69,7 @@ void addEmit(CLI::App& app, Runner& run) {
       if (!sceneOpts->scene.empty()) return emitForScene(*opts, *sceneOpts, *out, *dis, *noCompile);
       if (!sceneOpts->manifest.empty() || sceneOpts->noSpecialize)
         throw UserError("--manifest and --no-specialize go with --scene FILE");
+      if (!out->empty()) requireOutputFile(*out);  // before any work
       const Selected sel = opts->single();
       const Emitted e = emitInclude(sel.key, {sel.lang, sel.precision, sel.presetName});
       // An include that does not compile is never written.

@@ -80,6 +80,7 @@ int check(const std::string& dirName) {
 }
 
 int update(const std::string& dirName) {
+  requireOutputDirectory(dirName);  // before any work
   // As `brdfgen emit`: an include that does not compile is never written (nor is any other).
   const auto files = goldenFiles();
   std::vector<std::string> texts;
@@ -99,14 +100,18 @@ int update(const std::string& dirName) {
   }
   ensureDirectory(dirName);
   const fs::path dir(dirName);
-  size_t written = 0;
+  // Every changed file as one set (gen/io.h): all of them are renamed into place or none.
+  OutputSet set;
+  std::vector<std::string> changed;
   for (size_t i = 0; i < files.size(); ++i) {
     const fs::path path = dir / files[i].name;
     if (readIfExists(path) == texts[i]) continue;
-    writeFileAtomically(path.string(), texts[i]);
-    fmt::print("wrote {}\n", path.string());
-    ++written;
+    set.add(path.string(), texts[i]);
+    changed.push_back(path.string());
   }
+  set.commit();
+  for (const auto& path : changed) fmt::print("wrote {}\n", path);
+  const size_t written = changed.size();
   const auto stale = staleFiles(dir);
   for (const auto& p : stale) {
     std::error_code ec;

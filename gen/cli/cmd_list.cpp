@@ -52,7 +52,9 @@ void addList(CLI::App& app, Runner& run) {
       for (const auto& p : presets()) {
         fmt::print("  {:<16} {}\n", p.name, p.description);
         std::string claimed, not_;
-        for (const auto& [name, claim] : claimList(conformance::claimsOf(presetKey(p.name))))
+        // claimList points into its argument: keep the Claims alive for the loop.
+        const auto claims = conformance::claimsOf(presetKey(p.name));
+        for (const auto& [name, claim] : claimList(claims))
           (claim->claimed ? claimed : not_) += (claim->claimed ? claimed : not_).empty() ? name : " " + name;
         fmt::print("  {:<16} claims {}{}\n", "", claimed, not_.empty() ? "" : "; not " + not_);
       }

@@ -72,6 +72,7 @@ nlohmann::json toJson(const conformance::PropertyRow& r) {
 int runProperties(const PropertiesOptions& o) {
   if (o.backend != "vulkan" && o.backend != "opengl")
     throw UserError("properties run on a device: use --backend vulkan or opengl, not '" + o.backend + "'");
+  if (!o.json.empty()) requireOutputFile(o.json);  // before any work
   const auto selections = o.variants.expand();
   std::string include;
   if (!o.include.empty()) {
@@ -134,8 +135,10 @@ void addProperties(CLI::App& app, Runner& run) {
   o->variants.add(*cmd, /*multiple=*/true);
   cmd->add_option("--backend", o->backend, "vulkan (default) or opengl");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
-  cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)");
-  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
+  cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)")
+      ->check(wholeNumber(1, 1000000000));
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
+  addTimeout(*cmd);
   cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
   cmd->add_option("--include", o->include,
                   "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");

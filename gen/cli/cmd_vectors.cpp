@@ -2,6 +2,7 @@
 
 #include "conformance/vectors/vectors.h"
 #include "gen/cli/commands.h"
+#include "gen/cli/options.h"
 #include "gen/io.h"
 
 namespace brdfgen::cli {
@@ -14,8 +15,9 @@ void addVectors(CLI::App& app, Runner& run) {
   auto out = std::make_shared<std::string>();
   auto listOnly = std::make_shared<bool>(false);
   cmd->add_option("--category", *category, "category name (default: random)");
-  cmd->add_option("--count", *count, "vectors of an unbounded (random) category (default: 16)");
-  cmd->add_option("--seed", *seed, "seed (default: 1)");
+  cmd->add_option("--count", *count, "vectors of an unbounded (random) category (default: 16)")
+      ->check(wholeNumber(0, 100000000));
+  cmd->add_option("--seed", *seed, "seed (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("-o,--output", *out, "write the CSV to FILE (default: stdout)");
   cmd->add_flag("--list", *listOnly, "list the categories instead");
   cmd->callback([&run, category, count, seed, out, listOnly] {
@@ -26,6 +28,7 @@ void addVectors(CLI::App& app, Runner& run) {
                      c.description);
         return 0;
       }
+      if (!out->empty()) requireOutputFile(*out);
       const auto& cat = vectors::findCategory(*category);
       const uint64_t n = cat.fixedCount ? cat.fixedCount : *count;
       std::string csv = vectors::toCsvHeader();

@@ -2,13 +2,40 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string_view>
 
+#include "conformance/backends/backend.h"
 #include "gen/cli/commands.h"
 #include "gen/error.h"
+#include "gen/io.h"
 #include "gen/version.h"
 
+namespace {
+
+// Messages echo user input (a preset name, a path): control characters are shown as \xNN so
+// that an error stays one line and cannot drive the terminal.
+std::string printable(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += static_cast<char>(c);
+  }
+  return out;
+}
+
+void error(std::string_view prefix, std::string_view what) {
+  std::fflush(stdout);
+  fmt::print(stderr, "brdfgen: {}{}\n", prefix, printable(what));
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  brdfgen::installOutputCleanupOnSignals();
   CLI::App app{"brdfgen: BRDF shader includes for direct light, generated, compiled and checked"};
   app.set_version_flag("--version", brdfgen::kVersion);
   app.require_subcommand(1);
@@ -22,6 +49,21 @@ int main(int argc, char** argv) {
   brdfgen::cli::addCompile(app, run);
   brdfgen::cli::addGolden(app, run);
   brdfgen::cli::addProperties(app, run);
+  // The first word that is not an option must be a command (CLI11 alone would say "A
+  // subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == word;
+    }
+    if (!known) {
+      error("error: ", "unknown command '" + word + "'; commands are: " + names + " (brdfgen --help)");
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,18 +73,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "brdfgen: error: {}; see brdfgen --help\n", e.what());
+    error("error: ", std::string(e.what()) + "; see brdfgen --help");
     return 2;
   }
   try {
     return run();
+  } catch (const brdfgen::backends::DeviceFailure& e) {
+    // The watchdog fired or the device was lost: a failed run (exit 1). The driver's threads
+    // may still be running the kernel, so skip exit-time destructors (the backend already
+    // abandoned the device; outputs are only ever renamed into place complete).
+    error("FAIL: ", e.what());
+    std::fflush(stderr);
+    std::_Exit(1);
   } catch (const brdfgen::UserError& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "brdfgen: error: {}\n", e.what());
+    error("error: ", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fflush(stdout);
-    fmt::print(stderr, "brdfgen: internal error: {}\n", e.what());
+    error("internal error: ", e.what());
     return 3;
   }
 }

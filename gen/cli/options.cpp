@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <charconv>
 #include <random>
 
 #include "conformance/kernel.h"
@@ -117,6 +118,39 @@ std::string whyCannotRun(const std::string& backend, const backends::Backend& b,
   if (precision == Precision::fp16 && !b.device().shaderFloat16)
     return b.device().name + " has no 16-bit arithmetic (shaderFloat16)";
   return "";
+}
+
+CLI::Validator wholeNumber(uint64_t lo, uint64_t hi) {
+  const std::string range = fmt::format("[{}, {}]", lo, hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
+        if (!digits || ec != std::errc() || ptr != end || v < lo || v > hi)
+          return fmt::format("{} is not a whole number in {}", shown, range);
+        return "";
+      },
+      "UINT in " + range);
+}
+
+void addTimeout(CLI::App& cmd) {
+  cmd.add_option_function<double>(
+         "--timeout", [](double s) { backends::setDeviceTimeout(s); },
+         fmt::format("seconds each device wait may take before the run fails (default: {:g})",
+                     backends::kDefaultDeviceTimeout))
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double v = 0;
+            const char* end = text.data() + text.size();
+            const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+            if (ec != std::errc() || ptr != end || !(v > 0) || v > 86400)
+              return (text.size() > 24 ? text.substr(0, 24) + "..." : text) + " is not a number of seconds in (0, 86400]";
+            return "";
+          },
+          "SECONDS in (0, 86400]"));
 }
 
 std::string formatDuration(double s) {

@@ -44,6 +44,14 @@ std::string formatDuration(double seconds);
 // on its device, or "" when it can.
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
 
+// A whole number in [lo, hi], checked on the option's text before conversion: "-1" and
+// values past 2^64 are refused with the range, never wrapped to a huge unsigned number.
+CLI::Validator wholeNumber(uint64_t lo, uint64_t hi);
+constexpr uint64_t kAnyUint64 = ~uint64_t(0);
+
+// --timeout S (device watchdog, conformance/backends/backend.h) on a command that runs a device.
+void addTimeout(CLI::App& cmd);
+
 // Wraps the include in the check kernel and compiles + validates it (no device needed).
 std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
 
