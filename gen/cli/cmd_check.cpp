@@ -40,6 +40,9 @@ struct CheckOptions {
   std::string inputs = "given";
 };
 
+// More random vectors than a check could run in a day on any device.
+constexpr uint64_t kMaxVectors = 10'000'000'000ull;
+
 // The default random vectors of one check in a sweep: the stiff categories carry the
 // edge cases; a few random ones keep the bulk of the domain in view.
 constexpr uint64_t kSweepRandomVectors = 1000;
@@ -362,6 +365,8 @@ int runChecks(const CheckOptions& o) {
   const std::vector<Stage> stages = stagesOf(o);  // an unknown stage is bad input before anything runs
   if ((o.full || o.limit > 0) && stages.back() != Stage::compute)
     throw UserError("--full/--limit run the compute stage; drop --stage");
+  if (!o.json.empty()) requireOutputFile(o.json);  // before any work
+  if (!o.junit.empty()) requireOutputFile(o.junit);
   if (o.full || o.limit > 0) return checkKeySpace(o);
   const auto selections = o.variants.expand();
   if (!o.include.given() && !o.include.dirs.empty())
@@ -390,13 +395,13 @@ void addCheck(CLI::App& app, Runner& run) {
                   "compute (default), fragment (the same vectors through a fragment shader of a graphics pipeline, "
                   "one per pixel; vulkan only) or all (both, and where they disagree)");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
-  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)");
-  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)");
+  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)")->check(wholeNumber(0, kMaxVectors));
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--category", o->categories, "vector categories to run, repeatable (default: all)");
   o->include.add(*cmd, "check your own include (defining brdf_direct) against --preset/--variant's reference");
   cmd->add_flag("--allow-skip", o->allowSkip,
                 "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
-  cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)");
+  cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)")->check(wholeNumber(0, 1000000));
   cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
   cmd->add_option("--junit", o->junit,
                   "also write the results as JUnit XML to FILE: a testsuite per preset/variant x target, a testcase "
@@ -405,10 +410,14 @@ void addCheck(CLI::App& app, Runner& run) {
                              "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
                              "prints the rate and the projected time");
   auto* limit = cmd->add_option("--limit", o->limit, "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
-                    ->check(CLI::PositiveNumber);
+                    ->check(wholeNumber(1, 1000000000));
   full->excludes(limit);
-  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")->needs(limit);
-  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)");
+  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")
+      ->needs(limit)
+      ->check(wholeNumber(0, kAnyUint64));
+  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
+      ->check(wholeNumber(1, 1024));
+  addTimeout(*cmd);
   cmd->add_flag("--strict-domain", o->strictDomain,
                 "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "
                 "outside [0, 1]) for conformance too, not for robustness only");
