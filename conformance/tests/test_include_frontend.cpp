@@ -425,3 +425,17 @@ TEST(KernelAbi, HlslKernelsHaveARealPushConstantBlock) {
 
 }  // namespace
 }  // namespace brdfgen
+
+namespace brdfgen {
+namespace {
+// The include fuzzer's glslang crash (fuzz/known-crashes/): brdfgen compiles a user's include
+// in a child process first, so the crash is one located line and exit 2, not a SIGSEGV.
+TEST(IncludeFrontEndCrash, AGlslangCrashIsALocatedErrorNotACrash) {
+  const std::string file = std::string(BRDFGEN_SOURCE_DIR) + "/fuzz/known-crashes/glslang-hlsl-acceptParameterDeclaration.hlsl";
+  const auto r = testing::runCli("check --include " + file + " --preset lecture --lang hlsl --precision fp32 --vectors 10");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("glslang crashed compiling this include"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("glslang-hlsl-acceptParameterDeclaration.hlsl"), std::string::npos) << r.err;
+}
+}  // namespace
+}  // namespace brdfgen

@@ -3,8 +3,15 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <functional>
 #include <charconv>
 #include <random>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <csignal>
+#include <cstring>
 
 #include "conformance/kernel.h"
 #include "gen/error.h"
@@ -167,12 +174,44 @@ void IncludeOptions::add(CLI::App& cmd, const std::string& help) {
       ->type_name("DIR");
 }
 
+namespace {
+// glslang 12 can crash on malformed input (the include fuzzer found a SEGV in its HLSL
+// parser: fuzz/known-crashes/). A user's include is therefore compiled once in a child
+// process first, while this process is still single-threaded (no device is open yet): a
+// crash there is a located one-line error, never a crash of brdfgen. A child that compiles
+// or throws exits normally, and the compile is then repeated here for its result or error.
+void compileInChildFirst(const std::string& file, const std::function<void()>& compile) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) return;  // no child: compile in-process only
+  if (pid == 0) {
+    try {
+      compile();
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw UserError(fmt::format("{}: glslang crashed compiling this include ({}): a glslang bug on malformed input; "
+                                "check the declaration syntax, e.g. of function parameters",
+                                file, strsignal(WTERMSIG(status))));
+}
+}  // namespace
+
 UserInclude IncludeOptions::load(const Selected& sel) const {
   UserInclude u = loadUserInclude(file, dirs);
   for (const auto& n : u.notes) fmt::print(stderr, "brdfgen: {}\n", n);
   const conformance::IncludeOrigin o = origin();
-  conformance::buildCheckKernel(u.text, sel.lang, sel.precision, conformance::Api::vulkan,
-                                fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
+  auto compile = [&] {
+    conformance::buildCheckKernel(u.text, sel.lang, sel.precision, conformance::Api::vulkan,
+                                  fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
+  };
+  compileInChildFirst(file, compile);
+  compile();
   return u;
 }
 
