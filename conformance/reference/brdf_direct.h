@@ -67,28 +67,16 @@ Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<
       default:
         break;
     }
-  }
-  (void)albedo;
-  if (spelling.hammonMix && key.is(Axis::g, "smith-correlated-fast")) {
-    // the plan's G or V row, re-spelled; the rows after it (spec, diffuse) read it again
-    const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
-    if (plan.has(Slot::V)) V = 0.5 / sum;
-    if (plan.has(Slot::G)) G = 2.0 * NdotV * NdotL / sum;
-    for (const TermRow* row : plan.rows) {
-      if (!row || (row->slot != Slot::spec && row->slot != Slot::diffuse)) continue;
-      [[maybe_unused]] const real param = real(key[row->axis].param.value_or(0.0));
-      switch (row->id) {
-#define BRDF_TERM(axis, value, tmpl, slot, expr) \
-  case __LINE__:                                 \
-    slot = expr;                                 \
-    break;
-#include "gen/terms.def"
-#undef BRDF_TERM
-        default:
-          break;
-      }
+    // Hammon's sum re-spelled as mix() right after the plan's G or V row: the rows after it
+    // (spec, diffuse; plan.rows is in evaluation order) read the re-spelled value.
+    if (spelling.hammonMix && (row->slot == Slot::G || row->slot == Slot::V) &&
+        key.is(Axis::g, "smith-correlated-fast")) {
+      const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
+      if (row->slot == Slot::V) V = 0.5 / sum;
+      if (row->slot == Slot::G) G = 2.0 * NdotV * NdotL / sum;
     }
   }
+  (void)albedo;
   return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
 }
 
