@@ -17,5 +17,6 @@ void addCompile(CLI::App& app, Runner& run);
 void addGolden(CLI::App& app, Runner& run);
 void addProperties(CLI::App& app, Runner& run);
 void addRender(CLI::App& app, Runner& run);
+void addIdentify(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

@@ -1,0 +1,46 @@
+// `brdfgen identify` (issue 11, item 1): which variant an include computes. The include runs
+// once on the device over the stiff categories and random vectors; then the key space is
+// searched on the CPU against the captured outputs (no more device runs): every preset is a
+// starting point, and coordinate descent changes one axis at a time while the number of
+// in-contract vectors the key admits grows, on a pruning subset first; the best keys are
+// then judged on every vector. Equivalent spellings are admitted as in `check --include`.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "conformance/backends/backend.h"
+#include "conformance/check.h"
+
+namespace brdfgen::conformance {
+
+struct IdentifyRequest {
+  std::string includeText;
+  std::optional<IncludeOrigin> origin;
+  Language lang = Language::glsl;
+  Precision precision = Precision::fp32;
+  vectors::Selection selection = vectors::defaultSelection();
+  size_t subset = 768;  // vectors the search scores keys on (spread over the categories)
+};
+
+struct KeyScore {
+  VariantKey key;
+  uint64_t vectors = 0, admitted = 0, warn = 0, fail = 0;
+  std::vector<std::pair<std::string, uint64_t>> failsPerCategory;
+  double failShare() const { return vectors ? double(fail) / double(vectors) : 1.0; }
+};
+
+struct IdentifyResult {
+  std::vector<KeyScore> ranked;  // best first, judged on every captured in-contract vector
+  std::string nearestPreset;
+  std::vector<std::string> differsFromPreset;  // "g=smith-separable (preset: smith-correlated)"
+  size_t keysExamined = 0;
+  uint64_t vectors = 0;
+  double deviceSeconds = 0, searchSeconds = 0;
+  backends::DeviceInfo device;
+  bool matched() const { return !ranked.empty() && ranked.front().fail == 0; }
+};
+
+IdentifyResult identify(const IdentifyRequest& request, backends::Backend& backend);
+std::string formatIdentify(const IdentifyResult& r);
+
+}  // namespace brdfgen::conformance
