@@ -11,25 +11,6 @@
 namespace brdfgen::conformance {
 namespace {
 
-// The key with one axis set to another value (its default number, if it takes one), or
-// nothing when that key is invalid or needs a number the user must give.
-std::optional<VariantKey> neighbour(const VariantKey& key, Axis axis, const std::string& value) {
-  std::string text;
-  for (const auto& a : axes()) {
-    const std::string v = a.axis == axis ? value : key[a.axis].value;
-    std::string item = std::string(a.name) + "=" + v;
-    if (a.axis != axis && key[a.axis].param && !hasDerivedParam(a.axis, v)) item += ":" + formatNumber(*key[a.axis].param);
-    text += (text.empty() ? "" : ",") + item;
-  }
-  try {
-    VariantKey k = VariantKey::parse(text);
-    if (invalidReason(k)) return std::nullopt;
-    return k;
-  } catch (const UserError&) {
-    return std::nullopt;
-  }
-}
-
 bool admits(const Judgement& j) { return j.verdict != Verdict::fail; }
 
 }  // namespace
@@ -43,7 +24,7 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
       if (v == key[a.axis].value) continue;
-      if (auto k = neighbour(key, a.axis, v)) keys.emplace_back(std::string(a.name) + "=" + v, resolvedFor(*k, precision));
+      if (auto k = withAxisValue(key, a.axis, v)) keys.emplace_back(std::string(a.name) + "=" + v, resolvedFor(*k, precision));
     }
   e.neighbours = keys.size();
   std::vector<NeighbourScore> scores(keys.size());

@@ -21,23 +21,6 @@ struct Captured {
   std::vector<uint8_t> category;
 };
 
-// The key with one axis set to `value` (its default number if it takes one), or nothing.
-std::optional<VariantKey> withAxis(const VariantKey& key, Axis axis, const std::string& value) {
-  std::string text;
-  for (const auto& a : axes()) {
-    const std::string v = a.axis == axis ? value : key[a.axis].value;
-    std::string item = std::string(a.name) + "=" + v;
-    if (a.axis != axis && key[a.axis].param && !hasDerivedParam(a.axis, v)) item += ":" + formatNumber(*key[a.axis].param);
-    text += (text.empty() ? "" : ",") + item;
-  }
-  try {
-    VariantKey k = VariantKey::parse(text);
-    if (invalidReason(k)) return std::nullopt;
-    return k;
-  } catch (const UserError&) {
-    return std::nullopt;
-  }
-}
 
 // Judges `key` on the vectors `which` (indices into cap): how many it admits.
 KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, const std::vector<size_t>& which) {
@@ -121,7 +104,7 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
       for (const auto& a : axes())
         for (const std::string& v : axisValues(a.axis)) {
           if (v == best.key[a.axis].value) continue;
-          const auto k = withAxis(best.key, a.axis, v);
+          const auto k = withAxisValue(best.key, a.axis, v);
           if (!k || examined.count(k->str())) continue;
           KeyScore s = scored(*k);
           if (s.admitted > best.admitted) {

@@ -241,4 +241,21 @@ size_t countValidKeys() {
   return n;
 }
 
+std::optional<VariantKey> withAxisValue(const VariantKey& key, Axis axis, const std::string& value) {
+  std::string text;
+  for (const auto& a : axes()) {
+    const std::string v = a.axis == axis ? value : key[a.axis].value;
+    std::string item = std::string(a.name) + "=" + v;
+    if (a.axis != axis && key[a.axis].param && !hasDerivedParam(a.axis, v)) item += ":" + formatNumber(*key[a.axis].param);
+    text += (text.empty() ? "" : ",") + item;
+  }
+  try {
+    VariantKey k = VariantKey::parse(text);
+    if (invalidReason(k)) return std::nullopt;
+    return k;
+  } catch (const UserError&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace brdfgen

@@ -76,6 +76,11 @@ void requireValid(const VariantKey& key);
 std::vector<VariantKey> allValidKeys();
 size_t countValidKeys();
 
+// The key with one axis set to another value, with that value's default number if it takes
+// one (the other axes keep theirs); nullopt when that key is invalid or the value needs a
+// number of its own. The one-axis neighbours of explain and identify.
+std::optional<VariantKey> withAxisValue(const VariantKey& key, Axis axis, const std::string& value);
+
 // A number printed the shortest way that reads back to the same double.
 std::string formatNumber(double v);
 
