@@ -255,7 +255,9 @@ TEST(RenderCli, WritesEveryPictureAndRefusesBadInput) {
   EXPECT_EQ(unwritable.status, 2) << unwritable.err;
   EXPECT_EQ(std::count(unwritable.err.begin(), unwritable.err.end(), '\n'), 1) << unwritable.err;
   const auto run = testing::runCli("render --preset filament --versus gltf --size 16 --out " + dir.string());
-  if (run.err.find("Vulkan") != std::string::npos && run.status == 2) GTEST_SKIP() << run.err;
+  // Skip only when no Vulkan device opens (the loader's message names the package to
+  // install); any other error of the render is a failure below.
+  if (run.status == 2 && run.err.find("mesa-vulkan-drivers") != std::string::npos) GTEST_SKIP() << run.err;
   ASSERT_EQ(run.status, 0) << run.out << run.err;
   for (const char* stem : {"filament-spheres", "filament-f0-chart", "filament-lobes", "filament-error-map",
                            "filament-vs-gltf"})
