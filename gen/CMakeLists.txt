@@ -8,6 +8,15 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
   DEPENDS ${BRDFGEN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
   COMMENT "Embedding shader templates")
+# The term templates as C++ for the reference (conformance/reference/brdf_direct.h's Terms<real>):
+# a term's body is written once, in its template.
+set(BRDFGEN_REFERENCE_TERMS ${PROJECT_BINARY_DIR}/generated/conformance/reference/terms.inc)
+add_custom_command(
+  OUTPUT ${BRDFGEN_REFERENCE_TERMS}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${BRDFGEN_TEMPLATE_DIR} -DOUT=${BRDFGEN_REFERENCE_TERMS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_terms.cmake
+  DEPENDS ${BRDFGEN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/reference_terms.cmake
+  COMMENT "Templates to C++ for the reference")
 
 add_library(brdfgen_gen STATIC
   auto_clamp.cpp
@@ -25,8 +34,9 @@ add_library(brdfgen_gen STATIC
   syntax.cpp
   terms.cpp
   variant_key.cpp
-  ${BRDFGEN_EMBEDDED})
-target_include_directories(brdfgen_gen PUBLIC ${PROJECT_SOURCE_DIR})
+  ${BRDFGEN_EMBEDDED}
+  ${BRDFGEN_REFERENCE_TERMS})
+target_include_directories(brdfgen_gen PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(brdfgen_gen
   PUBLIC fmt::fmt
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

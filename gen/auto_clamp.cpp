@@ -55,30 +55,16 @@ struct Nearest {
 // around n = (0, 0, 1), with n.h = c.
 template <class T>
 T evaluateD(const TermPlan& plan, const VariantKey& key, double rValue, double c, double s) {
-  using real = T;
-  using real3 = Vec3<T>;
-  const real3 n(T(0.0), T(0.0), T(1.0)), h(T(s), T(0.0), T(c));
-  const real NdotH = T(c);
-  real r = T(rValue), alpha{}, a2{}, D{};
-  // Every local a row may name; only alpha, a2 and D are computed here.
-  [[maybe_unused]] real roughness{}, metalness{}, NdotL{}, VdotH{}, NdotV{}, f90{}, G{}, V{}, Fd{};
-  [[maybe_unused]] real3 v, l, albedo, f0, F, spec, diffuse;
+  ref::Terms<T> t;  // the term templates and terms.def rows, in T
+  t.n = Vec3<T>(T(0.0), T(0.0), T(1.0));
+  t.h = Vec3<T>(T(s), T(0.0), T(c));
+  t.NdotH = T(c);
+  t.r = T(rValue);
   for (Slot computed : {Slot::alpha, Slot::a2, Slot::D}) {
     const TermRow* row = plan[computed];
-    [[maybe_unused]] const real param = real(key[row->axis].param.value_or(0.0));
-    switch (row->id) {
-#define BRDF_TERM(axis, value, tmpl, slot, expr)                                                 \
-  case __LINE__:                                                                                 \
-    if constexpr (Slot::slot == Slot::alpha || Slot::slot == Slot::a2 || Slot::slot == Slot::D) \
-      slot = expr;                                                                               \
-    break;
-#include "gen/terms.def"
-#undef BRDF_TERM
-      default:
-        break;
-    }
+    t.row(*row, T(key[row->axis].param.value_or(0.0)));
   }
-  return D;
+  return t.D;
 }
 
 // n.h where D is probed: the peak and the format values just below it (where 1 - (n.h)^2

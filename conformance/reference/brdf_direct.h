@@ -1,16 +1,13 @@
 // The reference brdf_direct: templates/brdf_direct.tmpl in C++, for any scalar (double for
 // the model's value, Interval<F> for what a conforming device may return). The slot
-// expressions come from gen/terms.def, the same tokens the emitter writes into the shader.
+// expressions come from gen/terms.def, the same tokens the emitter writes into the shader,
+// and the term functions they call are the templates themselves (templates/<family>/*.tmpl,
+// included into Terms<real> below through gen/reference_terms.cmake): a term's body is
+// written once, for the shader and the reference alike.
 #pragma once
 #include <optional>
 
 #include "conformance/reference/math.h"
-#include "conformance/reference/terms/denom.h"
-#include "conformance/reference/terms/diffuse.h"
-#include "conformance/reference/terms/fresnel.h"
-#include "conformance/reference/terms/geometry.h"
-#include "conformance/reference/terms/ndf.h"
-#include "conformance/reference/terms/split.h"
 #include "gen/terms.h"
 
 namespace brdfgen::ref {
@@ -42,22 +39,28 @@ struct Locals {
   T NdotH{}, NdotL{}, VdotH{}, NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
 };
 
+// Every term template as a member function of Terms<real>, real = double, Interval<F> or
+// any scalar with the template vocabulary (gen/auto_clamp.cpp's Nearest<F>). The
+// vocabulary (dot, saturate, rsqrt, ...) is math.h's and interval.h's; PI is the include's
+// brdf_PI, the literal 3.14159265358979 rounded to real, as the shader declares it.
+// The data members are brdf_direct's inputs and locals, the names terms.def's expressions
+// read: row() computes one row's slot from them, as the shader's line does.
 template <class T>
-Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling = {}) {
+struct Terms {
   using real = T;
   using real3 = Vec3<T>;
-  const real3 n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
-  const real roughness = in.roughness, metalness = in.metalness;
-  real3 h = normalize(v + l);
-  real NdotH = saturate(dot(n, h));
-  real NdotL = saturate(dot(n, l));
-  real VdotH = saturate(dot(spelling.halfAngleFromL ? l : v, h));
-  real NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
-  real3 F, spec, diffuse;
-  for (const TermRow* row : plan.rows) {
-    if (!row) continue;
-    [[maybe_unused]] const real param = real(key[row->axis].param.value_or(0.0));
-    switch (row->id) {
+  static inline const real PI = real(ref::PI);
+
+  real3 n, v, l, albedo, f0;
+  real roughness{}, metalness{};
+  real3 h, F, spec, diffuse;
+  real NdotH{}, NdotL{}, VdotH{}, NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
+
+#include "conformance/reference/terms.inc"
+
+  // The slot of one terms.def row; param is the row's axis parameter (clamp=perceptual:0.045).
+  void row(const TermRow& row, [[maybe_unused]] real param) {
+    switch (row.id) {
 #define BRDF_TERM(axis, value, tmpl, slot, expr) \
   case __LINE__:                                 \
     slot = expr;                                 \
@@ -67,17 +70,35 @@ Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<
       default:
         break;
     }
-    // Hammon's sum re-spelled as mix() right after the plan's G or V row: the rows after it
-    // (spec, diffuse; plan.rows is in evaluation order) read the re-spelled value.
-    if (spelling.hammonMix && (row->slot == Slot::G || row->slot == Slot::V) &&
-        key.is(Axis::g, "smith-correlated-fast")) {
-      const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
-      if (row->slot == Slot::V) V = 0.5 / sum;
-      if (row->slot == Slot::G) G = 2.0 * NdotV * NdotL / sum;
-    }
   }
-  (void)albedo;
-  return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
+
+  // brdf_direct's locals: the key's terms.def rows in evaluation order (plan.rows).
+  Locals<T> locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling) {
+    n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
+    roughness = in.roughness, metalness = in.metalness;
+    h = normalize(v + l);
+    NdotH = saturate(dot(n, h));
+    NdotL = saturate(dot(n, l));
+    VdotH = saturate(dot(spelling.halfAngleFromL ? l : v, h));
+    for (const TermRow* termRow : plan.rows) {
+      if (!termRow) continue;
+      row(*termRow, real(key[termRow->axis].param.value_or(0.0)));
+      // Hammon's sum re-spelled as mix() right after the plan's G or V row: the rows after it
+      // (spec, diffuse; plan.rows is in evaluation order) read the re-spelled value.
+      if (spelling.hammonMix && (termRow->slot == Slot::G || termRow->slot == Slot::V) &&
+          key.is(Axis::g, "smith-correlated-fast")) {
+        const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
+        if (termRow->slot == Slot::V) V = 0.5 / sum;
+        if (termRow->slot == Slot::G) G = 2.0 * NdotV * NdotL / sum;
+      }
+    }
+    return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
+  }
+};
+
+template <class T>
+Locals<T> brdf_locals(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling = {}) {
+  return Terms<T>{}.locals(plan, key, in, spelling);
 }
 
 template <class T>

@@ -11,7 +11,6 @@
 
 #include "conformance/reference/brdf_direct.h"
 #include "conformance/reference/interval.h"
-#include "conformance/reference/terms/lights.h"
 
 namespace brdfgen::ref {
 
@@ -50,11 +49,12 @@ Vec3<T> lightRadiance(const LightRecord& L, const double position[3], Vec3<T>& l
                         narrow<T>(W(L.positionOrDirection[2]) - W(position[2])));
   const Vec3<T> color = v3(L.color);
   const T intensity = T(L.intensity);
+  Terms<T> terms;  // lights/Light_*.tmpl
   switch (L.type) {
-    case 0: return Light_Directional(v3(L.positionOrDirection), color, intensity, l);
-    case 1: return Light_Point(toLight, color, intensity, T(L.range), l);
+    case 0: return terms.Light_Directional(v3(L.positionOrDirection), color, intensity, l);
+    case 1: return terms.Light_Point(toLight, color, intensity, T(L.range), l);
     default:
-      return Light_Spot(toLight, v3(L.direction), color, intensity, T(L.range), T(L.cosInner), T(L.cosOuter), l);
+      return terms.Light_Spot(toLight, v3(L.direction), color, intensity, T(L.range), T(L.cosInner), T(L.cosOuter), l);
   }
 }
 

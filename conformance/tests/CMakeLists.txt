@@ -5,7 +5,9 @@ target_link_libraries(brdfgen_tests PRIVATE brdfgen_conformance GTest::gtest GTe
 target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BRDFGEN_GOLDEN_DIR="${BRDFGEN_GOLDEN_DIR}"
-  BRDFGEN_CLI="$<TARGET_FILE:brdfgen>")
+  BRDFGEN_CLI="$<TARGET_FILE:brdfgen>"
+  BRDFGEN_CXX="${CMAKE_CXX_COMPILER}"
+  BRDFGEN_CMAKE="${CMAKE_COMMAND}")
 add_dependencies(brdfgen_tests brdfgen)
 brdfgen_glslang_unit(${CMAKE_CURRENT_SOURCE_DIR}/test_vulkan_backend.cpp)
 

@@ -1,4 +1,4 @@
-// The punctual lights (templates/lights, conformance/reference/terms/lights.h): the formulas
+// The punctual lights (templates/lights, ref::Terms<real>): the formulas
 // at their stiff points on the CPU, then the same points on lavapipe in both languages and
 // precisions: a point light at distance 0 and at exactly its range, a spot exactly on its
 // inner and outer edges, inner = outer. Nothing may come out NaN, and the device must agree
@@ -12,7 +12,6 @@
 #include "conformance/backends/select.h"
 #include "conformance/reference/brdf_shade.h"
 #include "conformance/reference/interval.h"
-#include "conformance/reference/terms/lights.h"
 #include "conformance/scene_kernel.h"
 #include "gen/error.h"
 #include "gen/scene.h"
@@ -27,45 +26,45 @@ using ref::Interval32;
 using ref::Vec3;
 
 TEST(LightReference, DistanceFalloffAtItsStiffPoints) {
-  EXPECT_DOUBLE_EQ(ref::Falloff_Distance(0.0, 2.0), 1e4);         // d = 0: 1 / 1e-4, not 1 / 0
-  EXPECT_DOUBLE_EQ(ref::Falloff_Distance(4.0, 2.0), 0.0);         // d = range: the window closes
-  EXPECT_DOUBLE_EQ(ref::Falloff_Distance(9.0, 2.0), 0.0);         // beyond range
-  EXPECT_NEAR(ref::Falloff_Distance(1.0, 2.0), std::pow(1 - 1.0 / 16, 2), 1e-15);  // (1 - (1/2)^4)^2 / 1
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(0.0, 2.0), 1e4);         // d = 0: 1 / 1e-4, not 1 / 0
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(4.0, 2.0), 0.0);         // d = range: the window closes
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(9.0, 2.0), 0.0);         // beyond range
+  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Distance(1.0, 2.0), std::pow(1 - 1.0 / 16, 2), 1e-15);  // (1 - (1/2)^4)^2 / 1
   // Inverse square well inside the range.
-  EXPECT_NEAR(ref::Falloff_Distance(0.01, 100.0) * 0.01, 1.0, 1e-11);
+  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Distance(0.01, 100.0) * 0.01, 1.0, 1e-11);
   for (double d2 : {0.0, 1e-8, 1e-4, 4.0}) {
-    EXPECT_FALSE(ref::Falloff_Distance(Interval32(d2), Interval32(2.0)).nan) << d2;
-    EXPECT_FALSE(ref::Falloff_Distance(Interval16(d2), Interval16(2.0)).nan) << d2;
+    EXPECT_FALSE(ref::Terms<Interval32>{}.Falloff_Distance(Interval32(d2), Interval32(2.0)).nan) << d2;
+    EXPECT_FALSE(ref::Terms<Interval16>{}.Falloff_Distance(Interval16(d2), Interval16(2.0)).nan) << d2;
   }
 }
 
 TEST(LightReference, SpotFalloffAtItsEdges) {
-  EXPECT_DOUBLE_EQ(ref::Falloff_Spot(0.75, 0.9, 0.75), 0.0);  // outer edge
-  EXPECT_NEAR(ref::Falloff_Spot(0.9, 0.9, 0.75), 1.0, 1e-15);  // inner edge
-  EXPECT_DOUBLE_EQ(ref::Falloff_Spot(0.5, 0.9, 0.75), 0.0);   // outside
-  EXPECT_DOUBLE_EQ(ref::Falloff_Spot(1.0, 0.9, 0.75), 1.0);   // inside
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.75, 0.9, 0.75), 0.0);  // outer edge
+  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Spot(0.9, 0.9, 0.75), 1.0, 1e-15);  // inner edge
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.5, 0.9, 0.75), 0.0);   // outside
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(1.0, 0.9, 0.75), 1.0);   // inside
   // inner = outer: guarded like Filament, an edge 1/1024 wide in cosine, never 0 / 0.
-  EXPECT_DOUBLE_EQ(ref::Falloff_Spot(0.8, 0.8, 0.8), 0.0);
-  EXPECT_NEAR(ref::Falloff_Spot(0.8 + 1.0 / 2048, 0.8, 0.8), 0.25, 1e-12);
-  EXPECT_DOUBLE_EQ(ref::Falloff_Spot(0.9, 0.8, 0.8), 1.0);
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.8, 0.8, 0.8), 0.0);
+  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Spot(0.8 + 1.0 / 2048, 0.8, 0.8), 0.25, 1e-12);
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.9, 0.8, 0.8), 1.0);
   for (double cd : {0.7, 0.8, 0.9})
     for (double inner : {0.8, 0.9}) {
-      EXPECT_FALSE(ref::Falloff_Spot(Interval32(cd), Interval32(inner), Interval32(0.8)).nan);
-      EXPECT_FALSE(ref::Falloff_Spot(Interval16(cd), Interval16(inner), Interval16(0.8)).nan);
+      EXPECT_FALSE(ref::Terms<Interval32>{}.Falloff_Spot(Interval32(cd), Interval32(inner), Interval32(0.8)).nan);
+      EXPECT_FALSE(ref::Terms<Interval16>{}.Falloff_Spot(Interval16(cd), Interval16(inner), Interval16(0.8)).nan);
     }
 }
 
 TEST(LightReference, PointLightAtTheSurfaceGivesAZeroLightVector) {
   Vec3<double> l;
-  const auto radiance = ref::Light_Point(Vec3<double>(0, 0, 0), Vec3<double>(1, 1, 1), 2.0, 3.0, l);
+  const auto radiance = ref::Terms<double>{}.Light_Point(Vec3<double>(0, 0, 0), Vec3<double>(1, 1, 1), 2.0, 3.0, l);
   EXPECT_EQ(l.x, 0.0);
   EXPECT_EQ(l.y, 0.0);
   EXPECT_EQ(l.z, 0.0);
   EXPECT_DOUBLE_EQ(radiance.x, 2e4);
   // A unit light vector everywhere else.
-  ref::Light_Point(Vec3<double>(0, 3, 4), Vec3<double>(1, 1, 1), 1.0, 10.0, l);
+  ref::Terms<double>{}.Light_Point(Vec3<double>(0, 3, 4), Vec3<double>(1, 1, 1), 1.0, 10.0, l);
   EXPECT_NEAR(l.x * l.x + l.y * l.y + l.z * l.z, 1.0, 1e-15);
-  const auto sun = ref::Light_Directional(Vec3<double>(0, -1, 0), Vec3<double>(1, 0.5, 0.25), 4.0, l);
+  const auto sun = ref::Terms<double>{}.Light_Directional(Vec3<double>(0, -1, 0), Vec3<double>(1, 0.5, 0.25), 4.0, l);
   EXPECT_EQ(l.y, 1.0);
   EXPECT_EQ(sun.y, 2.0);
 }

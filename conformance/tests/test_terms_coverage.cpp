@@ -4,7 +4,12 @@
 // against closed forms they must satisfy.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -273,18 +278,18 @@ TEST(TermsReference, EveryNdfIsNormalized) {
       }
       return sum * (M_PI / 2) / steps * 2 * M_PI;
     };
-    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_GGX(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_GGX(c, a2); }), 1.0, 1e-3) << alpha;
     EXPECT_NEAR(integrate([&](double c, double s) {
-                  return ref::D_GGXLagrange(n, ref::Vec3<double>(s, 0, c), c, alpha);
+                  return ref::Terms<double>{}.D_GGXLagrange(n, ref::Vec3<double>(s, 0, c), c, alpha);
                 }),
                 1.0, 1e-3)
         << alpha;
-    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_Beckmann(c, a2); }), 1.0, 1e-3) << alpha;
-    EXPECT_NEAR(integrate([&](double c, double) { return ref::D_BlinnPhong(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_Beckmann(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_BlinnPhong(c, a2); }), 1.0, 1e-3) << alpha;
     // The Lagrange form is GGX itself.
     for (double c : {0.1, 0.5, 0.9, 0.999})
-      EXPECT_NEAR(ref::D_GGXLagrange(n, ref::Vec3<double>(std::sqrt(1 - c * c), 0, c), c, alpha), ref::D_GGX(c, a2),
-                  1e-9 * ref::D_GGX(c, a2));
+      EXPECT_NEAR(ref::Terms<double>{}.D_GGXLagrange(n, ref::Vec3<double>(std::sqrt(1 - c * c), 0, c), c, alpha), ref::Terms<double>{}.D_GGX(c, a2),
+                  1e-9 * ref::Terms<double>{}.D_GGX(c, a2));
   }
 }
 
@@ -297,12 +302,12 @@ TEST(TermsReference, DielectricExactMatchesTheTextbookForm) {
   };
   for (double f0 : {0.0, 0.02, 0.04, 0.17, 0.5, 0.9})
     for (double c : {0.01, 0.3, 0.7, 1.0}) {
-      const auto F = ref::F_DielectricExact(c, ref::Vec3<double>(f0, f0, f0));
+      const auto F = ref::Terms<double>{}.F_DielectricExact(c, ref::Vec3<double>(f0, f0, f0));
       EXPECT_NEAR(F.x, f0 == 0 ? 0.0 : textbook(c, f0), 1e-12) << "f0=" << f0 << " c=" << c;
     }
   for (double c : {0.01, 0.5, 1.0}) {
-    EXPECT_NEAR(ref::F_DielectricExact(1.0, ref::Vec3<double>(0.3, 0.3, 0.3)).x, 0.3, 1e-12);
-    const auto one = ref::F_DielectricExact(c, ref::Vec3<double>(1, 1, 1));
+    EXPECT_NEAR(ref::Terms<double>{}.F_DielectricExact(1.0, ref::Vec3<double>(0.3, 0.3, 0.3)).x, 0.3, 1e-12);
+    const auto one = ref::Terms<double>{}.F_DielectricExact(c, ref::Vec3<double>(1, 1, 1));
     EXPECT_DOUBLE_EQ(one.x, 1.0) << c;
   }
 }
@@ -311,11 +316,11 @@ TEST(TermsReference, DielectricExactMatchesTheTextbookForm) {
 TEST(TermsReference, SchlickFitsAgree) {
   const ref::Vec3<double> f0(0.04, 0.04, 0.04);
   for (double c = 0.0; c <= 1.0; c += 0.05) {
-    const double schlick = ref::F_Schlick(c, f0, 1.0).x, sg = ref::F_SchlickSG(c, f0, 1.0).x;
+    const double schlick = ref::Terms<double>{}.F_Schlick(c, f0, 1.0).x, sg = ref::Terms<double>{}.F_SchlickSG(c, f0, 1.0).x;
     EXPECT_NEAR(sg, schlick, 0.01) << c;
   }
-  EXPECT_DOUBLE_EQ(ref::F90_FromF0(ref::Vec3<double>(0.04, 0.04, 0.04)), 1.0);
-  EXPECT_NEAR(ref::F90_FromF0(ref::Vec3<double>(0.005, 0.005, 0.005)), 50 * 0.33 * 0.015, 1e-12);
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.F90_FromF0(ref::Vec3<double>(0.04, 0.04, 0.04)), 1.0);
+  EXPECT_NEAR(ref::Terms<double>{}.F90_FromF0(ref::Vec3<double>(0.005, 0.005, 0.005)), 50 * 0.33 * 0.015, 1e-12);
 }
 
 // Diffuse lobes: Burley and Oren-Nayar reduce to Lambert where their papers say they do.
@@ -323,12 +328,12 @@ TEST(TermsReference, DiffuseLobesReduceToLambert) {
   for (double nl : {0.1, 0.5, 1.0})
     for (double nv : {0.2, 0.8}) {
       // Oren-Nayar with sigma = 0 is Lambert.
-      EXPECT_NEAR(ref::Fd_OrenNayar(0.3, nv, nl, 0.0), ref::Fd_Lambert(nl), 1e-12);
+      EXPECT_NEAR(ref::Terms<double>{}.Fd_OrenNayar(0.3, nv, nl, 0.0), ref::Terms<double>{}.Fd_Lambert(nl), 1e-12);
     }
   // Burley at normal incidence and view is Lambert for any roughness (fd90 does not enter).
-  for (double r : {0.0, 0.5, 1.0}) EXPECT_NEAR(ref::Fd_Burley(1.0, 1.0, 1.0, r), ref::Fd_Lambert(1.0), 1e-12);
+  for (double r : {0.0, 0.5, 1.0}) EXPECT_NEAR(ref::Terms<double>{}.Fd_Burley(1.0, 1.0, 1.0, r), ref::Terms<double>{}.Fd_Lambert(1.0), 1e-12);
   // The lecture's Lambert lacks the 1/pi.
-  EXPECT_NEAR(ref::Fd_LambertLecture(0.5), M_PI * ref::Fd_Lambert(0.5), 1e-12);
+  EXPECT_NEAR(ref::Terms<double>{}.Fd_LambertLecture(0.5), M_PI * ref::Terms<double>{}.Fd_Lambert(0.5), 1e-12);
 }
 
 // The glTF split is Appendix B's mix: (1 - F_dielectric(ior 1.5)) (1 - metallic) on the
@@ -336,8 +341,97 @@ TEST(TermsReference, DiffuseLobesReduceToLambert) {
 TEST(TermsReference, SplitsFollowTheirSources) {
   const double c = 0.6, Fd = 0.3, m = 0.25;
   const double Fdiel = 0.04 + 0.96 * std::pow(1 - c, 5);
-  EXPECT_NEAR(ref::DiffuseGltf(Fd, c, m).y, Fd * (1 - Fdiel) * (1 - m), 1e-12);
-  EXPECT_NEAR(ref::DiffuseMetalness(Fd, m).z, Fd * (1 - m), 1e-12);
+  EXPECT_NEAR(ref::Terms<double>{}.DiffuseGltf(Fd, c, m).y, Fd * (1 - Fdiel) * (1 - m), 1e-12);
+  EXPECT_NEAR(ref::Terms<double>{}.DiffuseMetalness(Fd, m).z, Fd * (1 - m), 1e-12);
+}
+
+}  // namespace
+}  // namespace brdfgen
+
+namespace brdfgen {
+namespace {
+
+// docs/architecture.md's "adding a variant" is a two-file change: in a temporary copy of
+// gen/, templates/ and conformance/reference/, add one template and one terms.def row
+// (fresnel=constant, F = f0), run the build's two template steps (embedding for the shader,
+// gen/reference_terms.cmake for the reference) and compile a probe against the copy. The
+// probe parses a key with the new value, emits its GLSL (which must call the new term) and
+// evaluates the reference in double and in fp32 intervals (which must give F = f0). Fails
+// if any third file would be needed: a hand-kept reference copy, a value list, a switch.
+TEST(TermsCoverage, TermsTwoFileChange) {
+  namespace fs = std::filesystem;
+  const fs::path src = BRDFGEN_SOURCE_DIR;
+  const fs::path dir = fs::temp_directory_path() / ("brdfgen_two_file_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const char* sub : {"gen", "templates", "conformance/reference"}) {
+    fs::create_directories(dir / sub);
+    fs::copy(src / sub, dir / sub, fs::copy_options::recursive);
+  }
+  fs::create_directories(dir / "generated/conformance/reference");
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  // File 1: the template.
+  write(dir / "templates/fresnel/F_Constant.tmpl",
+        "// F_Constant: F = f0 at every angle; a baseline, not a physical model.\n"
+        "real3 F_Constant(real3 f0)\n{\n    return f0;\n}\n");
+  // File 2: its row, after the last fresnel row.
+  {
+    std::ifstream in(dir / "gen/terms.def");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string def = text.str();
+    const std::string anchor = "BRDF_TERM(fresnel, \"dielectric-exact\"";
+    const size_t at = def.find('\n', def.find(anchor));
+    ASSERT_NE(at, std::string::npos);
+    def.insert(at + 1, "BRDF_TERM(fresnel, \"constant\", F_Constant, F, F_Constant(f0))\n");
+    write(dir / "gen/terms.def", def);
+  }
+  write(dir / "probe.cpp", R"probe(#include <cstdio>
+#include "conformance/reference/brdf_direct.h"
+#include "conformance/reference/interval.h"
+#include "gen/emitter.h"
+#include "gen/presets.h"
+using namespace brdfgen;
+int main() {
+  std::string text = presetKey("lecture").str();
+  text.replace(text.find("fresnel=schlick"), 15, "fresnel=constant");
+  const VariantKey key = VariantKey::parse(text);
+  EmitOptions options;
+  const std::string glsl = emitInclude(key, options).text;
+  if (glsl.find("brdf_F_Constant(f0)") == std::string::npos) { std::puts("shader does not call F_Constant"); return 1; }
+  const TermPlan plan = planFor(key);
+  ref::Inputs<double> in;
+  in.n = {0, 0, 1}; in.v = {0.6, 0, 0.8}; in.l = {0, 0.6, 0.8}; in.albedo = {1, 1, 1};
+  in.roughness = 0.5; in.f0 = {0.25, 0.5, 0.75};
+  const auto L = ref::brdf_locals(plan, key, in);
+  if (L.F.x != 0.25 || L.F.y != 0.5 || L.F.z != 0.75) { std::puts("double F != f0"); return 1; }
+  ref::Inputs<ref::Interval32> iv;
+  iv.n = {0.0, 0.0, 1.0}; iv.v = {0.6, 0.0, 0.8}; iv.l = {0.0, 0.6, 0.8}; iv.albedo = {1.0, 1.0, 1.0};
+  iv.roughness = 0.5; iv.f0 = {0.25, 0.5, 0.75};
+  const auto LI = ref::brdf_locals(plan, key, iv);
+  if (!LI.F.y.contains(0.5) || LI.F.y.lo != 0.5 || LI.F.y.hi != 0.5) { std::puts("interval F != f0"); return 1; }
+  std::puts("ok");
+  return 0;
+}
+)probe");
+  auto run = [](const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); };
+  const std::string d = dir.string();
+  ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
+                "/generated/conformance/reference/terms.inc -P " + d + "/gen/reference_terms.cmake"), 0);
+  ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
+                "/generated/templates_embedded.cpp -P " + d + "/gen/embed_templates.cmake"), 0);
+  // The translation units that read terms.def or the templates, compiled in parallel.
+  std::string compile = "cd " + d + " && (", link = std::string(BRDFGEN_CXX) + " -o probe";
+  int unit = 0;
+  for (const char* f : {"probe.cpp", "gen/terms.cpp", "gen/variant_key.cpp", "gen/syntax.cpp", "gen/emitter.cpp",
+                        "gen/sections.cpp", "gen/presets.cpp", "gen/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
+    const std::string object = "unit" + std::to_string(unit++) + ".o";
+    compile += std::string(BRDFGEN_CXX) + " -std=c++20 -O0 -g0 -I. -Igenerated -c " + f + " -o " + object + " & ";
+    link += " " + object;
+  }
+  compile += "wait) && " + link + " -lfmt";
+  ASSERT_EQ(run(compile), 0) << "the two-file change did not build:\n" << compile;
+  EXPECT_EQ(run(d + "/probe"), 0) << "run " << d << "/probe to see which side lacks the new value";
+  fs::remove_all(dir);
 }
 
 }  // namespace
