@@ -31,6 +31,10 @@ add_library(brdfgen_gen STATIC
   presets.cpp
   scene.cpp
   specialize.cpp
+  specialize/expr.cpp
+  specialize/lights.cpp
+  specialize/manifest.cpp
+  specialize/material.cpp
   syntax.cpp
   terms.cpp
   variant_key.cpp

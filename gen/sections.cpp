@@ -12,6 +12,7 @@ std::string expandSections(std::string_view text, const std::function<bool(std::
                            const std::function<std::string(std::string_view, std::string_view)>& finish) {
   std::string out;
   std::vector<bool> keep{true};
+  std::vector<std::pair<std::string, int>> open;  // the open sections' names and lines
   size_t pos = 0;
   int lineNo = 0;
   auto bad = [&](const std::string& what) {
@@ -25,13 +26,21 @@ std::string expandSections(std::string_view text, const std::function<bool(std::
     if (line.starts_with("{{#") || line.starts_with("{{^")) {
       const size_t close = line.find("}}");
       if (close == line.npos) bad("a section tag without its closing }}");
-      const bool on = isOn(line.substr(3, close - 3));
+      const std::string_view name = line.substr(3, close - 3);
+      const bool on = isOn(name);
       keep.push_back(keep.back() && (line[2] == '#' ? on : !on));
+      open.emplace_back(std::string(name), lineNo);
       continue;
     }
     if (line.starts_with("{{/")) {
       if (keep.size() == 1) bad("{{/...}} closes a section that was never opened");
+      const size_t close = line.find("}}");
+      const std::string_view name = close == line.npos ? line.substr(3) : line.substr(3, close - 3);
+      if (name != open.back().first)
+        bad("{{/" + std::string(name) + "}} closes the section " + open.back().first + " opened at line " +
+            std::to_string(open.back().second));
       keep.pop_back();
+      open.pop_back();
       continue;
     }
     if (!keep.back()) continue;
@@ -50,6 +59,10 @@ std::string expandSections(std::string_view text, const std::function<bool(std::
       at = close + 2;
     }
     out += finish(expanded, line);
+  }
+  if (!open.empty()) {
+    lineNo = open.back().second;
+    bad("the section " + open.back().first + " is never closed");
   }
   return out;
 }
