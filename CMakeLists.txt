@@ -61,9 +61,10 @@ endfunction()
 set(BRDFGEN_TEMPLATE_DIR "${PROJECT_SOURCE_DIR}/templates")
 set(BRDFGEN_GOLDEN_DIR "${PROJECT_SOURCE_DIR}/golden")
 
+add_subdirectory(model)
 add_subdirectory(gen)
 add_subdirectory(conformance)
-add_subdirectory(gen/cli)
+add_subdirectory(cli)
 
 # brdfgen::brdfgen and brdfgen_add_include(), as find_package(brdfgen) gives them, for a
 # vendored brdfgen too (cmake/brdfgenFunctions.cmake); install rules and the .deb (cmake/install.cmake).

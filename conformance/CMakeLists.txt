@@ -1,11 +1,10 @@
-add_subdirectory(reference)
 add_subdirectory(backends)
 add_subdirectory(vectors)
 
 # The suite above the backends: kernels, verdicts, check, reports.
 add_library(brdfgen_conformance STATIC kernel.cpp reference_kernel.cpp verdict.cpp check.cpp check_report.cpp explain.cpp identify.cpp compile_matrix.cpp scene_kernel.cpp sweep.cpp junit.cpp)
 target_include_directories(brdfgen_conformance PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(brdfgen_conformance PUBLIC brdfgen_gen brdfgen_reference brdfgen_backends brdfgen_vectors nlohmann_json::nlohmann_json)
+target_link_libraries(brdfgen_conformance PUBLIC brdfgen_gen brdfgen_model brdfgen_backends brdfgen_vectors nlohmann_json::nlohmann_json)
 
 # `compare`: error against run time (adds its sources to brdfgen_conformance).
 add_subdirectory(compare)

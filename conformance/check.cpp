@@ -11,8 +11,8 @@
 #include "conformance/properties/claims.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/terms.h"
+#include "model/error.h"
+#include "model/terms.h"
 
 namespace brdfgen::conformance {
 namespace {

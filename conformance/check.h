@@ -15,8 +15,8 @@
 #include "conformance/kernel.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 
 namespace brdfgen::conformance {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "conformance/kernel.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::conformance {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

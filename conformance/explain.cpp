@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "conformance/parallel.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::conformance {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "conformance/kernel.h"
 #include "conformance/parallel.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen::conformance {
 namespace {

@@ -8,7 +8,7 @@
 #include <mutex>
 
 #include "gen/compiler.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/include_file.h"
 
 namespace brdfgen::conformance {

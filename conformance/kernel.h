@@ -8,7 +8,7 @@
 #include "conformance/backends/backend.h"
 #include "conformance/backends/vulkan_graphics.h"
 #include "gen/compiler.h"
-#include "gen/syntax.h"
+#include "model/syntax.h"
 
 namespace brdfgen::conformance {
 

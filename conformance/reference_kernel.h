@@ -2,8 +2,8 @@
 // double, rounded to the variant's format as a device would store its result.
 #pragma once
 #include "conformance/backends/backend.h"
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

@@ -7,10 +7,10 @@
 #include <numbers>
 
 #include "conformance/kernel.h"
-#include "conformance/reference/brdf_shade.h"
-#include "conformance/reference/interval.h"
+#include "model/brdf_shade.h"
+#include "model/interval.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 
 namespace brdfgen::conformance {
 

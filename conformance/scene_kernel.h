@@ -1,7 +1,7 @@
 // Compute kernels around a scene include (gen/specialize.h): one brdf_shade per shading
 // point, the point and its lights read from one record, so the unspecialized and the
 // specialized include of a scene run on the same records and can be compared value for
-// value, against each other and against the reference (conformance/reference/brdf_shade.h).
+// value, against each other and against the reference (model/brdf_shade.h).
 //
 // Record (32-bit floats): n[3] v[3] position[3] albedo[3] roughness metalness f0[3], then
 // 16 floats per light of the scene in orderedLights() order, laid out as brdf_Light. The
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/scene.h"

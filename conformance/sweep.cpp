@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::conformance {
 

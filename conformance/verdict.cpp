@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "conformance/reference/brdf_direct.h"
-#include "conformance/reference/interval.h"
-#include "gen/equivalence.h"
+#include "model/brdf_direct.h"
+#include "model/interval.h"
+#include "model/equivalence.h"
 
 namespace brdfgen::conformance {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "conformance/reference/format.h"
-#include "gen/terms.h"
-#include "gen/variant_key.h"
+#include "model/format.h"
+#include "model/terms.h"
+#include "model/variant_key.h"
 #include "conformance/vectors/vectors.h"
 
 namespace brdfgen::conformance {
@@ -45,7 +45,7 @@ struct Judgement {
   double resolution = std::numeric_limits<double>::quiet_NaN();
 };
 
-// One spelling of the judged key (gen/equivalence.h): the key it is written as, its plan,
+// One spelling of the judged key (model/equivalence.h): the key it is written as, its plan,
 // and whether v.h is computed as l.h.
 struct Spelling {
   std::string label;

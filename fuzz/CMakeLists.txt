@@ -30,7 +30,7 @@ foreach(t ${BRDFGEN_FUZZ_TARGETS})
   set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 900)
 endforeach()
 # Instrument the libraries too, so coverage guides the fuzzer into them.
-foreach(lib brdfgen_gen brdfgen_conformance brdfgen_backends brdfgen_vectors brdfgen_reference)
+foreach(lib brdfgen_gen brdfgen_conformance brdfgen_backends brdfgen_vectors brdfgen_model)
   if(TARGET ${lib})
     get_target_property(type ${lib} TYPE)
     if(NOT type STREQUAL "INTERFACE_LIBRARY")

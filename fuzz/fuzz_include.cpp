@@ -7,7 +7,7 @@
 #include <string>
 
 #include "conformance/kernel.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/sections.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

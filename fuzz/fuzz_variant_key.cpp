@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "gen/error.h"
-#include "gen/variant_key.h"
+#include "model/error.h"
+#include "model/variant_key.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

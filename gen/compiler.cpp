@@ -13,7 +13,7 @@
 #include <optional>
 #include <mutex>
 
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/include_file.h"
 
 namespace brdfgen {

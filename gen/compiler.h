@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "gen/error.h"
-#include "gen/syntax.h"
+#include "model/error.h"
+#include "model/syntax.h"
 
 namespace brdfgen {
 

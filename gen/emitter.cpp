@@ -6,7 +6,7 @@
 
 #include "gen/sections.h"
 #include "gen/template_store.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 #include "gen/version.h"
 
 namespace brdfgen {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "gen/syntax.h"
-#include "gen/terms.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/terms.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 

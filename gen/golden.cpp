@@ -4,7 +4,7 @@
 #include <cctype>
 
 #include "gen/emitter.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gen/syntax.h"
+#include "model/syntax.h"
 
 namespace brdfgen {
 

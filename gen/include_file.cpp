@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen {
 namespace fs = std::filesystem;

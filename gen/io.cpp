@@ -14,7 +14,7 @@
 #include <iterator>
 #include <map>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen {
 

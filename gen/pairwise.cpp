@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gen/variant_key.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 

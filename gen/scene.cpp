@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/io.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen {
 

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::backends {
 namespace {
@@ -30,7 +30,7 @@ class CpuBackend : public Backend {
     info_.name = "CPU reference (double, rounded to the kernel's format)";
     info_.type = "cpu";
     info_.driver = "brdfgen";
-    info_.driverInfo = "conformance/reference";
+    info_.driverInfo = "model/ (the reference)";
     info_.apiVersion = "-";
     info_.shaderFloat16 = true;
   }

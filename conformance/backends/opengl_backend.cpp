@@ -15,7 +15,7 @@
 #include <mutex>
 #include <string_view>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::backends {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "conformance/backends/cpu_backend.h"
 #include "conformance/backends/vulkan_backend.h"
-#include "gen/error.h"
+#include "model/error.h"
 #ifdef BRDFGEN_HAVE_OPENGL
 #include "conformance/backends/opengl_backend.h"
 #endif

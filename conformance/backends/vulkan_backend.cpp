@@ -23,7 +23,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 // Vulkan structs are filled with designated initializers, which value-initialise every
 // field they do not name (sType/pNext chains stay short and readable); GCC 12 still

@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "conformance/backends/vulkan_device.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 

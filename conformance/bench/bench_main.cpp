@@ -20,13 +20,13 @@
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
-#include "conformance/reference/brdf_direct.h"
+#include "model/brdf_direct.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
-#include "gen/presets.h"
-#include "gen/terms.h"
+#include "model/presets.h"
+#include "model/terms.h"
 
 namespace brdfgen::bench {
 namespace {

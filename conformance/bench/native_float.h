@@ -7,7 +7,7 @@
 #pragma once
 #include <cmath>
 
-#include "conformance/reference/math.h"
+#include "model/math.h"
 
 namespace brdfgen::ref {
 

@@ -14,8 +14,8 @@
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen::compare {
 namespace {

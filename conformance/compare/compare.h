@@ -18,8 +18,8 @@
 #include "conformance/properties/properties.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/compiler.h"
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::compare {
 

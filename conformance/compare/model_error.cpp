@@ -8,7 +8,7 @@
 #include "conformance/compare/ground_truth.h"
 #include "conformance/parallel.h"
 #include "conformance/verdict.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 
 namespace brdfgen::compare {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/variant_key.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::compare {
 

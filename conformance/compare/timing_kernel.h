@@ -9,7 +9,7 @@
 #include <string>
 
 #include "conformance/backends/backend.h"
-#include "gen/syntax.h"
+#include "model/syntax.h"
 
 namespace brdfgen::compare {
 

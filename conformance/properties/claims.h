@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "gen/variant_key.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

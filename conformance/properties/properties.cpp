@@ -9,12 +9,12 @@
 #include "conformance/parallel.h"
 #include "conformance/properties/quadrature.h"
 #include "conformance/properties/term_probe.h"
-#include "conformance/reference/brdf_direct.h"
+#include "model/brdf_direct.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/terms.h"
+#include "model/error.h"
+#include "model/terms.h"
 
 namespace brdfgen::conformance {
 namespace {

@@ -18,8 +18,8 @@
 #include "conformance/backends/backend.h"
 #include "conformance/kernel.h"
 #include "conformance/properties/claims.h"
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

@@ -1,7 +1,7 @@
 #include "conformance/properties/term_probe.h"
 
 #include "gen/emitter.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 
 namespace brdfgen::conformance {
 

@@ -3,12 +3,12 @@
 // for the variants that compute the visibility V = G / (4 n.v n.l) instead of G. Every
 // local is computed by the same templates and terms.def rows as in the engine include;
 // only the last two lines differ. Property tests integrate D and G1 from it on the device.
-// The reference's counterpart is ref::brdf_terms (conformance/reference/brdf_direct.h).
+// The reference's counterpart is ref::brdf_terms (model/brdf_direct.h).
 #pragma once
 #include <string>
 
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::render {
 

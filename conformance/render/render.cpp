@@ -8,12 +8,12 @@
 
 #include "conformance/backends/vulkan_graphics.h"
 #include "conformance/kernel.h"
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/terms.h"
+#include "model/error.h"
+#include "model/terms.h"
 
 namespace brdfgen::render {
 namespace {

@@ -12,8 +12,8 @@
 #include "conformance/backends/backend.h"
 #include "conformance/render/image.h"
 #include "gen/compiler.h"
-#include "gen/syntax.h"
-#include "gen/variant_key.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
 
 namespace brdfgen::render {
 

@@ -56,3 +56,10 @@ if(BRDFGEN_VENDORED_BUILD_TEST)
   set_tests_properties(ConsumerVendoredBuild PROPERTIES LABELS full TIMEOUT 3600
                        SKIP_REGULAR_EXPRESSION "ConsumerProject: SKIPPED")
 endif()
+
+# The layers point down (cmake/check_layers.cmake): on this tree it passes; on a copy of model/
+# given one include from conformance/ it must fail and name the file and line.
+add_test(NAME Layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME LayeringCatchesAnUpwardInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_upward.cmake)

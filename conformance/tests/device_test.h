@@ -7,7 +7,7 @@
 #include <string>
 
 #include "conformance/backends/select.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::testing {
 

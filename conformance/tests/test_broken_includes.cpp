@@ -14,8 +14,8 @@
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {
@@ -28,7 +28,7 @@ struct Mistake {
 };
 
 // Text of the lecture include in the templates' neutral vocabulary (real, real3, saturate,
-// PI: gen/syntax.h), spelled for each target by the emitter's own spell() so the same
+// PI: model/syntax.h), spelled for each target by the emitter's own spell() so the same
 // mistake is made in GLSL and HLSL, fp32 and fp16.
 const Mistake kMistakes[] = {
     {"wrong Fresnel exponent", "pow(1.0 - VdotH, 5.0)", "pow(1.0 - VdotH, 4.0)", "random"},

@@ -5,7 +5,7 @@
 #include "conformance/sweep.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

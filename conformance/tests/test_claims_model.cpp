@@ -9,9 +9,9 @@
 
 #include "conformance/properties/claims.h"
 #include "conformance/properties/properties.h"
-#include "conformance/reference/brdf_direct.h"
+#include "model/brdf_direct.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 
 namespace brdfgen {
 namespace {

@@ -17,8 +17,8 @@
 #include "conformance/compare/model_error.h"
 #include "conformance/compare/report.h"
 #include "conformance/tests/cli_runner.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen::compare {
 namespace {

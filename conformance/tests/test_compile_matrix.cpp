@@ -11,7 +11,7 @@
 #include "conformance/compile_matrix.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/pairwise.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen::conformance {
 namespace {

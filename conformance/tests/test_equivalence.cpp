@@ -1,5 +1,5 @@
 // The model side of issue 17: builtin alternatives (mix, normalize) in the interval model,
-// the equivalence claims of gen/equivalence.h on the double model, the contract's domain,
+// the equivalence claims of model/equivalence.h on the double model, the contract's domain,
 // and the random category's endpoints. No device needed.
 #include <gtest/gtest.h>
 
@@ -7,14 +7,14 @@
 #include <set>
 #include <string>
 
-#include "conformance/reference/brdf_direct.h"
-#include "conformance/reference/format.h"
-#include "conformance/reference/interval.h"
+#include "model/brdf_direct.h"
+#include "model/format.h"
+#include "model/interval.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/equivalence.h"
-#include "gen/presets.h"
-#include "gen/terms.h"
+#include "model/equivalence.h"
+#include "model/presets.h"
+#include "model/terms.h"
 
 namespace brdfgen {
 namespace {

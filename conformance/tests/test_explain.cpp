@@ -8,7 +8,7 @@
 #include "conformance/explain.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

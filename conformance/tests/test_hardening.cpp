@@ -13,7 +13,7 @@
 #include <fstream>
 
 #include "conformance/tests/cli_runner.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/io.h"
 #include "gen/scene.h"
 

@@ -6,7 +6,7 @@
 #include "conformance/identify.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

@@ -14,9 +14,9 @@
 #include "conformance/kernel.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/include_file.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

@@ -11,7 +11,7 @@
 #include "conformance/check_report.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

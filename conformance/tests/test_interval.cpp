@@ -1,4 +1,4 @@
-// The tolerance model (conformance/reference/interval.h, format.h) against the host's own
+// The tolerance model (model/interval.h, format.h) against the host's own
 // IEEE arithmetic: every result a conforming device may produce must lie in the interval
 // (tested with the host's float operations in all four rounding modes), and values just
 // past what the Vulkan precision table allows must not. Each bug fixed in the model has a
@@ -12,13 +12,13 @@
 #include <limits>
 #include <vector>
 
-#include "conformance/reference/brdf_direct.h"
-#include "conformance/reference/format.h"
-#include "conformance/reference/interval.h"
+#include "model/brdf_direct.h"
+#include "model/format.h"
+#include "model/interval.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "gen/presets.h"
-#include "gen/terms.h"
+#include "model/presets.h"
+#include "model/terms.h"
 
 namespace brdfgen::ref {
 namespace {

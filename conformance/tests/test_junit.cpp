@@ -12,8 +12,8 @@
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
 #include "gen/io.h"
-#include "gen/presets.h"
-#include "gen/variant_key.h"
+#include "model/presets.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 namespace {

@@ -13,11 +13,11 @@
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/kernel.h"
-#include "conformance/reference/brdf_direct.h"
+#include "model/brdf_direct.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

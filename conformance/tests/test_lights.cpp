@@ -10,10 +10,10 @@
 #include <cmath>
 
 #include "conformance/backends/select.h"
-#include "conformance/reference/brdf_shade.h"
-#include "conformance/reference/interval.h"
+#include "model/brdf_shade.h"
+#include "model/interval.h"
 #include "conformance/scene_kernel.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
 #include "gen/template_store.h"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "conformance/backends/opengl_backend.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::backends {
 namespace {

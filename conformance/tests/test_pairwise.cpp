@@ -12,7 +12,7 @@
 #include <set>
 
 #include "gen/pairwise.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

@@ -10,8 +10,8 @@
 #include "conformance/backends/select.h"
 #include "conformance/check.h"
 #include "conformance/check_report.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

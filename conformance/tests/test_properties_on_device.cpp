@@ -19,9 +19,9 @@
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/pairwise.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {

@@ -14,9 +14,9 @@
 #include "conformance/tests/device_test.h"
 #include "conformance/verdict.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
-#include "gen/terms.h"
+#include "model/error.h"
+#include "model/presets.h"
+#include "model/terms.h"
 
 namespace brdfgen {
 namespace {

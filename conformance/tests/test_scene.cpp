@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "conformance/tests/cli_runner.h"
-#include "gen/error.h"
+#include "model/error.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
 

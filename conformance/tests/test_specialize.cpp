@@ -16,8 +16,8 @@
 #include "conformance/scene_kernel.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
 

@@ -1,7 +1,7 @@
 // The specializer's passes one at a time, text in and text out, no device (gen/specialize/):
 // expr (parse and print), evaluator (folding and clamp removal over a domain), the material
 // rules and the light rules; and the generator's small pieces with tests of their own: the
-// template sections (gen/sections.cpp) and the float-literal spelling (gen/syntax.cpp,
+// template sections (gen/sections.cpp) and the float-literal spelling (model/syntax.cpp,
 // gen/emitter.cpp).
 #include <gtest/gtest.h>
 
@@ -10,16 +10,16 @@
 #include <vector>
 
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 #include "gen/scene.h"
 #include "gen/sections.h"
 #include "gen/specialize/evaluator.h"
 #include "gen/specialize/expr.h"
 #include "gen/specialize/lights.h"
 #include "gen/specialize/material.h"
-#include "gen/syntax.h"
-#include "gen/terms.h"
+#include "model/syntax.h"
+#include "model/terms.h"
 
 namespace brdfgen {
 namespace {

@@ -1,4 +1,4 @@
-// The term table (gen/terms.def) against the templates and the reference (issue 3): every
+// The term table (model/terms.def) against the templates and the reference (issue 3): every
 // term template is reachable from a valid key, every axis value has rows, G and V come in
 // pairs, each value compiles in every target, and a few reference terms are checked
 // against closed forms they must satisfy.
@@ -18,13 +18,13 @@
 #include <vector>
 
 #include "conformance/kernel.h"
-#include "conformance/reference/brdf_direct.h"
+#include "model/brdf_direct.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
+#include "model/error.h"
+#include "model/presets.h"
 #include "gen/template_store.h"
-#include "gen/terms.h"
-#include "gen/variant_key.h"
+#include "model/terms.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 namespace {
@@ -352,9 +352,9 @@ namespace brdfgen {
 namespace {
 
 // docs/architecture.md's "adding a variant" is a two-file change: in a temporary copy of
-// gen/, templates/ and conformance/reference/, add one template and one terms.def row
+// model/, gen/ and templates/, add one template and one terms.def row
 // (fresnel=constant, F = f0), run the build's two template steps (embedding for the shader,
-// gen/reference_terms.cmake for the reference) and compile a probe against the copy. The
+// model/reference_terms.cmake for the reference) and compile a probe against the copy. The
 // probe parses a key with the new value, emits its GLSL (which must call the new term) and
 // evaluates the reference in double and in fp32 intervals (which must give F = f0). Fails
 // if any third file would be needed: a hand-kept reference copy, a value list, a switch.
@@ -363,11 +363,11 @@ TEST(TermsCoverage, TermsTwoFileChange) {
   const fs::path src = BRDFGEN_SOURCE_DIR;
   const fs::path dir = fs::temp_directory_path() / ("brdfgen_two_file_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  for (const char* sub : {"gen", "templates", "conformance/reference"}) {
+  for (const char* sub : {"model", "gen", "templates"}) {
     fs::create_directories(dir / sub);
     fs::copy(src / sub, dir / sub, fs::copy_options::recursive);
   }
-  fs::create_directories(dir / "generated/conformance/reference");
+  fs::create_directories(dir / "generated/model");
   auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
   // File 1: the template.
   write(dir / "templates/fresnel/F_Constant.tmpl",
@@ -375,7 +375,7 @@ TEST(TermsCoverage, TermsTwoFileChange) {
         "real3 F_Constant(real3 f0)\n{\n    return f0;\n}\n");
   // File 2: its row, after the last fresnel row.
   {
-    std::ifstream in(dir / "gen/terms.def");
+    std::ifstream in(dir / "model/terms.def");
     std::stringstream text;
     text << in.rdbuf();
     std::string def = text.str();
@@ -383,13 +383,13 @@ TEST(TermsCoverage, TermsTwoFileChange) {
     const size_t at = def.find('\n', def.find(anchor));
     ASSERT_NE(at, std::string::npos);
     def.insert(at + 1, "BRDF_TERM(fresnel, \"constant\", F_Constant, F, F_Constant(f0))\n");
-    write(dir / "gen/terms.def", def);
+    write(dir / "model/terms.def", def);
   }
   write(dir / "probe.cpp", R"probe(#include <cstdio>
-#include "conformance/reference/brdf_direct.h"
-#include "conformance/reference/interval.h"
+#include "model/brdf_direct.h"
+#include "model/interval.h"
 #include "gen/emitter.h"
-#include "gen/presets.h"
+#include "model/presets.h"
 using namespace brdfgen;
 int main() {
   std::string text = presetKey("lecture").str();
@@ -416,14 +416,14 @@ int main() {
   auto run = [](const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); };
   const std::string d = dir.string();
   ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
-                "/generated/conformance/reference/terms.inc -P " + d + "/gen/reference_terms.cmake"), 0);
+                "/generated/model/terms.inc -P " + d + "/model/reference_terms.cmake"), 0);
   ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
                 "/generated/templates_embedded.cpp -P " + d + "/gen/embed_templates.cmake"), 0);
   // The translation units that read terms.def or the templates, compiled in parallel.
   std::string compile = "cd " + d + " && (", link = std::string(BRDFGEN_CXX) + " -o probe";
   int unit = 0;
-  for (const char* f : {"probe.cpp", "gen/terms.cpp", "gen/variant_key.cpp", "gen/syntax.cpp", "gen/emitter.cpp",
-                        "gen/sections.cpp", "gen/presets.cpp", "gen/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
+  for (const char* f : {"probe.cpp", "model/terms.cpp", "model/variant_key.cpp", "model/syntax.cpp", "gen/emitter.cpp",
+                        "gen/sections.cpp", "model/presets.cpp", "model/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
     const std::string object = "unit" + std::to_string(unit++) + ".o";
     compile += std::string(BRDFGEN_CXX) + " -std=c++20 -O0 -g0 -I. -Igenerated -c " + f + " -o " + object + " & ";
     link += " " + object;

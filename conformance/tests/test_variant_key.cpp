@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "gen/emitter.h"
-#include "gen/error.h"
-#include "gen/presets.h"
-#include "gen/terms.h"
-#include "gen/variant_key.h"
+#include "model/error.h"
+#include "model/presets.h"
+#include "model/terms.h"
+#include "model/variant_key.h"
 
 namespace brdfgen {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/vectors/vectors.h"
 #include "conformance/verdict.h"

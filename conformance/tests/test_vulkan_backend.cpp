@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "conformance/backends/vulkan_backend.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::backends {
 namespace {

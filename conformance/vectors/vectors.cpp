@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "conformance/vectors/sampling.h"
-#include "gen/error.h"
+#include "model/error.h"
 
 namespace brdfgen::vectors {
 

@@ -1,5 +1,5 @@
 // The specializer's folding evaluator: a slot expression's value over the scene's domain in
-// format F, as an interval (what any conforming device may compute, conformance/reference/
+// format F, as an interval (what any conforming device may compute, model/
 // interval.h) and, when every input is a constant, the value a round-to-nearest device
 // computes. It takes out, in place, every clamp (max, min, clamp, saturate) whose operand the
 // interval keeps inside the clamp's bounds, and records each one.
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "conformance/reference/format.h"
-#include "conformance/reference/interval.h"
+#include "model/format.h"
+#include "model/interval.h"
 #include "gen/specialize/expr.h"
 
 namespace brdfgen::specializer {

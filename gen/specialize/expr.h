@@ -1,4 +1,4 @@
-// The slot expressions of gen/terms.def as trees (the specializer's first pass): parsed from
+// The slot expressions of model/terms.def as trees (the specializer's first pass): parsed from
 // the neutral vocabulary (numbers, names, calls, + - * /, unary minus), printed back with
 // every operation in its original order and association, and the literals a scene's fixed
 // inputs become. Text in, text out: conformance/tests/test_specialize_rules.cpp.
@@ -8,11 +8,11 @@
 #include <string_view>
 #include <vector>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 
 namespace brdfgen::specializer {
 
-// The expressions of gen/terms.def (neutral vocabulary: numbers, names, calls, + - * /,
+// The expressions of model/terms.def (neutral vocabulary: numbers, names, calls, + - * /,
 // unary minus) parsed into a tree so that a fixed input can be replaced by a literal, a
 // clamp the scene never reaches can be taken out, and a slot the scene fixes can be
 // evaluated. Printing keeps every operation in its original order and association.

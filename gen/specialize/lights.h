@@ -8,7 +8,7 @@
 
 #include "gen/scene.h"
 #include "gen/specialize.h"
-#include "gen/syntax.h"
+#include "model/syntax.h"
 
 namespace brdfgen::specializer {
 

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "conformance/reference/format.h"
+#include "model/format.h"
 #include "gen/emitter.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
-#include "gen/terms.h"
+#include "model/terms.h"
 
 namespace brdfgen::specializer {
 

@@ -1,0 +1,442 @@
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "conformance/backends/select.h"
+#include "conformance/check.h"
+#include "conformance/check_report.h"
+#include "conformance/explain.h"
+#include "conformance/junit.h"
+#include "conformance/sweep.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/progress.h"
+#include "model/error.h"
+#include "gen/io.h"
+
+namespace brdfgen::cli {
+
+namespace {
+struct CheckOptions {
+  VariantOptions variants;
+  std::string backend = "vulkan", device, json, junit;
+  std::string stage = "compute";  // compute, fragment or all
+  IncludeOptions include;
+  bool allowSkip = false;
+  std::vector<std::string> categories;
+  uint64_t count = 100000, seed = 1;
+  size_t failures = 8;
+  // --full / --limit: the key space (conformance/sweep.h)
+  bool full = false;
+  size_t limit = 0;
+  std::optional<uint64_t> keySeed;
+  unsigned jobs = 1;
+  bool countGiven = false;
+  // the contract's domain, stability, include mode (docs/tolerance.md)
+  bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
+  std::string inputs = "given";
+};
+
+// More random vectors than a check could run in a day on any device.
+constexpr uint64_t kMaxVectors = 10'000'000'000ull;
+
+// The default random vectors of one check in a sweep: the stiff categories carry the
+// edge cases; a few random ones keep the bulk of the domain in view.
+constexpr uint64_t kSweepRandomVectors = 1000;
+
+vectors::Selection selectionOf(const CheckOptions& o) {
+  vectors::Selection sel = vectors::defaultSelection();
+  sel.randomCount = o.count;
+  sel.seed = o.seed;
+  if (!o.categories.empty()) {
+    sel.categories.clear();
+    for (const auto& c : o.categories) sel.categories.push_back(vectors::categoryIndex(c));
+  }
+  return sel;
+}
+
+// --stage: unknown names are bad input.
+std::vector<Stage> stagesOf(const CheckOptions& o) {
+  if (o.stage == "compute") return {Stage::compute};
+  if (o.stage == "fragment") return {Stage::fragment};
+  if (o.stage == "all") return {Stage::compute, Stage::fragment};
+  throw UserError("unknown stage '" + o.stage + "'; --stage takes compute, fragment or all");
+}
+
+conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, conformance::Api api,
+                                     const std::string& include, Stage stage = Stage::compute) {
+  conformance::CheckRequest req;
+  req.stage = stage;
+  req.key = s.key;
+  req.label = s.label();
+  req.lang = s.lang;
+  req.precision = s.precision;
+  req.api = api;
+  req.includeText = include;
+  if (!include.empty()) req.includeOrigin = o.include.origin();
+  req.selection = selectionOf(o);
+  req.keepFailures = o.failures;
+  req.strictDomain = o.strictDomain;
+  req.requireStable = o.requireStable;
+  req.workflowInputs = o.inputs == "workflow";
+  req.equivalentSpellings = !include.empty() && !o.ownSpelling;
+  return req;
+}
+
+// Include mode is stricter than driver mode: when the preset's own include runs on this
+// device without a warning, a warning on the user's include is the include's doing, so it
+// counts as a failure (unless --lenient).
+bool warningsFailForInclude(const CheckOptions& o, const Selected& s, conformance::Api api, backends::Backend& backend,
+                            Stage stage) {
+  if (o.lenient) {
+    fmt::print("include mode: --lenient: warnings on your include stay warnings\n");
+    return false;
+  }
+  conformance::CheckRequest own = requestFor(o, s, api, "", stage);
+  Progress bar(fmt::format("{} [{}, {}] (the preset's own include first)", s.label(), name(s.lang), name(s.precision)));
+  const auto r = conformance::runCheck(own, backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+  bar.finish();
+  if (r.total.warn == 0 && r.total.fail == 0) {
+    fmt::print("include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
+               "your include counts as a failure (--lenient: warnings pass)\n",
+               s.label());
+    return true;
+  }
+  fmt::print("include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
+             "stay warnings\n",
+             s.label(), r.total.warn, r.total.fail);
+  return false;
+}
+
+// --stage all: compute and fragment over one vector stream, side by side, with how far
+// apart the two stages land on the same vectors.
+bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& backend, const std::string& include,
+                 nlohmann::json& report) {
+  const auto api = conformance::apiOf(o.backend);
+  const std::vector<conformance::CheckRequest> requests = {requestFor(o, s, api, include, Stage::compute),
+                                                           requestFor(o, s, api, include, Stage::fragment)};
+  const std::vector<std::string> names = {"compute shader", "fragment shader"};
+  Progress bar(fmt::format("{} [{}, {}] compute vs fragment", s.label(), name(s.lang), name(s.precision)));
+  const auto cross = conformance::runCross(requests, {&backend, &backend}, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+  bar.finish();
+  fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}, {}] compute vs fragment stage\n  variant {}",
+                                                             s.label(), name(s.lang), name(s.precision), s.key.str()),
+                                                 cross, names, {}));
+  const double apart = cross.maxDisagreementUlps.back().second;
+  if (apart > 0) {
+    std::string where;
+    for (const auto& [category, ulps] : cross.maxDisagreementUlps)
+      if (ulps > 0 && category != "all") where += fmt::format("{}{} ({:.1f} ulp)", where.empty() ? "" : ", ", category, ulps);
+    fmt::print("  the stages disagree in: {} (each stage is judged against the reference above)\n", where);
+  } else {
+    fmt::print("  the stages agree bit for bit on every vector\n");
+  }
+  bool passed = true;
+  for (size_t p = 0; p < cross.paths.size(); ++p) {
+    if (!cross.paths[p].passed()) fmt::print("  {}:\n{}", names[p], conformance::formatFailures(cross.paths[p]));
+    passed = passed && cross.paths[p].passed();
+    nlohmann::json j = conformance::toJson(cross.paths[p]);
+    j["stage"] = p == 0 ? "compute" : "fragment";
+    report.push_back(j);
+  }
+  fmt::print("\n");
+  return passed;
+}
+
+// One backend: a table per preset x language x precision.
+int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& selections, const std::string& include) {
+  const std::vector<Stage> stages = stagesOf(o);
+  if (o.backend != "vulkan" && stages.back() == Stage::fragment)
+    throw UserError("--stage " + o.stage + " runs on the vulkan backend only; use --backend vulkan or --stage compute");
+  auto backend = backends::openBackend(o.backend, o.device);
+  const auto api = conformance::apiOf(o.backend);
+  bool allPassed = true;
+  nlohmann::json report = nlohmann::json::array();
+  conformance::junit::Report junit("check");
+  std::vector<std::string> skipped;
+  for (const auto& s : selections) {
+    if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
+      fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
+      junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
+      skipped.push_back(fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
+      continue;
+    }
+    if (stages.size() > 1) {
+      allPassed = checkStages(o, s, *backend, include, report) && allPassed;
+      continue;
+    }
+    conformance::CheckRequest req = requestFor(o, s, api, include, stages[0]);
+    if (!include.empty()) req.warnIsFail = warningsFailForInclude(o, s, api, *backend, stages[0]);
+    const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
+    Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
+    const auto result = conformance::runCheck(req, *backend,
+                                              [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    bar.finish();
+    if (stages[0] != Stage::compute) fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
+    fmt::print("{}", conformance::formatCheckTable(result));
+    if (!result.passed()) {
+      fmt::print("{}", conformance::formatFailures(result));
+      fmt::print("{}", conformance::formatExplanation(
+                           conformance::explainFailures(result, resolvedFor(s.key, s.precision), s.precision)));
+    }
+    fmt::print("\n");
+    allPassed = allPassed && result.passed();
+    nlohmann::json j = conformance::toJson(result);
+    j["stage"] = conformance::name(stages[0]);
+    report.push_back(j);
+    junit.addCheck(result, o.backend);
+  }
+  if (report.empty()) return nothingRan(skipped, o.allowSkip);
+  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.junit.empty()) junit.write(o.junit);
+  return allPassed ? 0 : 1;
+}
+
+// --backend all: every path side by side, per preset x precision.
+int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& selections) {
+  struct Path {
+    std::string backend;
+    Language lang;
+    std::string name;
+    Stage stage = Stage::compute;
+  };
+  const std::vector<Path> allPaths = {{"vulkan", Language::glsl, "glsl -> glslang -> vulkan"},
+                                      {"vulkan", Language::hlsl, "hlsl -> glslang -> vulkan"},
+                                      {"vulkan", Language::glsl, "glsl -> vulkan fragment", Stage::fragment},
+                                      {"vulkan", Language::hlsl, "hlsl -> vulkan fragment", Stage::fragment},
+                                      {"opengl", Language::glsl, "glsl -> GL driver"},
+                                      {"cpu", Language::glsl, "cpu reference"}};
+  std::map<std::string, std::unique_ptr<backends::Backend>> opened;
+  std::map<std::string, std::string> unavailable;
+  for (const auto& p : allPaths) {
+    if (opened.count(p.backend) || unavailable.count(p.backend)) continue;
+    try {
+      opened[p.backend] = backends::openBackend(p.backend, p.backend == "cpu" ? "" : o.device);
+    } catch (const UserError& e) {
+      unavailable[p.backend] = e.what();
+    }
+  }
+  if (opened.size() <= 1 && opened.count("cpu"))
+    throw UserError("no device backend is available (" + unavailable["vulkan"] + ")");
+  // One table per key x precision; the language of a selection is replaced by the paths'.
+  std::vector<std::pair<Selected, std::string>> seen;
+  std::vector<std::string> allSkipped;
+  bool allPassed = true;
+  nlohmann::json report = nlohmann::json::array();
+  conformance::junit::Report junit("check");
+  for (const auto& sel : selections) {
+    const std::string id = sel.key.str() + std::string(name(sel.precision));
+    if (std::any_of(seen.begin(), seen.end(), [&](const auto& x) { return x.second == id; })) continue;
+    seen.emplace_back(sel, id);
+    std::vector<conformance::CheckRequest> requests;
+    std::vector<backends::Backend*> devices;
+    std::vector<std::string> names, skipped;
+    for (const auto& p : allPaths) {
+      Selected s = sel;
+      s.lang = p.lang;
+      std::string why = unavailable.count(p.backend) ? unavailable[p.backend]
+                                                      : whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision);
+      if (!why.empty()) {
+        skipped.push_back(p.name + ": " + why);
+        junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, p.backend, selectionOf(o), why);
+        allSkipped.push_back(fmt::format("{} [{}] {}", sel.label(), name(sel.precision), skipped.back()));
+        continue;
+      }
+      requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), "", p.stage));
+      devices.push_back(opened[p.backend].get());
+      names.push_back(p.name);
+    }
+    Progress bar(fmt::format("{} [{}] across paths", sel.label(), name(sel.precision)));
+    const auto cross = conformance::runCross(requests, devices, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    bar.finish();
+    fmt::print("{}", conformance::formatCrossTable(
+                         fmt::format("{} [{}] across paths\n  variant {}", sel.label(), name(sel.precision), sel.key.str()),
+                         cross, names, skipped));
+    for (size_t p = 0; p < cross.paths.size(); ++p) {
+      if (!cross.paths[p].passed()) fmt::print("  {}:\n{}", names[p], conformance::formatFailures(cross.paths[p]));
+      allPassed = allPassed && cross.paths[p].passed();
+      nlohmann::json j = conformance::toJson(cross.paths[p]);
+      j["path"] = names[p];
+      j["stage"] = conformance::name(requests[p].stage);
+      report.push_back(j);
+      junit.addCheck(cross.paths[p], cross.paths[p].device.backend);
+    }
+    fmt::print("\n");
+  }
+  if (report.empty()) return nothingRan(allSkipped, o.allowSkip);
+  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.junit.empty()) junit.write(o.junit);
+  return allPassed ? 0 : 1;
+}
+
+// --full / --limit N: every (key, target) checked on several threads; the rate and the
+// projected time for the whole key space.
+int checkKeySpace(const CheckOptions& o) {
+  if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || o.include.given())
+    throw UserError("--full/--limit pick the keys themselves: drop --preset, --variant and --include");
+  if (o.backend == "all") throw UserError("--full/--limit run on one backend: use --backend vulkan, opengl or cpu");
+  auto backend = backends::openBackend(o.backend, o.device);
+  std::string what;
+  conformance::SweepRequest req;
+  req.keys = keySpace(o.full, o.limit, o.keySeed, what);
+  req.api = conformance::apiOf(o.backend);
+  req.jobs = o.jobs;
+  // JUnit has a case per key: keep every failing check (only --failures of them are printed).
+  req.keepFailures = o.junit.empty() ? o.failures : req.keys.size() * 4;
+  CheckOptions sel = o;
+  if (!o.countGiven) sel.count = kSweepRandomVectors;
+  req.selection = selectionOf(sel);
+  std::vector<std::string> skipped;
+  std::string names;
+  conformance::junit::Report junit("check");
+  for (Language lang : o.variants.languageList())
+    for (Precision prec : o.variants.precisionList()) {
+      const std::string t = fmt::format("{} {}", name(lang), name(prec));
+      if (const std::string why = whyCannotRun(o.backend, *backend, lang, prec); !why.empty()) {
+        skipped.push_back(t + ": " + why);
+        junit.addSkippedSweepTarget(req, lang, prec, o.backend, why);
+        continue;
+      }
+      req.targets.push_back({lang, prec});
+      names += (names.empty() ? "" : ", ") + t;
+    }
+  if (req.targets.empty()) {
+    for (auto& s : skipped) s += " on " + backend->device().name;
+    return nothingRan(skipped, o.allowSkip);
+  }
+  const uint64_t perCheck = vectors::VectorStream(req.selection).total();
+  fmt::print("check: {} keys ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n",
+             req.keys.size(), what, countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
+  for (const auto& s : skipped) fmt::print("  skipped {}\n", s);
+  std::fflush(stdout);
+  Progress bar("check");
+  const auto r = conformance::runSweep(req, *backend, [&](size_t d, size_t t) { bar.update(d, t); });
+  bar.finish();
+  const size_t shown = std::min(r.failures.size(), o.failures);
+  for (const auto& f : std::span(r.failures).first(shown)) {
+    const std::string target = fmt::format("{} {}", name(f.target.lang), name(f.target.precision));
+    if (!f.error.empty()) {
+      fmt::print("ERROR {} {}: {}\n", target, f.key.str(), f.error);
+      continue;
+    }
+    std::string cats;
+    for (const auto& c : f.result.categories)
+      if (c.fail) cats += fmt::format("{}{} ({} of {})", cats.empty() ? "" : ", ", c.category, c.fail, c.vectors);
+    fmt::print("FAIL {} {}: {}\n{}", target, f.key.str(), cats, conformance::formatFailures(f.result));
+  }
+  if (r.failed + r.errors > shown)
+    fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - shown);
+  const double perMinute = r.checksPerMinute(), keysPerMinute = perMinute / req.targets.size();
+  fmt::print("checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
+             "could not run\n",
+             req.keys.size(), req.targets.size(), r.checks, r.vectors, r.threads, formatDuration(r.seconds), r.passed,
+             r.failed, r.errors);
+  fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
+             req.targets.size());
+  if (keysPerMinute > 0)
+    fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", countValidKeys(),
+               req.targets.size(), formatDuration(countValidKeys() / keysPerMinute * 60));
+  if (!o.json.empty()) {
+    nlohmann::json failures = nlohmann::json::array();
+    for (const auto& f : std::span(r.failures).first(shown)) {
+      nlohmann::json j = f.error.empty() ? conformance::toJson(f.result) : nlohmann::json::object();
+      j.update({{"key", f.key.str()}, {"lang", name(f.target.lang)}, {"precision", name(f.target.precision)}});
+      if (!f.error.empty()) j["error"] = f.error;
+      failures.push_back(j);
+    }
+    const nlohmann::json report = {{"keys", req.keys.size()}, {"targets", req.targets.size()}, {"checks", r.checks},
+                                   {"passed", r.passed}, {"failed", r.failed}, {"errors", r.errors},
+                                   {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
+                                   {"checks_per_minute", perMinute}, {"valid_keys", countValidKeys()},
+                                   {"device", backend->device().name}, {"failures", failures}};
+    writeFileAtomically(o.json, report.dump(2) + "\n");
+  }
+  if (!o.junit.empty()) {
+    junit.addSweep(req, r, o.backend, backend->device().name);
+    junit.write(o.junit);
+  }
+  return r.failed + r.errors == 0 ? 0 : 1;
+}
+
+int runChecks(const CheckOptions& o) {
+  const std::vector<Stage> stages = stagesOf(o);  // an unknown stage is bad input before anything runs
+  if ((o.full || o.limit > 0) && stages.back() != Stage::compute)
+    throw UserError("--full/--limit run the compute stage; drop --stage");
+  if (!o.json.empty()) requireOutputFile(o.json);  // before any work
+  if (!o.junit.empty()) requireOutputFile(o.junit);
+  if (o.full || o.limit > 0) return checkKeySpace(o);
+  const auto selections = o.variants.expand();
+  if (!o.include.given() && !o.include.dirs.empty())
+    throw UserError("-I DIR goes with --include FILE: it is where FILE's own #include files are");
+  if (o.include.given() && selections.size() != 1)
+    throw UserError("--include checks one include: give one --preset or --variant, one --lang and one --precision");
+  if (o.include.given() && (o.backend == "all" || o.backend == "cpu"))
+    throw UserError("--include runs your include on a device: use --backend vulkan or opengl");
+  if (o.backend == "all") {
+    if (o.stage != "compute")
+      throw UserError("--backend all already runs the fragment stage as a path of its own; drop --stage");
+    return checkAcrossBackends(o, selections);
+  }
+  return checkOnOneBackend(o, selections, o.include.given() ? o.include.load(selections.front()).text : "");
+}
+}  // namespace
+
+void addCheck(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("check", "run presets or variants on a device against the CPU reference");
+  auto o = std::make_shared<CheckOptions>();
+  o->variants.add(*cmd, /*multiple=*/true);
+  cmd->add_option("--backend", o->backend,
+                  "vulkan (default), opengl, cpu (the reference itself: checks the harness), or all (every path "
+                  "side by side)");
+  cmd->add_option("--stage", o->stage,
+                  "compute (default), fragment (the same vectors through a fragment shader of a graphics pipeline, "
+                  "one per pixel; vulkan only) or all (both, and where they disagree)");
+  cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
+  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)")->check(wholeNumber(0, kMaxVectors));
+  cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
+  cmd->add_option("--category", o->categories, "vector categories to run, repeatable (default: all)");
+  o->include.add(*cmd, "check your own include (defining brdf_direct) against --preset/--variant's reference");
+  cmd->add_flag("--allow-skip", o->allowSkip,
+                "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
+  cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)")->check(wholeNumber(0, 1000000));
+  cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
+  cmd->add_option("--junit", o->junit,
+                  "also write the results as JUnit XML to FILE: a testsuite per preset/variant x target, a testcase "
+                  "per vector category (per key with --full/--limit)");
+  auto* full = cmd->add_flag("--full", o->full,
+                             "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
+                             "prints the rate and the projected time");
+  auto* limit = cmd->add_option("--limit", o->limit, "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
+                    ->check(wholeNumber(1, 1000000000));
+  full->excludes(limit);
+  cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")
+      ->needs(limit)
+      ->check(wholeNumber(0, kAnyUint64));
+  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
+      ->check(wholeNumber(1, 1024));
+  addTimeout(*cmd);
+  cmd->add_flag("--strict-domain", o->strictDomain,
+                "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "
+                "outside [0, 1]) for conformance too, not for robustness only");
+  cmd->add_flag("--require-stable", o->requireStable,
+                "fail when the device returns NaN/inf on an in-contract vector where the model is finite");
+  cmd->add_flag("--lenient", o->lenient,
+                "with --include: warnings stay warnings even when the preset's own include has none");
+  cmd->add_flag("--own-spelling", o->ownSpelling,
+                "with --include: admit only the key's own spelling, not its equivalent ones (model/equivalence.cpp)");
+  cmd->add_option("--inputs", o->inputs,
+                  "given (default): f0 is an input; workflow: f0 = mix(0.04, albedo, metalness) in every vector and "
+                  "in the model, for includes that derive F0 from the base colour")
+      ->check(CLI::IsMember({"given", "workflow"}));
+  cmd->footer(kExitCodesHelp);
+  auto* vectorsOption = cmd->get_option("--vectors");
+  cmd->callback([&run, o, vectorsOption] {
+    o->countGiven = vectorsOption->count() > 0;
+    run = [o] { return runChecks(*o); };
+  });
+}
+
+}  // namespace brdfgen::cli

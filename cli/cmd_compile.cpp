@@ -1,0 +1,121 @@
+// `brdfgen compile`: emit and compile + validate many variants at once (issue 3), in parallel:
+// the pairwise covering set (default), every preset and axis value, every valid key, or the
+// first / a seeded sample of N valid keys. Prints failures with their key and message, the
+// rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.
+#include <fmt/core.h>
+
+
+#include "conformance/compile_matrix.h"
+#include "conformance/junit.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/progress.h"
+#include "model/error.h"
+#include "gen/pairwise.h"
+
+namespace brdfgen::cli {
+
+namespace {
+
+struct CompileOptions {
+  bool pairwise = false, allValues = false, full = false;
+  size_t limit = 0;
+  std::optional<uint64_t> seed;
+  std::vector<std::string> langs, precisions;
+  unsigned jobs = 0;
+  size_t failures = 20;
+  std::string junit;
+};
+
+// --lang x --precision ("all" or nothing: both), in allTargets() order.
+std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
+  auto wanted = [](const std::vector<std::string>& names, auto parse, auto value) {
+    if (names.empty()) return true;
+    for (const auto& n : names)
+      if (n == "all" || parse(n) == value) return true;
+    return false;
+  };
+  std::vector<conformance::CompileTarget> out;
+  for (const auto& t : conformance::allTargets())
+    if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision))
+      out.push_back(t);
+  return out;
+}
+
+}  // namespace
+
+void addCompile(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "compile", "compile and validate many variants in parallel: pairwise set, every value, or every key");
+  auto o = std::make_shared<CompileOptions>();
+  auto* pairwise = cmd->add_flag("--pairwise", o->pairwise,
+                                 "the pairwise covering set: every allowed pair of axis values in some key "
+                                 "(default)");
+  auto* allValues = cmd->add_flag("--all-values", o->allValues,
+                                  "every preset, and for every axis value a valid key with it");
+  auto* full = cmd->add_flag("--full", o->full, "every valid key (see `brdfgen list` for how many)");
+  auto* limit = cmd->add_option("--limit", o->limit, "the first N valid keys (with --seed: N drawn at random)")
+                    ->check(wholeNumber(1, 1000000000));
+  cmd->add_option("--seed", o->seed, "with --limit: draw the N keys uniformly with this seed")
+      ->needs(limit)
+      ->check(wholeNumber(0, kAnyUint64));
+  pairwise->excludes(allValues, full, limit);
+  allValues->excludes(full, limit);
+  full->excludes(limit);
+  cmd->add_option("--lang", o->langs, "glsl, hlsl or all, repeatable (default: all)");
+  cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
+  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")->check(wholeNumber(0, 1024));
+  cmd->add_option("--failures", o->failures, "failures to print (default: 20)")->check(wholeNumber(0, 1000000));
+  cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key");
+  cmd->callback([&run, o] {
+    run = [o] {
+      const auto targets = targetsOf(*o);
+      std::vector<VariantKey> keys;
+      std::string what;
+      const bool projects = o->full || o->limit > 0;
+      if (projects) {
+        keys = keySpace(o->full, o->limit, o->seed, what);
+      } else if (o->allValues) {
+        keys = presetAndValueKeys();
+        what = "every preset and axis value";
+      } else {
+        const PairwiseSet set = pairwiseKeys();
+        keys = set.keys;
+        what = fmt::format("pairwise covering set of {} allowed value pairs", set.allowedPairs);
+      }
+      std::string targetNames;
+      for (const auto& t : targets)
+        targetNames += fmt::format("{}{} {}", targetNames.empty() ? "" : ", ", name(t.lang), name(t.precision));
+      const size_t validCount = countValidKeys();
+      fmt::print("compile: {} keys ({}; {} valid keys in all) x {} targets ({})\n", keys.size(), what, validCount,
+                 targets.size(), targetNames);
+      std::fflush(stdout);
+
+      Progress bar("compile");
+      const auto s = conformance::compileKeys(keys, targets, o->jobs,
+                                              [&](size_t done, size_t total) { bar.update(done, total); });
+      bar.finish();
+      for (size_t i = 0; i < s.failures.size() && i < o->failures; ++i) {
+        const auto& f = s.failures[i];
+        fmt::print("FAIL {} {} {}: {}\n", name(f.target.lang), name(f.target.precision), f.key.str(), f.message);
+      }
+      if (s.failures.size() > o->failures)
+        fmt::print("... and {} more failures (--failures N prints more)\n", s.failures.size() - o->failures);
+      const double keysPerSecond = s.seconds > 0 ? keys.size() / s.seconds : 0;
+      fmt::print("compiled {} shaders ({} keys) on {} threads in {:.2f} s: {:.1f} shaders/s, {:.1f} keys/s; {} failed\n",
+                 s.shaders, keys.size(), s.threads, s.seconds, s.seconds > 0 ? s.shaders / s.seconds : 0,
+                 keysPerSecond, s.failures.size());
+      if (projects && keysPerSecond > 0)
+        fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
+                   targets.size(), formatDuration(validCount / keysPerSecond));
+      if (!o->junit.empty()) {
+        conformance::junit::Report junit("compile");
+        junit.addCompile(keys, targets, s);
+        junit.write(o->junit);
+      }
+      return s.failures.empty() ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace brdfgen::cli

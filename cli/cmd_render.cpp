@@ -1,0 +1,191 @@
+// `brdfgen render`: PNG pictures (and a PFM of the exact floats beside each) of one
+// preset, variant or scene's BRDF, drawn by the device (docs/pictures.md).
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "conformance/backends/select.h"
+#include "conformance/kernel.h"
+#include "conformance/render/render.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "model/error.h"
+#include "gen/io.h"
+#include "model/presets.h"
+#include "gen/scene.h"
+
+namespace brdfgen::cli {
+namespace {
+
+struct RenderOptions {
+  VariantOptions variants;
+  std::string scene, include, versus, out, device, stage = "compute";
+  int size = 48;
+  float roughness = 0.3f;
+  double exposure = 1.0;
+};
+
+Stage stageOf(const std::string& s) {
+  if (s == "compute") return Stage::compute;
+  if (s == "fragment") return Stage::fragment;
+  throw UserError("unknown stage '" + s + "'; --stage takes compute or fragment (the spheres always use fragment)");
+}
+
+// Both files or neither: each goes to a temporary file and is renamed (writeFileAtomically).
+void writePicture(const std::string& dir, const std::string& stem, const render::Canvas& png,
+                  const render::FloatImage& pfm, std::vector<std::string>& written) {
+  const std::string base = (std::filesystem::path(dir) / stem).string();
+  writeFileAtomically(base + ".pfm", render::encodePfm(pfm));
+  writeFileAtomically(base + ".png", render::encodePng(png));
+  written.push_back(base + ".png");
+}
+
+std::string safe(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s;
+}
+
+int runRender(const RenderOptions& o) {
+  const Stage stage = stageOf(o.stage);
+  if (o.out.empty()) throw UserError("render needs --out DIR: where the PNG and PFM files go");
+  render::Target target;
+  std::string includeStem;
+  std::vector<render::Light> lights = render::defaultLights();
+  std::string lightNote = "default lights (key upper left, fill right)";
+  render::SphereChart grid = render::roughnessMetalnessGrid();
+  if (!o.scene.empty()) {
+    if (!o.variants.presetNames.empty() || !o.variants.variants.empty())
+      throw UserError("--scene takes the BRDF from the scene file (its preset or variant); drop --preset and --variant");
+    const Scene scene = loadScene(o.scene);
+    target.key = scene.key;
+    target.label = scene.presetName.empty() ? "scene" : scene.presetName;
+    target.lang = o.variants.langs.empty() ? scene.lang : parseLanguage(o.variants.langs[0]);
+    target.precision = o.variants.precisions.empty() ? scene.precision : parsePrecision(o.variants.precisions[0]);
+    std::vector<render::Light> fixed;
+    int others = 0;
+    for (const SceneLight& l : scene.lights) {
+      if (l.type == LightType::directional && l.fixed) {
+        render::Light x;
+        for (int c = 0; c < 3; ++c) {
+          x.toLight[c] = static_cast<float>(-l.direction[c]);
+          x.radiance[c] = static_cast<float>(l.color[c] * l.intensity);
+        }
+        fixed.push_back(x);
+      } else {
+        others += l.count;
+      }
+    }
+    if (!fixed.empty()) {
+      lights = fixed;
+      lightNote = fmt::format("the scene's {} fixed directional light(s)", fixed.size());
+    }
+    if (others) lightNote += fmt::format("; {} run-time or point/spot light(s) not drawn", others);
+    // The grid spans what the scene's materials can be.
+    const Range r = scene.material.roughness;
+    const std::optional<double> metal = scene.material.metalness;
+    const int rows = metal ? 1 : 3;
+    grid = render::roughnessMetalnessGrid(6, rows);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < 6; ++x) {
+        render::Material& m = grid.cells[size_t(y) * 6 + x];
+        m.roughness = static_cast<float>(r.min + (r.max - r.min) * x / 5.0);
+        if (metal) m.metalness = static_cast<float>(*metal);
+        if (scene.material.f0) for (int c = 0; c < 3; ++c) m.f0[c] = static_cast<float>((*scene.material.f0)[c]);
+        else for (int c = 0; c < 3; ++c) m.f0[c] = 0.04f + (m.albedo[c] - 0.04f) * m.metalness;
+        if (!scene.material.diffuse) m.albedo = {0, 0, 0};
+        if (y == 0) grid.colLabels[x] = fmt::format("R {:.2f}", m.roughness);
+        if (x == 0) grid.rowLabels[y] = fmt::format("M {:.2f}", m.metalness);
+      }
+  } else {
+    const Selected s = o.variants.single();
+    target.key = s.key;
+    target.label = s.label();
+    target.lang = s.lang;
+    target.precision = s.precision;
+  }
+  if (!o.include.empty()) {
+    target.includeText = readTextFile(o.include, "include");
+    includeStem = std::filesystem::path(o.include).stem().string();
+    target.label += " (" + std::filesystem::path(o.include).filename().string() + ")";
+  }
+  ensureDirectory(o.out);
+  auto backend = backends::openBackend("vulkan", o.device);
+  const std::string device = backend->device().name;
+  const std::string who = fmt::format("{} ({} {}) on {}", target.label, name(target.lang), name(target.precision), device);
+  const std::string stem = safe(includeStem.empty() ? target.label : target.label.substr(0, target.label.find(" (")) + "-" + includeStem);
+  std::vector<std::string> written;
+
+  // 1. roughness x metalness grid, 2. the lecture's F0 chart: fragment shader, ray-sphere.
+  const auto shaded = render::shadeSpheres(*backend, target, grid, o.size, lights);
+  writePicture(o.out, stem + "-spheres",
+               render::layoutChart(grid, shaded, o.size, {who, "fragment stage, " + lightNote}, o.exposure),
+               shaded.radiance, written);
+  const render::SphereChart f0 = render::f0Chart(o.roughness);
+  const int f0Cell = std::max(o.size, 60);  // room for "Aluminium" under each sphere
+  const auto f0Shaded = render::shadeSpheres(*backend, target, f0, f0Cell, lights);
+  writePicture(o.out, stem + "-f0-chart",
+               render::layoutChart(f0, f0Shaded, f0Cell, {who, "fragment stage, " + lightNote}, o.exposure),
+               f0Shaded.radiance, written);
+
+  // 3. lobes: f_r cos(theta) in the plane of incidence.
+  render::Material metal;
+  metal.albedo = metal.f0 = {0.95f, 0.95f, 0.95f};
+  metal.metalness = 1;
+  const auto lobes = render::computeLobes(*backend, target, stage, metal, {0.1f, 0.25f, 0.5f, 0.75f, 1.0f});
+  writePicture(o.out, stem + "-lobes",
+               render::layoutLobes(lobes, {who, fmt::format("{} stage; metal, F0 0.95, luminance of brdf_direct",
+                                                            conformance::name(stage))}),
+               lobes.asImage(), written);
+
+  // 4. the check's error in tolerance units over (theta_v, theta_l).
+  render::Material plastic;
+  plastic.albedo = {0.8f, 0.3f, 0.2f};
+  plastic.roughness = o.roughness;
+  const auto errors = render::computeErrorMap(*backend, target, stage, plastic);
+  writePicture(o.out, stem + "-error-map",
+               render::layoutErrorMap(errors, {who, fmt::format("{} stage; albedo (0.8 0.3 0.2), F0 0.04, roughness {:.2f}",
+                                                                conformance::name(stage), o.roughness)}),
+               errors.asImage(), written);
+
+  // 5. --versus: both grids and their relative difference.
+  if (!o.versus.empty()) {
+    render::Target other = target;
+    other.key = presetKey(o.versus);
+    other.label = o.versus;
+    other.includeText.clear();
+    const auto b = render::shadeSpheres(*backend, other, grid, o.size, lights);
+    const auto diff = render::relativeDifference(shaded, b);
+    writePicture(o.out, stem + "-vs-" + safe(o.versus),
+                 render::layoutVersus(grid, shaded, b, diff, o.size, target.label, o.versus,
+                                      {fmt::format("{} vs {} ({} {}) on {}", target.label, o.versus, name(target.lang),
+                                                   name(target.precision), device),
+                                       grid.title + "; " + lightNote}),
+                 diff, written);
+  }
+  for (const auto& w : written) fmt::print("wrote {} (and .pfm)\n", w);
+  fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage){}\n", errors.pass, errors.warn, errors.fail,
+             errors.units.size(), conformance::name(stage), errors.fail ? ": FAIL (see the error map)" : "");
+  return errors.fail ? 1 : 0;  // the error map is a check: exit 1 when a vector failed
+}
+
+}  // namespace
+
+void addRender(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("render", "pictures drawn by the device: sphere charts, lobes, error and difference maps");
+  auto o = std::make_shared<RenderOptions>();
+  o->variants.add(*cmd, /*multiple=*/false);
+  cmd->add_option("--scene", o->scene, "take the BRDF, the lights and the material ranges from a scene file (TOML)");
+  cmd->add_option("--include", o->include, "draw your own include (defining brdf_direct) instead of the emitted one");
+  cmd->add_option("--versus", o->versus, "also draw PRESET's grid beside this one and their relative difference");
+  cmd->add_option("--out", o->out, "directory for the PNG and PFM files (created)")->required();
+  cmd->add_option("--size", o->size, "pixels per sphere (default: 48)");
+  cmd->add_option("--roughness", o->roughness, "roughness of the F0 chart and the error map (default: 0.3)");
+  cmd->add_option("--exposure", o->exposure, "exposure before tone mapping the sphere charts (default: 1)");
+  cmd->add_option("--stage", o->stage, "stage of the lobe plot and the error map: compute (default) or fragment");
+  cmd->add_option("--device", o->device, "Vulkan device name substring or index (see `brdfgen devices`)");
+  cmd->callback([&run, o] { run = [o] { return runRender(*o); }; });
+}
+
+}  // namespace brdfgen::cli

@@ -1,0 +1,105 @@
+// brdfgen: generate, compile, run and check BRDF shader includes.
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string_view>
+
+#include "conformance/backends/backend.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "model/error.h"
+#include "gen/io.h"
+#include "gen/version.h"
+
+namespace {
+
+// Messages echo user input (a preset name, a path): control characters are shown as \xNN so
+// that an error stays one line and cannot drive the terminal.
+std::string printable(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += static_cast<char>(c);
+  }
+  return out;
+}
+
+void error(std::string_view prefix, std::string_view what) {
+  std::fflush(stdout);
+  fmt::print(stderr, "brdfgen: {}{}\n", prefix, printable(what));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  brdfgen::installOutputCleanupOnSignals();
+  CLI::App app{"brdfgen: BRDF shader includes for direct light, generated, compiled and checked"};
+  app.set_version_flag("--version", brdfgen::kVersion);
+  app.require_subcommand(1);
+  brdfgen::cli::Runner run;
+  brdfgen::cli::addEmit(app, run);
+  brdfgen::cli::addList(app, run);
+  brdfgen::cli::addCheck(app, run);
+  brdfgen::cli::addDevices(app, run);
+  brdfgen::cli::addVectors(app, run);
+  brdfgen::cli::addCompare(app, run);
+  brdfgen::cli::addCompile(app, run);
+  brdfgen::cli::addGolden(app, run);
+  brdfgen::cli::addProperties(app, run);
+  brdfgen::cli::addRender(app, run);
+  brdfgen::cli::addIdentify(app, run);
+  app.footer(brdfgen::cli::kExitCodesHelp);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_footer().empty())
+      sub->footer(sub->get_name() == "compile" || sub->get_name() == "golden" || sub->get_name() == "compare"
+                      ? "Exit status: 0 done and every check passed; 1 a check failed; 2 bad input or error (one "
+                        "line on stderr, nothing written)."
+                      : "Exit status: 0 done; 2 bad input or error (one line on stderr, nothing written).");
+  // The first word that is not an option must be a command (CLI11 alone would say "A
+  // subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == word;
+    }
+    if (!known) {
+      error("error: ", "unknown command '" + word + "'; commands are: " + names + " (brdfgen --help)");
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    error("error: ", std::string(e.what()) + "; see brdfgen --help");
+    return 2;
+  }
+  try {
+    return run();
+  } catch (const brdfgen::backends::DeviceFailure& e) {
+    // The watchdog fired or the device was lost: a failed run (exit 1). The driver's threads
+    // may still be running the kernel, so skip exit-time destructors (the backend already
+    // abandoned the device; outputs are only ever renamed into place complete).
+    error("FAIL: ", e.what());
+    std::fflush(stderr);
+    std::_Exit(1);
+  } catch (const brdfgen::UserError& e) {
+    error("error: ", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    error("internal error: ", e.what());
+    return 2;  // an error; 3 means nothing ran (every run skipped)
+  }
+}

@@ -1,0 +1,80 @@
+// Options every subcommand that takes variants shares: --preset, --variant, --lang,
+// --precision. Unknown names are UserErrors listing what is accepted.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "conformance/backends/backend.h"
+#include "conformance/kernel.h"
+#include "gen/include_file.h"
+#include "model/syntax.h"
+#include "model/variant_key.h"
+
+namespace brdfgen::cli {
+
+struct Selected {
+  VariantKey key;
+  std::string presetName;  // empty for --variant
+  Language lang = Language::glsl;
+  Precision precision = Precision::fp32;
+  std::string label() const { return presetName.empty() ? "variant" : presetName; }
+};
+
+struct VariantOptions {
+  std::vector<std::string> presetNames, variants, langs, precisions;
+  // multiple: --preset/--lang/--precision may repeat, and "all" is accepted; the
+  // defaults are then every preset, both languages, both precisions.
+  void add(CLI::App& cmd, bool multiple);
+  Selected single() const;               // exactly one (emit)
+  std::vector<Selected> expand() const;  // the cross product (check)
+
+  // The --lang / --precision lists (multiple form: "all" or nothing gives both).
+  std::vector<Language> languageList() const;
+  std::vector<Precision> precisionList() const;
+};
+
+// --full (every valid key) or --limit N: the first N valid keys, or with a seed N drawn
+// uniformly without replacement, in key order. `what` describes the choice for a header.
+std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t> seed, std::string& what);
+
+// "12.3 s", "4.5 min", "2.1 h".
+std::string formatDuration(double seconds);
+
+// Why `backend` (its name, as --backend takes it) cannot run this language and precision
+// on its device, or "" when it can.
+std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
+
+// --include FILE and -I DIR (check, properties): the user's include, read and compiled
+// up front (gen/include_file.h, conformance/kernel.h), so bad input is exit 2 before any
+// device work, even when every run would be skipped.
+struct IncludeOptions {
+  std::string file;
+  std::vector<std::string> dirs;
+  void add(CLI::App& cmd, const std::string& help);
+  bool given() const { return !file.empty(); }
+  // Reads FILE, prints its notes on stderr, and compiles it for `sel`'s target.
+  UserInclude load(const Selected& sel) const;
+  conformance::IncludeOrigin origin() const { return {file, dirs}; }
+};
+
+// Runs that could not run: exit 3 with one line on stderr naming them, or 0 with
+// --allow-skip. `ran` runs executed; `skipped` "what: why" for each skipped one.
+int nothingRan(const std::vector<std::string>& skipped, bool allowSkip);
+
+// The exit status paragraph of --help.
+extern const char* const kExitCodesHelp;
+
+// A whole number in [lo, hi], checked on the option's text before conversion: "-1" and
+// values past 2^64 are refused with the range, never wrapped to a huge unsigned number.
+CLI::Validator wholeNumber(uint64_t lo, uint64_t hi);
+constexpr uint64_t kAnyUint64 = ~uint64_t(0);
+
+// --timeout S (device watchdog, conformance/backends/backend.h) on a command that runs a device.
+void addTimeout(CLI::App& cmd);
+
+// Wraps the include in the check kernel and compiles + validates it (no device needed).
+std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
+
+}  // namespace brdfgen::cli

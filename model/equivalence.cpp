@@ -1,0 +1,55 @@
+#include "model/equivalence.h"
+
+namespace brdfgen {
+
+const std::vector<Equivalence>& equivalences() {
+  using K = Equivalence::Kind;
+  static const std::vector<Equivalence> list = {
+      {K::axisSwap, "ndf=ggx-lagrange",
+       "k^2/pi with k = alpha / (|n x h|^2 + (n.h alpha)^2) is a2 / (pi ((n.h)^2 (a2 - 1) + 1)^2): |n x h|^2 = "
+       "1 - (n.h)^2 for unit n, h (Lagrange's identity); not where clamp=lecture clamps a2 and not alpha",
+       Axis::ndf, "ggx", "ggx-lagrange", std::nullopt, Axis::clamp, "lecture"},
+      {K::axisSwap, "ndf=ggx", "the textbook GGX form of the Lagrange one (see above)", Axis::ndf, "ggx-lagrange",
+       "ggx", std::nullopt, Axis::clamp, "lecture"},
+      {K::axisSwap, "denom=clamped:0 (G form)",
+       "D V F n.l with V = G / (4 n.v n.l) is D F G / (4 n.v n.l) n.l wherever n.v n.l > 0 (where it is 0 the G form "
+       "is 0/0: the judge then ignores it)",
+       Axis::denom, "visibility", "clamped", 0.0, std::nullopt, ""},
+      {K::halfAngle, "l.h for v.h",
+       "h = (v + l) / |v + l| bisects unit v and l, so v.h = l.h (Filament evaluates F and Burley at l.h)",
+       std::nullopt, "", "", std::nullopt, std::nullopt, ""},
+      {K::hammonMix, "Hammon's sum as mix()",
+       "n.l (n.v (1 - a) + a) + n.v (n.l (1 - a) + a) = mix(2 n.v n.l, n.v + n.l, a): Filament writes "
+       "0.5 / mix(2 NoL NoV, NoL + NoV, a)",
+       Axis::g, "smith-correlated-fast", "", std::nullopt, std::nullopt, ""},
+  };
+  return list;
+}
+
+std::vector<Spelled> equivalentSpellings(const VariantKey& key) {
+  std::vector<const Equivalence*> apply;
+  for (const auto& e : equivalences()) {
+    if (e.unlessAxis && key.is(*e.unlessAxis, e.unlessValue)) continue;
+    if (e.axis && !key.is(*e.axis, e.from)) continue;
+    apply.push_back(&e);
+  }
+  std::vector<Spelled> out;
+  for (size_t mask = 1; mask < (size_t{1} << apply.size()); ++mask) {
+    Spelled s{"", key, false, false};
+    for (size_t i = 0; i < apply.size(); ++i) {
+      if (!(mask >> i & 1)) continue;
+      const Equivalence& e = *apply[i];
+      s.label += (s.label.empty() ? "" : " + ") + std::string(e.name);
+      switch (e.kind) {
+        case Equivalence::Kind::halfAngle: s.halfAngleFromL = true; break;
+        case Equivalence::Kind::hammonMix: s.hammonMix = true; break;
+        case Equivalence::Kind::axisSwap: s.key[*e.axis] = AxisValue{std::string(e.to), e.toParam}; break;
+      }
+    }
+    if (invalidReason(s.key)) continue;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace brdfgen

@@ -1,0 +1,44 @@
+#include "model/terms.h"
+
+#include <array>
+#include <stdexcept>
+
+namespace brdfgen {
+
+std::string_view name(Slot s) {
+  static constexpr std::array<std::string_view, kSlotCount> names = {
+      "NdotV", "r", "alpha", "a2", "D", "f90", "F", "G", "V", "spec", "Fd", "diffuse"};
+  return names[static_cast<size_t>(s)];
+}
+
+namespace {
+constexpr std::string_view templateOrNone(std::string_view t) { return t == "NONE" ? "" : t; }
+}  // namespace
+
+const std::vector<TermRow>& termRows() {
+  static const std::vector<TermRow> rows = {
+#define BRDF_TERM(axis, value, tmpl, slot, expr) \
+  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr},
+#define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false},
+#include "model/terms.def"
+#undef BRDF_VALUE
+#undef BRDF_TERM
+  };
+  return rows;
+}
+
+TermPlan planFor(const VariantKey& key) {
+  if (!isResolved(key))
+    throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
+  TermPlan plan;
+  for (const TermRow& row : termRows()) {
+    if (!row.computes || key[row.axis].value != row.value) continue;
+    plan.rows[static_cast<size_t>(row.slot)] = &row;
+  }
+  // The denominator decides how G enters: folded into a visibility term V, or as G.
+  const bool visibility = key.is(Axis::denom, "visibility");
+  plan.rows[static_cast<size_t>(visibility ? Slot::G : Slot::V)] = nullptr;
+  return plan;
+}
+
+}  // namespace brdfgen
