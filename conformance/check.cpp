@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -296,26 +301,138 @@ void streamChunks(const CheckRequest& req, const ProgressFn& progress, Each&& ea
 
 }  // namespace
 
-// One path: the vectors are generated straight into the device's input memory and judged
-// where the device wrote its outputs, so the harness copies nothing (docs/performance.md).
-CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const ProgressFn& progress) {
-  PathRun path(req, backend);
-  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+void PathRun::processStream(const ProgressFn& progress) {
+  State& s = *s_;
+  const CheckRequest& req = s.req;
+  const ref::Format format = s.format;
+  const unsigned slots = std::min(s.program->slots(), 3u);
   vectors::VectorStream stream(req.selection);
-  std::vector<uint8_t> category(req.chunk);
-  uint64_t done = 0;
-  while (true) {
-    const std::span<vectors::BrdfInput> inputs = path.inputSpace(req.chunk);
-    const size_t n = stream.next(inputs, category);
-    if (n == 0) break;
+  const uint64_t total = stream.total();
+  auto prepare = [&](std::span<vectors::BrdfInput> inputs, size_t n) {
     for (size_t i = 0; i < n; ++i) {
       if (req.workflowInputs) vectors::applyWorkflow(inputs[i]);
       inputs[i] = roundInput(inputs[i], format);
     }
-    path.processMapped(n, std::span<const uint8_t>(category.data(), n));
-    done += n;
-    if (progress) progress(done, stream.total());
+  };
+  if (slots < 3) {  // one buffer: generate, run and judge in turn
+    std::vector<uint8_t> category(req.chunk);
+    uint64_t done = 0;
+    while (true) {
+      const std::span<vectors::BrdfInput> inputs = inputSpace(req.chunk);
+      const size_t n = stream.next(inputs, category);
+      if (n == 0) break;
+      prepare(inputs, n);
+      processMapped(n, std::span<const uint8_t>(category.data(), n));
+      done += n;
+      if (progress) progress(done, total);
+    }
+    return;
   }
+  // Three slots, three stages: chunk k is produced into slot k % 3 once chunk k - 3 (the
+  // slot's previous chunk) is judged, run once produced, judged once run. Only this thread
+  // and the device thread call the program, never at once: the slots are mapped here
+  // before either thread starts.
+  struct Chunk {
+    std::span<vectors::BrdfInput> inputs;
+    std::vector<uint8_t> category;
+    size_t n = 0;
+    std::span<const float> outputs;
+  };
+  std::array<Chunk, 3> chunk;
+  for (unsigned k = 0; k < 3; ++k) {
+    const std::span<float> floats = s.program->mapInputSlot(k, req.chunk * vectors::kInputFloats);
+    chunk[k].inputs = {reinterpret_cast<vectors::BrdfInput*>(floats.data()), req.chunk};
+    chunk[k].category.resize(req.chunk);
+  }
+  std::mutex mutex;
+  std::condition_variable changed;
+  uint64_t produced = 0, ran = 0, judged = 0;
+  std::optional<uint64_t> end;  // the number of chunks, once the producer reached the end
+  bool stop = false;            // a stage failed: the others give up
+  std::exception_ptr failure;
+  double deviceNs = 0;
+  auto fail = [&] {
+    std::lock_guard lock(mutex);
+    if (!failure) failure = std::current_exception();
+    stop = true;
+    changed.notify_all();
+  };
+  std::thread producer([&] {
+    try {
+      for (uint64_t k = 0;; ++k) {
+        {
+          std::unique_lock lock(mutex);
+          changed.wait(lock, [&] { return stop || k < judged + 3; });
+          if (stop) return;
+        }
+        Chunk& c = chunk[k % 3];
+        const size_t n = stream.next(c.inputs, c.category);
+        prepare(c.inputs, n);
+        std::lock_guard lock(mutex);
+        c.n = n;
+        if (n == 0) end = k;
+        produced = k + 1;
+        changed.notify_all();
+        if (n == 0) return;
+      }
+    } catch (...) {
+      fail();
+    }
+  });
+  std::thread device([&] {
+    try {
+      for (uint64_t k = 0;; ++k) {
+        {
+          std::unique_lock lock(mutex);
+          changed.wait(lock, [&] { return stop || k < produced; });
+          if (stop || (end && k >= *end)) return;
+        }
+        Chunk& c = chunk[k % 3];
+        double ns = 0;
+        const auto out = s.program->runMappedSlot(k % 3, static_cast<uint32_t>(c.n), c.n * vectors::kOutputFloats, ns);
+        std::lock_guard lock(mutex);
+        if (ns > 0) deviceNs += ns;
+        c.outputs = out;
+        ran = k + 1;
+        changed.notify_all();
+      }
+    } catch (...) {
+      fail();
+    }
+  });
+  uint64_t done = 0;
+  try {
+    for (uint64_t k = 0;; ++k) {
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return stop || k < ran || (end && k >= *end); });
+        if (stop || k >= ran) break;  // a failure, or the end
+      }
+      Chunk& c = chunk[k % 3];
+      judgeAll(c.inputs.first(c.n), std::span<const uint8_t>(c.category.data(), c.n), c.outputs.data());
+      done += c.n;
+      {
+        std::lock_guard lock(mutex);
+        judged = k + 1;
+        changed.notify_all();
+      }
+      if (progress) progress(done, total);
+    }
+  } catch (...) {
+    fail();
+  }
+  producer.join();
+  device.join();
+  if (failure) std::rethrow_exception(failure);
+  s.result.deviceSeconds += deviceNs * 1e-9;
+}
+
+// One path: the vectors are generated straight into the device's input memory and judged
+// where the device wrote its outputs, so the harness copies nothing (docs/performance.md);
+// generation, the device and the judge overlap (PathRun::processStream).
+CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const ProgressFn& progress) {
+  PathRun path(req, backend);
+  path.processStream(progress);
   return path.finish();
 }
 

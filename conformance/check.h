@@ -124,6 +124,11 @@ class PathRun {
   // processMapped(n, ...) runs and judges them where the device wrote its outputs.
   std::span<vectors::BrdfInput> inputSpace(size_t n);
   void processMapped(size_t n, std::span<const uint8_t> categories);
+  // The request's whole vector stream, pipelined where the program has several buffer
+  // slots (Program::slots): a producer thread generates and rounds chunk k+2 into the
+  // device's input memory while a device thread runs chunk k+1 and this thread judges
+  // chunk k where the device wrote it, in order, so the result is the serial loop's.
+  void processStream(const ProgressFn& progress = {});
   CheckResult finish();
 
  private:

@@ -99,6 +99,20 @@ class Program {
     return hostOut_;
   }
 
+  // Double buffering for a pipelined caller (conformance/check.cpp): slots() pairs of input
+  // and output memory, each used like mapInput/runMapped above, so that one thread can write
+  // chunk k+1's inputs into one slot and another judge chunk k-1's outputs in a second while
+  // chunk k runs in a third. A slot's spans stay valid until that slot is mapped or run
+  // again. mapInputSlot and runMappedSlot are called from one thread; the spans' memory may
+  // be read and written from any thread between those calls. The default is one slot: the
+  // mapInput/runMapped pair (mapInput(0) keeps the buffer mapInput last returned).
+  virtual unsigned slots() const { return 1; }
+  virtual std::span<float> mapInputSlot(unsigned /*slot*/, size_t floats) { return mapInput(floats); }
+  virtual std::span<const float> runMappedSlot(unsigned /*slot*/, uint32_t count, size_t outputFloats,
+                                               double& deviceNs) {
+    return runMapped(count, outputFloats, deviceNs);
+  }
+
  private:
   std::vector<float> hostIn_, hostOut_;
 };
