@@ -11,6 +11,15 @@
 
 namespace brdfgen::conformance {
 
+const char* name(SweepCheck::Status s) {
+  switch (s) {
+    case SweepCheck::Status::pass: return "pass";
+    case SweepCheck::Status::fail: return "fail";
+    case SweepCheck::Status::error: return "error";
+  }
+  return "?";
+}
+
 SweepResult runSweep(const SweepRequest& req, backends::Backend& backend,
                      const std::function<void(size_t, size_t)>& progress) {
   const size_t total = req.keys.size() * req.targets.size();
@@ -20,6 +29,7 @@ SweepResult runSweep(const SweepRequest& req, backends::Backend& backend,
   std::mutex mutex;
   size_t done = 0;
   std::map<size_t, SweepFailure> failures;  // by check index, so the kept ones are the first
+  out.results.resize(total);
   const auto t0 = std::chrono::steady_clock::now();
 
   auto work = [&] {
@@ -36,10 +46,23 @@ SweepResult runSweep(const SweepRequest& req, backends::Backend& backend,
       check.keepFailures = 4;
       std::optional<CheckResult> result;
       std::string error;
+      const auto start = std::chrono::steady_clock::now();
       try {
         result = runCheck(check, backend);
       } catch (const std::exception& e) {  // a compile or load failure is this key's result
         error = e.what();
+      }
+      SweepCheck& c = out.results[i];
+      c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (result) {
+        c.status = result->passed() ? SweepCheck::Status::pass : SweepCheck::Status::fail;
+        c.vectors = result->total.vectors;
+        c.pass = result->total.pass;
+        c.warn = result->total.warn;
+        c.fail = result->total.fail;
+      } else {
+        c.status = SweepCheck::Status::error;
+        c.error = error;
       }
       std::lock_guard lock(mutex);
       ++done;

@@ -35,12 +35,22 @@ struct SweepFailure {
   CheckResult result;  // otherwise: the failing result (its first failures included)
 };
 
+// One (key, target) check's outcome, as `check --json` records it per key for `brdfgen merge`.
+struct SweepCheck {
+  enum class Status { pass, fail, error } status = Status::pass;
+  uint64_t vectors = 0, pass = 0, warn = 0, fail = 0;
+  std::string error;   // status error: why the check could not run
+  double seconds = 0;  // wall time of the whole check: emit, compile, pipeline, run, judge
+};
+const char* name(SweepCheck::Status);
+
 struct SweepResult {
   size_t checks = 0, passed = 0, failed = 0, errors = 0;  // checks = keys x targets run
   uint64_t vectors = 0;
   double seconds = 0;
   unsigned threads = 0;
   std::vector<SweepFailure> failures;  // the first keepFailures, in (key, target) order
+  std::vector<SweepCheck> results;     // every check, in (key, target) order
   double checksPerMinute() const { return seconds > 0 ? checks * 60.0 / seconds : 0; }
 };
 

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cctype>
 #include <cstdlib>
@@ -313,12 +314,24 @@ const Probe& select(const std::vector<Probe>& devices, const std::string& select
 
 // ---- Pipeline cache file -------------------------------------------------------------
 
+std::optional<std::string> gCacheDir;  // setPipelineCacheDir
+std::mutex gCacheDirMutex;
+
 // Candidate cache files, best first; empty when there is nowhere to look.
 std::vector<fs::path> cacheFiles(const VkPhysicalDeviceProperties& props) {
   std::string uuid;
   for (uint8_t byte : props.pipelineCacheUUID) uuid += fmt::format("{:02x}", byte);
   const std::string name = fmt::format("vk-pipeline-cache-{}.bin", uuid);
   std::vector<fs::path> files;
+  std::optional<std::string> dir;
+  {
+    std::lock_guard lock(gCacheDirMutex);
+    dir = gCacheDir;
+  }
+  if (dir) {
+    if (!dir->empty()) files.push_back(fs::path(*dir) / name);
+    return files;
+  }
   // The XDG spec says relative values are invalid and must be ignored.
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && xdg[0] == '/')
     files.push_back(fs::path(xdg) / "brdfgen" / name);
@@ -328,25 +341,38 @@ std::vector<fs::path> cacheFiles(const VkPhysicalDeviceProperties& props) {
 }
 
 // Drivers are supposed to reject foreign cache data, but not all do it gracefully, so
-// only data whose header names this very device is handed over.
-bool cacheMatches(const std::vector<char>& data, const VkPhysicalDeviceProperties& props) {
+// only data whose header names this very device is handed over. "" when it does; else why not.
+std::string cacheMismatch(const std::vector<char>& data, const VkPhysicalDeviceProperties& props) {
   VkPipelineCacheHeaderVersionOne header;
-  if (data.size() < sizeof header) return false;
+  if (data.size() < sizeof header) return fmt::format("{} bytes, shorter than a cache header", data.size());
   std::memcpy(&header, data.data(), sizeof header);
-  return header.headerSize >= sizeof header &&
-         header.headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE &&
-         header.vendorID == props.vendorID && header.deviceID == props.deviceID &&
-         !std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE);
+  if (header.headerSize < sizeof header || header.headerSize > data.size())
+    return fmt::format("its header size {} is not a version-one header's", header.headerSize);
+  if (header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+    return fmt::format("header version {}, not {}", static_cast<int>(header.headerVersion),
+                       static_cast<int>(VK_PIPELINE_CACHE_HEADER_VERSION_ONE));
+  if (header.vendorID != props.vendorID || header.deviceID != props.deviceID)
+    return fmt::format("it is device 0x{:x}:0x{:x}'s, this is 0x{:x}:0x{:x}", header.vendorID, header.deviceID,
+                       props.vendorID, props.deviceID);
+  if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE))
+    return "its pipelineCacheUUID is another driver build's";
+  return "";
 }
 
-std::vector<char> readCache(const std::vector<fs::path>& files,
-                            const VkPhysicalDeviceProperties& props) noexcept {
+std::vector<char> readCache(const std::vector<fs::path>& files, const VkPhysicalDeviceProperties& props,
+                            bool noteMismatch) noexcept {
   try {
     for (const fs::path& file : files) {
+      std::error_code ec;
+      if (!fs::exists(file, ec)) continue;
       std::ifstream in(file, std::ios::binary);
       std::vector<char> data((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
-      if (in && cacheMatches(data, props)) return data;
+      const std::string why = in.bad() ? "unreadable" : cacheMismatch(data, props);
+      if (why.empty()) return data;
+      if (noteMismatch)
+        fmt::print(stderr, "brdfgen: note: ignoring pipeline cache {}: {}; starting with an empty one\n",
+                   file.string(), why);
     }
   } catch (...) {  // an unreadable cache is an empty one
   }
@@ -486,7 +512,12 @@ struct Context {
         "vkCreatePipelineLayout");
 
     cachePaths = cacheFiles(probe.props);
-    const std::vector<char> data = readCache(cachePaths, probe.props);
+    bool explicitDir = false;
+    {
+      std::lock_guard lock(gCacheDirMutex);
+      explicitDir = gCacheDir && !gCacheDir->empty();
+    }
+    const std::vector<char> data = readCache(cachePaths, probe.props, explicitDir);
     VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
                                    .initialDataSize = data.size(),
                                    .pInitialData = data.data()};
@@ -755,26 +786,28 @@ class VulkanProgram final : public Program {
     pipeline_ = UniquePipeline(dev, pipeline);
     ctx_->cacheDirty = true;
 
-    // Two sets: run() binds (input, output); time() binds (dummy, scratch), so
+    // One set per slot binds its (input, output); time() binds (dummy, scratch), so
     // switching between them never rewrites a descriptor.
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+    constexpr uint32_t kSets = kSlots + 1;
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kSets};
     descriptorPool_ = make<UniqueDescriptorPool>(
         dev, vkCreateDescriptorPool,
         VkDescriptorPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                   .maxSets = 2,
+                                   .maxSets = kSets,
                                    .poolSizeCount = 1,
                                    .pPoolSizes = &poolSize},
         "vkCreateDescriptorPool");
-    const VkDescriptorSetLayout layouts[2] = {ctx_->setLayout.get(), ctx_->setLayout.get()};
-    VkDescriptorSet sets[2];
+    VkDescriptorSetLayout layouts[kSets];
+    for (auto& l : layouts) l = ctx_->setLayout.get();
+    VkDescriptorSet sets[kSets];
     const VkDescriptorSetAllocateInfo setInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
         .descriptorPool = descriptorPool_.get(),
-        .descriptorSetCount = 2,
+        .descriptorSetCount = kSets,
         .pSetLayouts = layouts};
     check(vkAllocateDescriptorSets(dev, &setInfo, sets), "vkAllocateDescriptorSets", label_);
-    runSet_ = sets[0];
-    timeSet_ = sets[1];
+    for (unsigned k = 0; k < kSlots; ++k) slots_[k].set = sets[k];
+    timeSet_ = sets[kSlots];
 
     commandPool_ = make<UniqueCommandPool>(
         dev, vkCreateCommandPool,
@@ -794,10 +827,11 @@ class VulkanProgram final : public Program {
                                "vkCreateFence");
     if (timed()) reserveQueries(2);
 
-    input_.reserve(*ctx_, 0, label_);
-    output_.reserve(*ctx_, 0, label_);
+    // Slot 0 is what run/mapInput/runMapped use; the others get memory when first mapped.
+    slots_[0].input.reserve(*ctx_, 0, label_);
+    slots_[0].output.reserve(*ctx_, 0, label_);
     dummy_.reserve(*ctx_, 0, label_);
-    writeSet(runSet_, input_.get(), output_.get());
+    writeSet(slots_[0].set, slots_[0].input.get(), slots_[0].output.get());
   }
 
   double run(std::span<const float> input, std::span<float> output, uint32_t count,
@@ -809,26 +843,24 @@ class VulkanProgram final : public Program {
     return ns;
   }
 
-  std::span<float> mapInput(size_t floats) override {
-    inputMoved_ = input_.reserve(*ctx_, floats * sizeof(float), label_) || inputMoved_;
-    return {static_cast<float*>(input_.data()), floats};
-  }
+  std::span<float> mapInput(size_t floats) override { return mapInputSlot(0, floats); }
 
   std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs,
                                    uint32_t seed) override {
-    checkCount(count);
-    if (output_.reserve(*ctx_, outputFloats * sizeof(float), label_) || inputMoved_)
-      writeSet(runSet_, input_.get(), output_.get());
-    inputMoved_ = false;
-    begin(runSet_, timed() ? 2 : 0);
-    timestamp(0);
-    dispatch(count, seed);
-    timestamp(1);
-    // Coherent memory needs no flush, but the writes must still be made host-visible.
-    barrier(VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-    submitAndWait();
-    deviceNs = timed() ? readTimes(1)[0] : -1.0;
-    return {static_cast<const float*>(output_.data()), outputFloats};
+    return runSlot(0, count, outputFloats, deviceNs, seed);
+  }
+
+  unsigned slots() const override { return kSlots; }
+
+  std::span<float> mapInputSlot(unsigned slot, size_t floats) override {
+    Slot& s = slots_.at(slot);
+    s.inputMoved = s.input.reserve(*ctx_, floats * sizeof(float), label_) || s.inputMoved;
+    return {static_cast<float*>(s.input.data()), floats};
+  }
+
+  std::span<const float> runMappedSlot(unsigned slot, uint32_t count, size_t outputFloats,
+                                       double& deviceNs) override {
+    return runSlot(slot, count, outputFloats, deviceNs, 0);
   }
 
   std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
@@ -855,6 +887,34 @@ class VulkanProgram final : public Program {
   }
 
  private:
+  // Each slot has its own input and output buffers and descriptor set; one command buffer,
+  // fence and query pool serve them all, since a run submits and waits before it returns.
+  static constexpr unsigned kSlots = 3;
+  struct Slot {
+    StorageBuffer input{BufferUse::Upload};
+    StorageBuffer output{BufferUse::Readback};
+    bool inputMoved = false;  // mapInputSlot grew the input buffer: rewrite the set
+    VkDescriptorSet set = VK_NULL_HANDLE;
+  };
+
+  std::span<const float> runSlot(unsigned slot, uint32_t count, size_t outputFloats, double& deviceNs,
+                                 uint32_t seed) {
+    Slot& s = slots_.at(slot);
+    checkCount(count);
+    if (s.output.reserve(*ctx_, outputFloats * sizeof(float), label_) || s.inputMoved)
+      writeSet(s.set, s.input.get(), s.output.get());
+    s.inputMoved = false;
+    begin(s.set, timed() ? 2 : 0);
+    timestamp(0);
+    dispatch(count, seed);
+    timestamp(1);
+    // Coherent memory needs no flush, but the writes must still be made host-visible.
+    barrier(VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+    submitAndWait();
+    deviceNs = timed() ? readTimes(1)[0] : -1.0;
+    return {static_cast<const float*>(s.output.data()), outputFloats};
+  }
+
   bool timed() const { return ctx_->timestampBits > 0; }
 
   uint64_t groupsFor(uint32_t count) const {
@@ -988,7 +1048,6 @@ class VulkanProgram final : public Program {
   bool pushBase_;
   UniquePipeline pipeline_;
   UniqueDescriptorPool descriptorPool_;  // frees the sets
-  VkDescriptorSet runSet_ = VK_NULL_HANDLE;
   VkDescriptorSet timeSet_ = VK_NULL_HANDLE;
   UniqueCommandPool commandPool_;  // frees the command buffer
   VkCommandBuffer commands_ = VK_NULL_HANDLE;
@@ -996,9 +1055,7 @@ class VulkanProgram final : public Program {
   UniqueQueryPool queries_;
   uint32_t queryCapacity_ = 0;
   std::vector<uint64_t> ticks_;
-  StorageBuffer input_{BufferUse::Upload};
-  bool inputMoved_ = false;  // mapInput grew the input buffer: rewrite the run set
-  StorageBuffer output_{BufferUse::Readback};
+  std::array<Slot, kSlots> slots_;
   StorageBuffer dummy_{BufferUse::Upload};  // time() has no input but binding 0 must be valid
   StorageBuffer scratch_{BufferUse::Scratch};
 };
@@ -1039,6 +1096,11 @@ class VulkanBackend final : public Backend {
 };
 
 }  // namespace
+
+void setPipelineCacheDir(std::optional<std::string> dir) {
+  std::lock_guard lock(gCacheDirMutex);
+  gCacheDir = std::move(dir);
+}
 
 std::vector<DeviceInfo> listVulkanDevices() {
   const Instance instance;

@@ -6,6 +6,7 @@
 // outlive the Backend that loaded them.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,15 @@ std::vector<DeviceInfo> listVulkanDevices();
 // Throws brdfgen::UserError (one line: problem and fix) when nothing matches or the
 // device cannot be used.
 std::unique_ptr<Backend> openVulkan(const std::string& selector);
+
+// Where devices opened afterwards keep their VkPipelineCache between processes. `dir`
+// nullopt (the default): $XDG_CACHE_HOME/brdfgen or ~/.cache/brdfgen; "": nowhere (an
+// in-memory cache only, nothing read or written); a directory: DIR/vk-pipeline-cache-<the
+// device's pipelineCacheUUID>.bin only (`--pipeline-cache DIR`), where a file that is
+// truncated or whose VkPipelineCacheHeaderVersionOne (header size, version, vendorID,
+// deviceID, pipelineCacheUUID) is not this device's is ignored with a one-line note on
+// stderr, never handed to the driver. The file is written on close, atomically (temp file
+// + rename).
+void setPipelineCacheDir(std::optional<std::string> dir);
 
 }  // namespace brdfgen::backends

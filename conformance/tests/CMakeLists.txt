@@ -7,6 +7,8 @@ target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_GOLDEN_DIR="${BRDFGEN_GOLDEN_DIR}"
   BRDFGEN_CLI="$<TARGET_FILE:brdfgen>")
 add_dependencies(brdfgen_tests brdfgen)
+# --shard parsing and splitting (gen/cli/shard.cpp, part of the CLI) are tested directly too.
+target_sources(brdfgen_tests PRIVATE ${PROJECT_SOURCE_DIR}/gen/cli/shard.cpp)
 brdfgen_glslang_unit(${CMAKE_CURRENT_SOURCE_DIR}/test_vulkan_backend.cpp)
 
 # CTest runs one process per GoogleTest *suite* (not per case): the device suites share a
@@ -32,6 +34,11 @@ elseif(NOT BRDFGEN_FULL_CHECK STREQUAL "")
 endif()
 if(TEST FullKeySpaceCheck)
   set_tests_properties(FullKeySpaceCheck PROPERTIES LABELS full TIMEOUT 86400)
+  # Issue 13's split-and-merge at its own size: four shards of `check --limit 200 --key-seed 1`
+  # merged against the unsharded run (the default run does the same with 24 keys).
+  add_test(NAME ShardMerge200 COMMAND brdfgen_tests --gtest_also_run_disabled_tests
+           --gtest_filter=ShardMerge.DISABLED_FourShardsOf200KeysMergeToTheUnshardedRunKeyForKey)
+  set_tests_properties(ShardMerge200 PROPERTIES LABELS full TIMEOUT 3600)
 endif()
 
 # The CMake package in an engine's build (conformance/tests/consumer/): install into a

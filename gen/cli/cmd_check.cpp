@@ -13,7 +13,9 @@
 #include "conformance/sweep.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
+#include "gen/cli/pipeline_cache.h"
 #include "gen/cli/progress.h"
+#include "gen/cli/shard.h"
 #include "gen/error.h"
 #include "gen/io.h"
 
@@ -35,6 +37,7 @@ struct CheckOptions {
   std::optional<uint64_t> keySeed;
   unsigned jobs = 1;
   bool countGiven = false;
+  std::string shard, pipelineCache;  // --shard I/N, --pipeline-cache DIR
   // the contract's domain, stability, include mode (docs/tolerance.md)
   bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
   std::string inputs = "given";
@@ -272,20 +275,53 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
   return allPassed ? 0 : 1;
 }
 
+// The cost of a check's pipeline, cold and warm: a sample of the run's checks again, in a
+// fresh private cache (gen/cli/pipeline_cache.h), once cold and once after reopening the
+// device on the cache that first pass filled. Seconds per check, the same vectors as the run.
+struct PipelineCost {
+  double cold = 0, warm = 0;
+  size_t sample = 0;
+};
+
+PipelineCost measurePipelineCost(const CheckOptions& o, const conformance::SweepRequest& run) {
+  conformance::SweepRequest req = run;
+  const size_t keys = std::min(run.keys.size(), (4 + run.targets.size() - 1) / run.targets.size());
+  req.keys.resize(keys);
+  req.jobs = 1;
+  req.keepFailures = 0;
+  PipelineCacheDir scratch("");
+  auto mean = [](const conformance::SweepResult& r) { return r.checks ? r.seconds / double(r.checks) : 0.0; };
+  PipelineCost cost;
+  {
+    auto backend = backends::openBackend(o.backend, o.device);
+    cost.cold = mean(conformance::runSweep(req, *backend));
+  }  // closing the device lets Mesa finish writing its cache
+  auto backend = backends::openBackend(o.backend, o.device);
+  cost.warm = mean(conformance::runSweep(req, *backend));
+  cost.sample = keys * run.targets.size();
+  return cost;
+}
+
+std::string targetName(const conformance::SweepTarget& t) { return fmt::format("{} {}", name(t.lang), name(t.precision)); }
+
 // --full / --limit N: every (key, target) checked on several threads; the rate and the
-// projected time for the whole key space.
+// projected time for the whole key space, cold and warm; --shard I/N takes every N-th key.
 int checkKeySpace(const CheckOptions& o) {
   if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || o.include.given())
     throw UserError("--full/--limit pick the keys themselves: drop --preset, --variant and --include");
   if (o.backend == "all") throw UserError("--full/--limit run on one backend: use --backend vulkan, opengl or cpu");
-  auto backend = backends::openBackend(o.backend, o.device);
+  const std::optional<Shard> shard = o.shard.empty() ? std::nullopt : std::optional(parseShard(o.shard));
   std::string what;
+  const std::vector<VariantKey> selected = keySpace(o.full, o.limit, o.keySeed, what);
   conformance::SweepRequest req;
-  req.keys = keySpace(o.full, o.limit, o.keySeed, what);
+  req.keys = shard ? shardKeys(selected, *shard) : selected;  // before any device work: bad input first
+  PipelineCacheDir cache(o.pipelineCache);  // before the Vulkan instance exists
+  auto backend = backends::openBackend(o.backend, o.device);
+  cache.load(backend->device());
   req.api = conformance::apiOf(o.backend);
   req.jobs = o.jobs;
   // JUnit has a case per key: keep every failing check (only --failures of them are printed).
-  req.keepFailures = o.junit.empty() ? o.failures : req.keys.size() * 4;
+  req.keepFailures = o.junit.empty() && o.json.empty() ? o.failures : req.keys.size() * 4;
   CheckOptions sel = o;
   if (!o.countGiven) sel.count = kSweepRandomVectors;
   req.selection = selectionOf(sel);
@@ -307,9 +343,15 @@ int checkKeySpace(const CheckOptions& o) {
     for (auto& s : skipped) s += " on " + backend->device().name;
     return nothingRan(skipped, o.allowSkip);
   }
+  size_t warmBefore = 0;  // checks whose pipelines an earlier run put in --pipeline-cache DIR
+  for (const auto& k : req.keys)
+    for (const auto& t : req.targets) warmBefore += cache.has(targetName(t), k.str());
   const uint64_t perCheck = vectors::VectorStream(req.selection).total();
-  fmt::print("check: {} keys ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n",
-             req.keys.size(), what, countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
+  const std::string shardNote =
+      shard ? fmt::format("shard {}: {} of {} keys", shard->str(), req.keys.size(), selected.size())
+            : fmt::format("{} keys", req.keys.size());
+  fmt::print("check: {} ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n", shardNote, what,
+             countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
   for (const auto& s : skipped) fmt::print("  skipped {}\n", s);
   std::fflush(stdout);
   Progress bar("check");
@@ -336,22 +378,96 @@ int checkKeySpace(const CheckOptions& o) {
              r.failed, r.errors);
   fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
              req.targets.size());
+  const size_t validKeys = countValidKeys();
   if (keysPerMinute > 0)
-    fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", countValidKeys(),
-               req.targets.size(), formatDuration(countValidKeys() / keysPerMinute * 60));
+    fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validKeys,
+               req.targets.size(), formatDuration(validKeys / keysPerMinute * 60));
+
+  // Cold and warm pipelines (gen/cli/pipeline_cache.h). The run's own checks give its mean
+  // time per check; the sample gives what a pipeline costs cold over warm.
+  for (size_t i = 0; i < r.results.size(); ++i)
+    if (r.results[i].status != conformance::SweepCheck::Status::error)
+      cache.add(targetName(req.targets[i % req.targets.size()]), req.keys[i / req.targets.size()].str());
+  const PipelineCost cost = measurePipelineCost(o, req);
+  const double warmShare = r.checks ? double(warmBefore) / double(r.checks) : 0;
+  const double perCheck_ = r.checks ? r.seconds / double(r.checks) : 0;
+  const double saved = std::max(0.0, cost.cold - cost.warm);  // per check, cold over warm
+  const double coldPer = perCheck_ + warmShare * saved, warmPer = std::max(coldPer - saved, 0.0);
+  const double allChecks = double(validKeys) * double(req.targets.size());
+  const std::string state = warmBefore == 0 ? "cold"
+                            : warmBefore == r.checks
+                                ? "warm"
+                                : fmt::format("mixed ({:.0f} % warm)", 100 * warmShare);
+  fmt::print("pipelines: this run's were {}: {} of {} checks had their pipeline in {}\n", state, warmBefore, r.checks,
+             cache.kept() ? "--pipeline-cache " + cache.dir()
+                          : std::string("the cache (a private, empty one: --pipeline-cache DIR keeps pipelines "
+                                        "between runs)"));
+  fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm "
+             "(Mesa's shader cache; lavapipe's VkPipelineCache holds nothing)\n",
+             cost.sample, cost.cold * 1e3, cost.warm * 1e3);
+  const std::string coldNote = warmBefore == 0 ? " <- this run" : "";
+  const std::string warmNote = warmBefore == r.checks ? " <- this run" : "";
+  fmt::print("projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
+             "{}{}\n",
+             static_cast<uint64_t>(allChecks), formatDuration(coldPer * allChecks), coldNote);
+  fmt::print("projected for the whole key space ({} checks), warm pipelines (--pipeline-cache DIR kept from an "
+             "earlier --full run): {}{}\n",
+             static_cast<uint64_t>(allChecks), formatDuration(warmPer * allChecks), warmNote);
+  fmt::print("which applies: {}\n",
+             warmBefore == r.checks
+                 ? "warm, for a run whose keys are all in the cache, as this one's were; cold for keys it has not seen"
+                 : "cold, unless --pipeline-cache DIR holds every key's pipeline from an earlier run of this brdfgen "
+                   "on this driver");
+  if (shard)
+    fmt::print("per shard of {} (the whole key space split {} ways, at this rate): cold {}, warm {}\n", shard->count,
+               shard->count, formatDuration(coldPer * allChecks / double(shard->count)),
+               formatDuration(warmPer * allChecks / double(shard->count)));
+  cache.save(backend->device());
+
   if (!o.json.empty()) {
     nlohmann::json failures = nlohmann::json::array();
-    for (const auto& f : std::span(r.failures).first(shown)) {
+    for (const auto& f : r.failures) {
       nlohmann::json j = f.error.empty() ? conformance::toJson(f.result) : nlohmann::json::object();
       j.update({{"key", f.key.str()}, {"lang", name(f.target.lang)}, {"precision", name(f.target.precision)}});
       if (!f.error.empty()) j["error"] = f.error;
       failures.push_back(j);
     }
-    const nlohmann::json report = {{"keys", req.keys.size()}, {"targets", req.targets.size()}, {"checks", r.checks},
-                                   {"passed", r.passed}, {"failed", r.failed}, {"errors", r.errors},
-                                   {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
-                                   {"checks_per_minute", perMinute}, {"valid_keys", countValidKeys()},
-                                   {"device", backend->device().name}, {"failures", failures}};
+    KeySpaceRun run;
+    run.command = "check";
+    run.full = o.full;
+    run.limit = o.limit;
+    run.keySeed = o.keySeed;
+    run.selectedKeys = selected.size();
+    std::vector<std::string> categories;
+    for (size_t c : req.selection.categories) categories.push_back(std::string(vectors::categories()[c].name));
+    run.vectors = {{"seed", req.selection.seed}, {"random", req.selection.randomCount}, {"categories", categories},
+                   {"per_check", perCheck}, {"api", o.backend}};
+    for (const auto& t : req.targets) run.targets.push_back(targetName(t));
+    run.shard = shard.value_or(Shard{});
+    run.device = backend->device().name;
+    nlohmann::json report = resultsHeader(run);
+    nlohmann::json results = nlohmann::json::array();
+    for (size_t i = 0; i < r.results.size(); ++i) {
+      const auto& c = r.results[i];
+      nlohmann::json j = {{"key", req.keys[i / req.targets.size()].str()},
+                          {"target", targetName(req.targets[i % req.targets.size()])},
+                          {"status", conformance::name(c.status)}};
+      if (c.status == conformance::SweepCheck::Status::error) {
+        j["error"] = c.error;
+      } else {
+        j.update({{"vectors", c.vectors}, {"pass", c.pass}, {"warn", c.warn}, {"fail", c.fail}});
+      }
+      results.push_back(j);
+    }
+    report.update({{"keys", req.keys.size()}, {"targets", req.targets.size()}, {"checks", r.checks},
+                   {"passed", r.passed}, {"failed", r.failed}, {"errors", r.errors},
+                   {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
+                   {"checks_per_minute", perMinute}, {"valid_keys", validKeys},
+                   {"pipelines", {{"state", state}, {"warm_checks", warmBefore}, {"sample", cost.sample},
+                                  {"cold_seconds_per_check", cost.cold}, {"warm_seconds_per_check", cost.warm},
+                                  {"cache", cache.kept() ? cache.dir() : ""}}},
+                   {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
+                   {"failures", failures}, {"results", results}});
     writeFileAtomically(o.json, report.dump(2) + "\n");
   }
   if (!o.junit.empty()) {
@@ -368,6 +484,9 @@ int runChecks(const CheckOptions& o) {
   if (!o.json.empty()) requireOutputFile(o.json);  // before any work
   if (!o.junit.empty()) requireOutputFile(o.junit);
   if (o.full || o.limit > 0) return checkKeySpace(o);
+  if (!o.shard.empty()) throw UserError("--shard I/N splits the key space: give it with --full or --limit N");
+  if (!o.pipelineCache.empty())
+    throw UserError("--pipeline-cache DIR goes with --full or --limit N (other checks use ~/.cache/brdfgen)");
   const auto selections = o.variants.expand();
   if (!o.include.given() && !o.include.dirs.empty())
     throw UserError("-I DIR goes with --include FILE: it is where FILE's own #include files are");
@@ -417,6 +536,15 @@ void addCheck(CLI::App& app, Runner& run) {
       ->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
       ->check(wholeNumber(1, 1024));
+  cmd->add_option("--shard", o->shard,
+                  "with --full/--limit: check the I-th of N disjoint parts of the keys (every N-th key from the "
+                  "I-th, I from 0); --json FILE then records what `brdfgen merge` needs")
+      ->type_name("I/N");
+  cmd->add_option("--pipeline-cache", o->pipelineCache,
+                  "with --full/--limit: keep compiled pipelines in DIR between runs (Mesa's shader cache in DIR/mesa, "
+                  "the VkPipelineCache file, written atomically; a corrupt or foreign one is ignored with a note); "
+                  "default: a private, empty cache per run")
+      ->type_name("DIR");
   addTimeout(*cmd);
   cmd->add_flag("--strict-domain", o->strictDomain,
                 "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "

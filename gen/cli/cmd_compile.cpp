@@ -4,13 +4,16 @@
 // rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.
 #include <fmt/core.h>
 
+#include <map>
 
 #include "conformance/compile_matrix.h"
 #include "conformance/junit.h"
 #include "gen/cli/commands.h"
 #include "gen/cli/options.h"
 #include "gen/cli/progress.h"
+#include "gen/cli/shard.h"
 #include "gen/error.h"
+#include "gen/io.h"
 #include "gen/pairwise.h"
 
 namespace brdfgen::cli {
@@ -24,7 +27,7 @@ struct CompileOptions {
   std::vector<std::string> langs, precisions;
   unsigned jobs = 0;
   size_t failures = 20;
-  std::string junit;
+  std::string junit, json, shard;
 };
 
 // --lang x --precision ("all" or nothing: both), in allTargets() order.
@@ -67,14 +70,32 @@ void addCompile(CLI::App& app, Runner& run) {
   cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")->check(wholeNumber(0, 1024));
   cmd->add_option("--failures", o->failures, "failures to print (default: 20)")->check(wholeNumber(0, 1000000));
   cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key");
+  cmd->add_option("--shard", o->shard,
+                  "with --full/--limit: compile the I-th of N disjoint parts of the keys (every N-th key from the "
+                  "I-th, I from 0)")
+      ->type_name("I/N");
+  cmd->add_option("--json", o->json,
+                  "with --full/--limit: also write per-key results to FILE, for `brdfgen merge` of shards");
   cmd->callback([&run, o] {
     run = [o] {
       const auto targets = targetsOf(*o);
       std::vector<VariantKey> keys;
       std::string what;
       const bool projects = o->full || o->limit > 0;
+      if (!o->shard.empty() && !projects)
+        throw UserError("--shard I/N splits the key space: give it with --full or --limit N");
+      if (!o->json.empty() && !projects) throw UserError("--json FILE goes with --full or --limit N");
+      if (!o->json.empty()) requireOutputFile(o->json);
+      if (!o->junit.empty()) requireOutputFile(o->junit);
+      const std::optional<Shard> shard = o->shard.empty() ? std::nullopt : std::optional(parseShard(o->shard));
+      size_t selectedCount = 0;
       if (projects) {
         keys = keySpace(o->full, o->limit, o->seed, what);
+        selectedCount = keys.size();
+        if (shard) {
+          keys = shardKeys(keys, *shard);
+          what = fmt::format("shard {}: {} of {}", shard->str(), keys.size(), what);
+        }
       } else if (o->allValues) {
         keys = presetAndValueKeys();
         what = "every preset and axis value";
@@ -105,9 +126,46 @@ void addCompile(CLI::App& app, Runner& run) {
       fmt::print("compiled {} shaders ({} keys) on {} threads in {:.2f} s: {:.1f} shaders/s, {:.1f} keys/s; {} failed\n",
                  s.shaders, keys.size(), s.threads, s.seconds, s.seconds > 0 ? s.shaders / s.seconds : 0,
                  keysPerSecond, s.failures.size());
-      if (projects && keysPerSecond > 0)
+      if (projects && keysPerSecond > 0) {
         fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
                    targets.size(), formatDuration(validCount / keysPerSecond));
+        // compile stops at validated SPIR-V: no device pipeline is built, so no pipeline cache
+        // is read or filled and the figure is the same for a cold or a warm cache.
+        fmt::print("pipelines: none built (glslang + SPIRV-Tools only), so the projection is the same cold or warm; "
+                   "`check --limit N` measures the device's pipelines cold and warm\n");
+        if (shard)
+          fmt::print("per shard of {} (the whole key space split {} ways, at this rate): {}\n", shard->count,
+                     shard->count, formatDuration(validCount / keysPerSecond / double(shard->count)));
+      }
+      if (!o->json.empty()) {
+        KeySpaceRun runInfo;
+        runInfo.command = "compile";
+        runInfo.full = o->full;
+        runInfo.limit = o->limit;
+        runInfo.keySeed = o->seed;
+        runInfo.selectedKeys = selectedCount;
+        for (const auto& t : targets) runInfo.targets.push_back(fmt::format("{} {}", name(t.lang), name(t.precision)));
+        runInfo.shard = shard.value_or(Shard{});
+        nlohmann::json report = resultsHeader(runInfo);
+        std::map<std::pair<std::string, size_t>, std::string> failed;
+        for (const auto& f : s.failures) {
+          size_t t = 0;
+          while (t < targets.size() && !(targets[t].lang == f.target.lang && targets[t].precision == f.target.precision)) ++t;
+          failed[{f.key.str(), t}] = f.message;
+        }
+        nlohmann::json results = nlohmann::json::array();
+        for (const auto& k : keys)
+          for (size_t t = 0; t < targets.size(); ++t) {
+            nlohmann::json j = {{"key", k.str()}, {"target", runInfo.targets[t]}};
+            const auto it = failed.find({k.str(), t});
+            j["status"] = it == failed.end() ? "pass" : "fail";
+            if (it != failed.end()) j["error"] = it->second;
+            results.push_back(j);
+          }
+        report.update({{"keys", keys.size()}, {"shaders", s.shaders}, {"failed", s.failures.size()},
+                       {"seconds", s.seconds}, {"threads", s.threads}, {"results", results}});
+        writeFileAtomically(o->json, report.dump(2) + "\n");
+      }
       if (!o->junit.empty()) {
         conformance::junit::Report junit("compile");
         junit.addCompile(keys, targets, s);

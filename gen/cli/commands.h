@@ -18,5 +18,6 @@ void addGolden(CLI::App& app, Runner& run);
 void addProperties(CLI::App& app, Runner& run);
 void addRender(CLI::App& app, Runner& run);
 void addIdentify(CLI::App& app, Runner& run);
+void addMerge(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

@@ -1,0 +1,72 @@
+#include "gen/cli/shard.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <charconv>
+
+#include "gen/error.h"
+#include "gen/version.h"
+
+namespace brdfgen::cli {
+
+namespace {
+std::optional<size_t> wholeNumberOf(std::string_view text) {
+  if (text.empty() || text.size() > 12 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  size_t v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+}  // namespace
+
+Shard parseShard(const std::string& text) {
+  const std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
+  const size_t slash = text.find('/');
+  const auto index = slash == std::string::npos ? std::nullopt : wholeNumberOf(std::string_view(text).substr(0, slash));
+  const auto count = slash == std::string::npos ? std::nullopt : wholeNumberOf(std::string_view(text).substr(slash + 1));
+  if (!index || !count)
+    throw UserError(fmt::format("--shard {}: expected I/N, two whole numbers (e.g. --shard 0/4 is the first of 4)", shown));
+  if (*count < 1) throw UserError(fmt::format("--shard {}: N must be at least 1", shown));
+  if (*index >= *count)
+    throw UserError(fmt::format("--shard {}: I must be in [0, {}] (shards are numbered from 0)", shown, *count - 1));
+  return {*index, *count};
+}
+
+std::vector<VariantKey> shardKeys(const std::vector<VariantKey>& keys, Shard shard) {
+  if (shard.count > keys.size())
+    throw UserError(fmt::format("--shard {}: only {} keys to split, so N must be at most {}", shard.str(), keys.size(),
+                                keys.size()));
+  std::vector<VariantKey> out;
+  for (size_t i = shard.index; i < keys.size(); i += shard.count) out.push_back(keys[i]);
+  return out;
+}
+
+std::string keySpaceId() {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const VariantKey& k : allValidKeys()) {
+    for (unsigned char c : k.str()) h = (h ^ c) * 0x100000001b3ull;
+    h = (h ^ '\n') * 0x100000001b3ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+nlohmann::json resultsHeader(const KeySpaceRun& run) {
+  nlohmann::json selection = {{"how", run.full ? "full" : run.keySeed ? "seeded" : "first"},
+                              {"keys", run.selectedKeys}};
+  selection["limit"] = run.full ? nlohmann::json(nullptr) : nlohmann::json(run.limit);
+  selection["key_seed"] = run.keySeed ? nlohmann::json(*run.keySeed) : nlohmann::json(nullptr);
+  return {{"format", kResultsFormat},
+          {"format_version", kResultsFormatVersion},
+          {"command", run.command},
+          {"brdfgen_version", kVersion},
+          {"key_space", {{"id", keySpaceId()}, {"valid_keys", countValidKeys()}}},
+          {"selection", selection},
+          {"vector_selection", run.vectors},
+          {"target_list", run.targets},
+          {"shard", {{"index", run.shard.index}, {"count", run.shard.count}}},
+          {"device", run.device}};
+}
+
+}  // namespace brdfgen::cli
