@@ -285,7 +285,9 @@ struct PipelineCost {
 
 PipelineCost measurePipelineCost(const CheckOptions& o, const conformance::SweepRequest& run) {
   conformance::SweepRequest req = run;
-  const size_t keys = std::min(run.keys.size(), (4 + run.targets.size() - 1) / run.targets.size());
+  // a twentieth of the run's checks, at least 4 and at most 16 (whole keys, every target)
+  const size_t checks = std::clamp<size_t>(run.keys.size() * run.targets.size() / 20, 4, 16);
+  const size_t keys = std::min(run.keys.size(), (checks + run.targets.size() - 1) / run.targets.size());
   req.keys.resize(keys);
   req.jobs = 1;
   req.keepFailures = 0;
@@ -350,8 +352,9 @@ int checkKeySpace(const CheckOptions& o) {
   const std::string shardNote =
       shard ? fmt::format("shard {}: {} of {} keys", shard->str(), req.keys.size(), selected.size())
             : fmt::format("{} keys", req.keys.size());
+  const size_t validKeys = countValidKeys();
   fmt::print("check: {} ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n", shardNote, what,
-             countValidKeys(), req.targets.size(), names, backend->device().name, perCheck);
+             validKeys, req.targets.size(), names, backend->device().name, perCheck);
   for (const auto& s : skipped) fmt::print("  skipped {}\n", s);
   std::fflush(stdout);
   Progress bar("check");
@@ -378,7 +381,6 @@ int checkKeySpace(const CheckOptions& o) {
              r.failed, r.errors);
   fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
              req.targets.size());
-  const size_t validKeys = countValidKeys();
   if (keysPerMinute > 0)
     fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validKeys,
                req.targets.size(), formatDuration(validKeys / keysPerMinute * 60));
@@ -391,8 +393,11 @@ int checkKeySpace(const CheckOptions& o) {
   const PipelineCost cost = measurePipelineCost(o, req);
   const double warmShare = r.checks ? double(warmBefore) / double(r.checks) : 0;
   const double perCheck_ = r.checks ? r.seconds / double(r.checks) : 0;
-  const double saved = std::max(0.0, cost.cold - cost.warm);  // per check, cold over warm
-  const double coldPer = perCheck_ + warmShare * saved, warmPer = std::max(coldPer - saved, 0.0);
+  // A warm check costs `ratio` of a cold one (the sample's ratio: a ratio, not a difference,
+  // so that the machine's load, which scales both, cancels); the run's mean is the mix of
+  // its warm and cold checks.
+  const double ratio = cost.cold > 0 ? std::clamp(cost.warm / cost.cold, 0.0, 1.0) : 1.0;
+  const double coldPer = perCheck_ / (warmShare * ratio + 1 - warmShare), warmPer = coldPer * ratio;
   const double allChecks = double(validKeys) * double(req.targets.size());
   const std::string state = warmBefore == 0 ? "cold"
                             : warmBefore == r.checks
@@ -402,9 +407,9 @@ int checkKeySpace(const CheckOptions& o) {
              cache.kept() ? "--pipeline-cache " + cache.dir()
                           : std::string("the cache (a private, empty one: --pipeline-cache DIR keeps pipelines "
                                         "between runs)"));
-  fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm "
-             "(Mesa's shader cache; lavapipe's VkPipelineCache holds nothing)\n",
-             cost.sample, cost.cold * 1e3, cost.warm * 1e3);
+  fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm, a warm "
+             "check {:.0f} % of a cold one (Mesa's shader cache; lavapipe's VkPipelineCache holds nothing)\n",
+             cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio);
   const std::string coldNote = warmBefore == 0 ? " <- this run" : "";
   const std::string warmNote = warmBefore == r.checks ? " <- this run" : "";
   fmt::print("projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
@@ -465,6 +470,7 @@ int checkKeySpace(const CheckOptions& o) {
                    {"checks_per_minute", perMinute}, {"valid_keys", validKeys},
                    {"pipelines", {{"state", state}, {"warm_checks", warmBefore}, {"sample", cost.sample},
                                   {"cold_seconds_per_check", cost.cold}, {"warm_seconds_per_check", cost.warm},
+                                  {"warm_over_cold", ratio},
                                   {"cache", cache.kept() ? cache.dir() : ""}}},
                    {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
                    {"failures", failures}, {"results", results}});

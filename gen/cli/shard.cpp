@@ -44,12 +44,15 @@ std::vector<VariantKey> shardKeys(const std::vector<VariantKey>& keys, Shard sha
 }
 
 std::string keySpaceId() {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (const VariantKey& k : allValidKeys()) {
-    for (unsigned char c : k.str()) h = (h ^ c) * 0x100000001b3ull;
-    h = (h ^ '\n') * 0x100000001b3ull;
-  }
-  return fmt::format("{:016x}", h);
+  static const std::string id = [] {  // one enumeration of the key space per process
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (const VariantKey& k : allValidKeys()) {
+      for (unsigned char c : k.str()) h = (h ^ c) * 0x100000001b3ull;
+      h = (h ^ '\n') * 0x100000001b3ull;
+    }
+    return fmt::format("{:016x}", h);
+  }();
+  return id;
 }
 
 nlohmann::json resultsHeader(const KeySpaceRun& run) {
