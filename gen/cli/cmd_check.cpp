@@ -390,7 +390,8 @@ int checkKeySpace(const CheckOptions& o) {
   for (size_t i = 0; i < r.results.size(); ++i)
     if (r.results[i].status != conformance::SweepCheck::Status::error)
       cache.add(targetName(req.targets[i % req.targets.size()]), req.keys[i / req.targets.size()].str());
-  const PipelineCost cost = measurePipelineCost(o, req);
+  // The cpu backend builds no pipeline: its checks cost the same cold or warm.
+  const PipelineCost cost = o.backend == "cpu" ? PipelineCost{} : measurePipelineCost(o, req);
   const double warmShare = r.checks ? double(warmBefore) / double(r.checks) : 0;
   const double perCheck_ = r.checks ? r.seconds / double(r.checks) : 0;
   // A warm check costs `ratio` of a cold one (the sample's ratio: a ratio, not a difference,
@@ -407,9 +408,15 @@ int checkKeySpace(const CheckOptions& o) {
              cache.kept() ? "--pipeline-cache " + cache.dir()
                           : std::string("the cache (a private, empty one: --pipeline-cache DIR keeps pipelines "
                                         "between runs)"));
-  fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm, a warm "
-             "check {:.0f} % of a cold one (Mesa's shader cache; lavapipe's VkPipelineCache holds nothing)\n",
-             cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio);
+  if (cost.sample == 0)
+    fmt::print("pipeline cost: none (the cpu backend runs the reference itself, no pipeline is built)\n");
+  else
+    fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm, a warm "
+               "check {:.0f} % of a cold one ({})\n",
+               cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio,
+               o.backend == "opengl"                   ? "the GL driver's shader cache"
+               : backend->device().driver == "llvmpipe" ? "Mesa's shader cache; lavapipe's VkPipelineCache holds nothing"
+                                                        : "the driver's shader cache and brdfgen's VkPipelineCache");
   const std::string coldNote = warmBefore == 0 ? " <- this run" : "";
   const std::string warmNote = warmBefore == r.checks ? " <- this run" : "";
   fmt::print("projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
