@@ -1,5 +1,7 @@
 #include <fmt/core.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -277,7 +279,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
 
 // The cost of a check's pipeline, cold and warm: a sample of the run's checks again, in a
 // fresh private cache (gen/cli/pipeline_cache.h), once cold and once after reopening the
-// device on the cache that first pass filled. Seconds per check, the same vectors as the run.
+// device on the cache that first pass filled. CPU seconds per check, the same vectors as the run.
 struct PipelineCost {
   double cold = 0, warm = 0;
   size_t sample = 0;
@@ -292,14 +294,26 @@ PipelineCost measurePipelineCost(const CheckOptions& o, const conformance::Sweep
   req.jobs = 1;
   req.keepFailures = 0;
   PipelineCacheDir scratch("");
-  auto mean = [](const conformance::SweepResult& r) { return r.checks ? r.seconds / double(r.checks) : 0.0; };
+  // The process's CPU time, not the wall clock: the JIT and the judge run on this process's
+  // threads, and CPU time does not stretch when other processes take the cores, as the
+  // wall clock of a loaded machine does between the two passes.
+  auto cpuSeconds = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+  };
+  auto perCheck = [&](backends::Backend& backend) {
+    const double t0 = cpuSeconds();
+    const auto r = conformance::runSweep(req, backend);
+    return r.checks ? (cpuSeconds() - t0) / double(r.checks) : 0.0;
+  };
   PipelineCost cost;
   {
     auto backend = backends::openBackend(o.backend, o.device);
-    cost.cold = mean(conformance::runSweep(req, *backend));
+    cost.cold = perCheck(*backend);
   }  // closing the device lets Mesa finish writing its cache
   auto backend = backends::openBackend(o.backend, o.device);
-  cost.warm = mean(conformance::runSweep(req, *backend));
+  cost.warm = perCheck(*backend);
   cost.sample = keys * run.targets.size();
   return cost;
 }
@@ -411,8 +425,8 @@ int checkKeySpace(const CheckOptions& o) {
   if (cost.sample == 0)
     fmt::print("pipeline cost: none (the cpu backend runs the reference itself, no pipeline is built)\n");
   else
-    fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms per check cold, {:.1f} ms warm, a warm "
-               "check {:.0f} % of a cold one ({})\n",
+    fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms of CPU per check cold, {:.1f} ms warm, "
+               "a warm check {:.0f} % of a cold one ({})\n",
                cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio,
                o.backend == "opengl"                   ? "the GL driver's shader cache"
                : backend->device().driver == "llvmpipe" ? "Mesa's shader cache; lavapipe's VkPipelineCache holds nothing"
@@ -476,7 +490,7 @@ int checkKeySpace(const CheckOptions& o) {
                    {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
                    {"checks_per_minute", perMinute}, {"valid_keys", validKeys},
                    {"pipelines", {{"state", state}, {"warm_checks", warmBefore}, {"sample", cost.sample},
-                                  {"cold_seconds_per_check", cost.cold}, {"warm_seconds_per_check", cost.warm},
+                                  {"cold_cpu_seconds_per_check", cost.cold}, {"warm_cpu_seconds_per_check", cost.warm},
                                   {"warm_over_cold", ratio},
                                   {"cache", cache.kept() ? cache.dir() : ""}}},
                    {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
