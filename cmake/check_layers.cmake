@@ -4,6 +4,8 @@
 #   gen/          the generator                                         (model/, gen/)
 #   conformance/  backends, vectors, check, compare, properties, tests  (model/, gen/, conformance/)
 #   cli/          the command line                                      (anything)
+# conformance/tests/ (the GoogleTest suites) tests every layer, the command line's own parsers
+# included, so it sits beside cli/ on top and is not checked.
 # Run as: cmake -DROOT=<source tree> -P check_layers.cmake. Exits non-zero naming every upward
 # include as FILE:LINE: the include, and which layers that file may use.
 set(rank_model 0)
@@ -14,6 +16,9 @@ set(violations "")
 foreach(layer model gen conformance)
   file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/${layer}/*.h ${ROOT}/${layer}/*.cpp ${ROOT}/${layer}/*.def)
   foreach(src ${sources})
+    if(src MATCHES "^conformance/tests/")
+      continue()
+    endif()
     file(STRINGS ${ROOT}/${src} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
     file(READ ${ROOT}/${src} text)
     foreach(inc ${lines})
