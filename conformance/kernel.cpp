@@ -218,7 +218,9 @@ void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision pre
     // First pass: an occurrence on a line that declares storage; second: any occurrence.
     bool found = false;
     for (int pass = 0; pass < 2 && !found; ++pass)
-      for (const auto& [path, c] : files) {
+      for (const auto& file : files) {
+        const std::string& path = file.first;  // not a structured binding: clang 14 cannot capture one
+        const std::string& c = file.second;
         auto accept = [&](size_t at) {
           if (pass == 1) return true;
           const size_t b = c.rfind('\n', at), e = c.find('\n', at);

@@ -3,6 +3,17 @@
 # with clang (`.ci/fuzz` does: CXX=clang++ -DBRDFGEN_FUZZ=ON) to get them.
 option(BRDFGEN_FUZZ "build the libFuzzer targets and their CTest runs (needs clang)" OFF)
 if(NOT BRDFGEN_FUZZ)
+  # The default tree (what CI runs): FuzzersBrief builds the targets in a clang sub-build
+  # (WORK/build) and runs each for BRDFGEN_FUZZ_CI_RUNS executions or BRDFGEN_FUZZ_CI_SECONDS,
+  # whichever comes first (docs/fuzzing.md). Skipped, saying what to install, without clang.
+  set(BRDFGEN_FUZZ_CI_RUNS 10000 CACHE STRING "FuzzersBrief: executions of each fuzzer")
+  set(BRDFGEN_FUZZ_CI_SECONDS 45 CACHE STRING "FuzzersBrief: at most this many seconds of each fuzzer")
+  add_test(NAME FuzzersBrief
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ci
+                   -DRUNS=${BRDFGEN_FUZZ_CI_RUNS} -DMAX_TIME=${BRDFGEN_FUZZ_CI_SECONDS} "-DGENERATOR=${CMAKE_GENERATOR}"
+                   -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/ci_build_and_run.cmake)
+  set_tests_properties(FuzzersBrief PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "FuzzersBrief: SKIPPED"
+                       ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   return()
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -15,17 +26,19 @@ set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include)
 foreach(t ${BRDFGEN_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   if(t STREQUAL "include")
-    target_link_libraries(fuzz_${t} PRIVATE brdfgen_conformance)  # the check kernel around the include
-  else()
-    target_link_libraries(fuzz_${t} PRIVATE brdfgen_gen)
+    # The check kernel around the include (conformance/kernel.cpp) is all it needs of the
+    # suite: compiled in here, so a fuzz tree builds brdfgen_gen and nothing of the rest
+    # (the CTest test that builds one, fuzz/build_and_run.cmake, stays short).
+    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel.cpp)
   endif()
+  target_link_libraries(fuzz_${t} PRIVATE brdfgen_gen)
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   # The seed corpus is copied into the build (libFuzzer adds what it finds to the first
   # directory, which must not be the source tree).
   add_test(NAME fuzz.${t}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${t}> -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/seeds/${t}
-                   -DSOURCE=${PROJECT_SOURCE_DIR} -DTARGET=${t} -DRUNS=${BRDFGEN_FUZZ_RUNS}
+                   -DSOURCE=${PROJECT_SOURCE_DIR} -DFUZZ_NAME=${t} -DRUNS=${BRDFGEN_FUZZ_RUNS}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/corpus/${t} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 900)
 endforeach()

@@ -17,7 +17,14 @@ add_custom_command(TARGET brdfgen_tests POST_BUILD
   COMMAND ${CMAKE_COMMAND} -DTEST_EXE=$<TARGET_FILE:brdfgen_tests> -DOUT=${BRDFGEN_CTEST_FILE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/discover_suites.cmake
   COMMENT "Listing GoogleTest suites for CTest")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${BRDFGEN_CTEST_FILE})
+if(BRDFGEN_FUZZ)
+  # A fuzz tree (.ci/fuzz) builds only the fuzz targets: its `ctest -L fuzz` must not need the suites' list.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/brdfgen_suites_if_built.cmake
+       "if(EXISTS [=[${BRDFGEN_CTEST_FILE}]=])\n  include([=[${BRDFGEN_CTEST_FILE}]=])\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/brdfgen_suites_if_built.cmake)
+else()
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${BRDFGEN_CTEST_FILE})
+endif()
 
 # Opt-in: the suite over the whole key space (`check --full`), or a seeded sample of N keys,
 # as one CTest test labelled "full" (`cmake -DBRDFGEN_FULL_CHECK=ALL` or `=2000`, then
