@@ -12,7 +12,9 @@ if(NOT BRDFGEN_FUZZ)
            COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ci
                    -DRUNS=${BRDFGEN_FUZZ_CI_RUNS} -DMAX_TIME=${BRDFGEN_FUZZ_CI_SECONDS} "-DGENERATOR=${CMAKE_GENERATOR}"
                    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/ci_build_and_run.cmake)
-  set_tests_properties(FuzzersBrief PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "FuzzersBrief: SKIPPED"
+  # About 2 min on 2 free cores; the timeout leaves room for a shared machine (the sub-build alone
+  # took 8 min on 2 cores under a load of 10).
+  set_tests_properties(FuzzersBrief PROPERTIES TIMEOUT 1800 SKIP_REGULAR_EXPRESSION "FuzzersBrief: SKIPPED"
                        ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   return()
 endif()
