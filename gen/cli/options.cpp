@@ -195,10 +195,15 @@ void compileInChildFirst(const std::string& file, const std::function<void()>& c
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (WIFSIGNALED(status))
+  // The child ends with 0 unless it crashed. A crash is a signal, or, in a sanitizer build,
+  // the sanitizer's exit status (AddressSanitizer catches the SIGSEGV, reports it and exits
+  // with 1), so any other end counts as a crash too.
+  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
     throw UserError(fmt::format("{}: glslang crashed compiling this include ({}): a glslang bug on malformed input; "
                                 "check the declaration syntax, e.g. of function parameters",
-                                file, strsignal(WTERMSIG(status))));
+                                file,
+                                WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
+                                                    : fmt::format("exit status {}", WEXITSTATUS(status))));
 }
 }  // namespace
 
