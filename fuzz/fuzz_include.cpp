@@ -4,7 +4,7 @@
 // mentions float16_t or half (so the golden includes are seeds of their own language).
 //
 // glslang itself crashes on some malformed input (fuzz/known-crashes/); brdfgen compiles a
-// user's include in a child process first for that reason (gen/cli/options.cpp), so such an
+// user's include in a child process first for that reason (cli/options.cpp), so such an
 // input is a located error there, not a crash of brdfgen. This target does the same: each
 // input is compiled first by a long-lived child process (forked once, again only after it
 // died), whose fatal-signal handler looks at the frame that crashed. A crash inside glslang
