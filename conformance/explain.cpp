@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "conformance/parallel.h"
+#include "conformance/reference/precision.h"
 #include "gen/error.h"
 
 namespace brdfgen::conformance {
@@ -19,7 +20,7 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
   Explanation e;
   e.failures = r.failSamples.size();
   if (r.failSamples.empty()) return e;
-  const ref::Format format = precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(precision);
   std::vector<std::pair<std::string, VariantKey>> keys;
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {

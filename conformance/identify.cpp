@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "conformance/kernel.h"
+#include "conformance/reference/precision.h"
 #include "conformance/parallel.h"
 #include "gen/error.h"
 #include "gen/presets.h"
@@ -24,7 +25,7 @@ struct Captured {
 
 // Judges `key` on the vectors `which` (indices into cap): how many it admits.
 KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, const std::vector<size_t>& which) {
-  const ref::Format format = precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(precision);
   const VariantKey resolved = resolvedFor(key, precision);
   const JudgeSetup setup = judgeSetup(resolved, format, /*equivalentSpellings=*/true);
   std::vector<uint8_t> verdict(which.size());
@@ -54,7 +55,7 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
 IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) {
   IdentifyResult r;
   r.device = backend.device();
-  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(req.precision);
   // 1. The include once on the device; only in-contract vectors are kept (the search asks
   //    which BRDF the include computes on the contract's domain).
   auto program = backend.load(buildCheckKernel(req.includeText, req.lang, req.precision, Api::vulkan, "identify",

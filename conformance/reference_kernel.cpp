@@ -11,7 +11,7 @@ backends::KernelSource referenceKernel(const VariantKey& requested, Precision pr
   backends::KernelSource k;
   k.label = label;
   k.usesFloat16 = precision == Precision::fp16;
-  const ref::Format format = precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(precision);
   k.host = [key, format, plan = planFor(key)](std::span<const float> in, std::span<float> out, uint32_t count) {
     for (uint32_t i = 0; i < count; ++i) {
       vectors::BrdfInput record;

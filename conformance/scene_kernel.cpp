@@ -191,7 +191,7 @@ std::vector<float> sceneRecords(const Scene& scene, Precision precision, uint64_
   std::vector<const SceneLight*> anchors;  // fixed positional lights a shading point sits near
   for (const auto& l : scene.lights)
     if (l.fixed && l.type != LightType::directional) anchors.push_back(&l);
-  const ref::Format F = precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format F = ref::formatOf(precision);
 
   std::vector<float> out(count * S, 0.0f);
   for (uint64_t i = 0; i < count; ++i) {

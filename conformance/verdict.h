@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "conformance/reference/format.h"
+#include "conformance/reference/precision.h"
 #include "gen/terms.h"
 #include "gen/variant_key.h"
 #include "conformance/vectors/vectors.h"
@@ -16,16 +17,11 @@ namespace brdfgen::conformance {
 
 enum class Verdict : uint8_t { pass, warn, fail };
 
-// Looseness of the warn tier (see interval.h): in fp32 every operation 3 ULPs further off
-// than the spec allows and every ULP allowance 4x — what reassociation or contraction of a
-// few operations by an optimizing driver produces; beyond it the shader computes another
-// model. In fp16 one ULP (allowances 2x): an fp16 ULP is 2^13 fp32 ULPs, and 3 of them on
-// each of a BRDF's ~40 operations add up to percents, the size of a formula error (the
-// Fresnel exponent 5 -> 4 only warned), so the tier would stop separating the two
-// (docs/tolerance.md).
-constexpr double kWarnLooseness = 3.0;
-constexpr double kWarnLoosenessFp16 = 1.0;
-constexpr double warnLooseness(ref::Format f) { return f == ref::Format::fp16 ? kWarnLoosenessFp16 : kWarnLooseness; }
+// Looseness of the warn tier: ref::warnLooseness (conformance/reference/precision.h, the
+// one precision table) is its only source; these names are kept for the callers.
+using ref::warnLooseness;
+constexpr double kWarnLooseness = ref::warnLooseness(ref::Format::fp32);
+constexpr double kWarnLoosenessFp16 = ref::warnLooseness(ref::Format::fp16);
 
 struct Judgement {
   Verdict verdict = Verdict::pass;

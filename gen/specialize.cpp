@@ -461,9 +461,10 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
     literals.emplace_back("f0", f0);
   }
 
-  // Evaluated 3 ULPs per operation looser than the spec (the warn tier of `check`): a clamp
-  // is taken out only with that margin, so reassociation by a driver cannot reach it either.
-  ref::LoosenessScope loose(3.0);
+  // Evaluated in the warn tier of `check` (ref::warnLooseness: 3 ULPs per operation looser
+  // than the spec in fp32, 1 in fp16): a clamp is taken out only with that margin, so
+  // reassociation by a driver cannot reach it either.
+  ref::LoosenessScope loose(ref::warnLooseness(F));
   std::map<std::string, std::vector<std::string>> usedLiterals;  // input -> slots
   std::vector<std::string> folded;
   for (size_t s = 0; s < kSlotCount; ++s) {
@@ -486,12 +487,14 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
       }
     std::vector<ClampDrop> drops;
     auto value = Evaluator<F>(env, drops).eval(*tree);
+    const double k = ref::warnLooseness(F);
+    const std::string looser = fmt::format("{} ULP{} looser", k, k == 1 ? "" : "s");
     for (const auto& d : drops) {
       removed.push_back({"the clamp " + d.clamp + " of slot " + std::string(name(slot)) + " (" +
                              std::string(info(row->axis).name) + "=" + key[row->axis].value + ")",
                          "material.roughness in [" + n(m.roughness.min) + ", " + n(m.roughness.max) + "]: " +
                              d.operand + " stays in [" + show(d.lo, true) + ", " + show(d.hi, false) + "] on every conforming " +
-                             prec + " device (interval model, 3 ULPs looser than the spec), so the clamp never acts",
+                             prec + " device (interval model, " + looser + " than the spec), so the clamp never acts",
                          "material.roughness", m.roughnessLine, true});
       changed = true;
     }
@@ -611,7 +614,7 @@ struct Tail {
 };
 
 Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::vector<Removal>& removed) {
-  const Format F = syntax.precision() == Precision::fp16 ? Format::fp16 : Format::fp32;
+  const Format F = ref::formatOf(syntax.precision());
   TailWriter w(syntax);
   Tail tail;
   tail.shade.generic = !specialize;

@@ -13,7 +13,7 @@
 //   diffuse    off (black albedo): the diffuse lobe goes (diffuse * albedo = 0)
 //   roughness  constant: a literal, and every slot computed from it alone becomes a literal;
 //              a clamp (max/min/clamp/saturate in a slot expression) goes where the interval
-//              model (conformance/reference/interval.h, 3 ULPs looser than the spec) proves it
+//              model (conformance/reference/interval.h, in check's warn tier: warnLooseness) proves it
 //              inactive for every roughness of the scene's range in the target precision
 //   f0         fixed: a literal
 #pragma once

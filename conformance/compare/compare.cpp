@@ -13,6 +13,7 @@
 
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
+#include "conformance/reference/precision.h"
 #include "gen/emitter.h"
 #include "gen/error.h"
 #include "gen/presets.h"
@@ -243,7 +244,7 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
   result.clock = request.clock != RankClock::automatic ? request.clock
                  : backend.device().type == "cpu"       ? RankClock::cpu
                                                         : RankClock::device;
-  const ref::Format format = request.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(request.precision);
 
   // Ground truth: once for every variant.
   const TruthTable truth(request.selection, format,

@@ -220,7 +220,7 @@ PropertyRun::PropertyRun(PropertyTarget target, backends::Backend& backend) : s_
   if (s_->target.api == Api::cpu) throw UserError("properties run on a device: use --backend vulkan or opengl");
   s_->key = resolvedFor(s_->target.key, s_->target.precision);
   s_->plan = planFor(s_->key);
-  s_->format = s_->target.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  s_->format = ref::formatOf(s_->target.precision);
 }
 PropertyRun::~PropertyRun() = default;
 const PropertyTarget& PropertyRun::target() const { return s_->target; }

@@ -9,6 +9,7 @@
 #include "conformance/backends/vulkan_graphics.h"
 #include "conformance/kernel.h"
 #include "conformance/reference/format.h"
+#include "conformance/reference/precision.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/emitter.h"
@@ -20,7 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-ref::Format formatOf(Precision p) { return p == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32; }
+using ref::formatOf;
 
 // Host values the device receives exactly: rounded to the precision first, as check does.
 float rounded(float x, Precision p) {
