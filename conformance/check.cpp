@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 #include <fmt/format.h>
@@ -16,6 +17,16 @@
 
 namespace brdfgen::conformance {
 namespace {
+
+// Seconds of CPU the process has used, all threads (check --timing's judge CPU).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 void add(CategoryTally& t, const Judgement& j) {
   ++t.vectors;
@@ -194,6 +205,8 @@ void PathRun::process(std::span<const vectors::BrdfInput> inputs, std::span<cons
   judgeAll(inputs, category, outputs.data());
 }
 
+void PathRun::addGenerationSeconds(double seconds) { s_->result.generationSeconds += seconds; }
+
 std::span<vectors::BrdfInput> PathRun::inputSpace(size_t n) {
   const std::span<float> floats = s_->program->mapInput(n * vectors::kInputFloats);
   return {reinterpret_cast<vectors::BrdfInput*>(floats.data()), n};
@@ -216,10 +229,14 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
   s.inContract.resize(n);
+  const auto judgeStart = std::chrono::steady_clock::now();
+  const double judgeCpuStart = processCpuSeconds();
   parallelFor(n, [&](size_t i) {
     s.judgements[i] = judge(s.setup, inputs[i], &outputs[i * vectors::kOutputFloats]);
     s.inContract[i] = inContract(inputs[i], s.format);
   });
+  s.result.judgeSeconds += secondsSince(judgeStart);
+  s.result.judgeCpuSeconds += processCpuSeconds() - judgeCpuStart;
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
     Judgement& j = s.judgements[i];
@@ -306,12 +323,14 @@ CheckResult runCheck(const CheckRequest& req, backends::Backend& backend, const 
   uint64_t done = 0;
   while (true) {
     const std::span<vectors::BrdfInput> inputs = path.inputSpace(req.chunk);
+    const auto generationStart = std::chrono::steady_clock::now();
     const size_t n = stream.next(inputs, category);
     if (n == 0) break;
     for (size_t i = 0; i < n; ++i) {
       if (req.workflowInputs) vectors::applyWorkflow(inputs[i]);
       inputs[i] = roundInput(inputs[i], format);
     }
+    path.addGenerationSeconds(secondsSince(generationStart));
     path.processMapped(n, std::span<const uint8_t>(category.data(), n));
     done += n;
     if (progress) progress(done, stream.total());

@@ -99,6 +99,9 @@ struct CheckResult {
   std::vector<Failure> failures;          // the first keepFailures, in order
   std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
+  // Where the wall time went (`check --timing`): making and rounding the vectors, judging
+  // them (wall, and CPU time of the whole process while it judged: every thread judges).
+  double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
   bool passed() const {
     return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);
   }
@@ -124,6 +127,8 @@ class PathRun {
   // processMapped(n, ...) runs and judges them where the device wrote its outputs.
   std::span<vectors::BrdfInput> inputSpace(size_t n);
   void processMapped(size_t n, std::span<const uint8_t> categories);
+  // Time the caller spent making and rounding the inputs (CheckResult::generationSeconds).
+  void addGenerationSeconds(double seconds);
   CheckResult finish();
 
  private:

@@ -4,6 +4,9 @@
 //                      float, 2 threads) over the same 65536 random vectors, in one benchmark,
 //                      with the ratio; the compute-bound timing kernel beside them
 //   reference/...      the CPU reference in double, and the check's interval judgement
+//   judge/...          the model (double) and the judge over the same 65536 vectors, side by
+//                      side in one benchmark, single-threaded CPU time: model_ns, judge_ns per
+//                      vector and their ratio judge_over_model (median of 5 repetitions)
 //   harness/...        Program::run's (copying) and runMapped's (zero-copy, what check uses)
 //                      wall time against the device time they report
 // Every per-variant benchmark runs once per preset (presets() at run time).
@@ -11,6 +14,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <thread>
@@ -20,6 +24,7 @@
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
+#include "conformance/reference/precision.h"
 #include "conformance/reference/brdf_direct.h"
 #include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
@@ -194,6 +199,46 @@ void ReferenceInterval(benchmark::State& state, std::string preset) {
   state.counters["vectors_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// This thread's CPU time in seconds: what the judge costs, whatever else the machine runs.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// The model and the judge per vector, on the same vectors in the same run. The device value
+// is the model's rounded to the format (the judgement's usual, one-interval path: it passes).
+void ModelVsJudge(benchmark::State& state, std::string preset, Precision precision) {
+  const ref::Format format = ref::formatOf(precision);
+  const VariantKey key = resolvedFor(presetKey(preset), precision);
+  const TermPlan plan = planFor(key);
+  const conformance::JudgeSetup setup = conformance::judgeSetup(key, format, false);
+  std::vector<vectors::BrdfInput> in = randomVectors();
+  for (auto& v : in) v = conformance::roundInput(v, format);
+  std::vector<float> device(3 * in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    const auto m = conformance::referenceValue(plan, key, in[i]);
+    for (int c = 0; c < 3; ++c) device[3 * i + c] = static_cast<float>(ref::roundNearest(m[c], format));
+  }
+  double modelSeconds = 0, judgeSeconds = 0;
+  size_t passed = 0;
+  for (auto _ : state) {
+    const double t0 = threadCpuSeconds();
+    for (const auto& v : in) benchmark::DoNotOptimize(conformance::referenceValue(plan, key, v));
+    const double t1 = threadCpuSeconds();
+    for (size_t i = 0; i < in.size(); ++i)
+      passed += conformance::judge(setup, in[i], &device[3 * i]).verdict == conformance::Verdict::pass;
+    const double t2 = threadCpuSeconds();
+    modelSeconds += t1 - t0;
+    judgeSeconds += t2 - t1;
+  }
+  benchmark::DoNotOptimize(passed);
+  const double n = double(in.size()) * double(state.iterations());
+  state.counters["model_ns"] = modelSeconds / n * 1e9;
+  state.counters["judge_ns"] = judgeSeconds / n * 1e9;
+  state.counters["judge_over_model"] = judgeSeconds / modelSeconds;
+}
+
 // ---- harness -----------------------------------------------------------------------------------
 
 // The preset's check kernel (glsl fp32) on the device, or null after skipping the benchmark.
@@ -289,6 +334,13 @@ int main(int argc, char** argv) {
     const std::string name(p.name);
     benchmark::RegisterBenchmark(("reference/double/" + name).c_str(), ReferenceDouble, name);
     benchmark::RegisterBenchmark(("reference/interval-judge/" + name).c_str(), ReferenceInterval, name);
+    for (brdfgen::Precision prec : {brdfgen::Precision::fp32, brdfgen::Precision::fp16})
+      benchmark::RegisterBenchmark(("judge/model-vs-judge/" + name + "/" + std::string(brdfgen::name(prec))).c_str(),
+                                   ModelVsJudge, name, prec)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(3)
+          ->Repetitions(5)
+          ->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark(("harness/run-wall-vs-device/" + name).c_str(), Harness, name)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

@@ -2,6 +2,7 @@
 // them (every fp32 and fp16 value is a double, so rounding is exact arithmetic on the
 // double's exponent).
 #pragma once
+#include <algorithm>
 #include <bit>
 #include <cfenv>
 #include <cmath>
@@ -28,65 +29,98 @@ constexpr FormatTraits traits(Format f) {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The interval model's innermost operations: forced inline (a call per rounding cost more
+// than the rounding) and branch-free on the common path.
+#define BRDFGEN_INLINE [[gnu::always_inline]] inline
+
 // 2^k for the k of normal doubles, built from its exponent field.
-inline double pow2(int k) { return std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52); }
+BRDFGEN_INLINE double pow2(int k) { return std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52); }
 
 // log2 of the format's spacing at a finite ax >= 0: the ULP of ax's binade (subnormal
 // spacing below the smallest normal). ax's double exponent field says its binade.
-inline int quantumExponent(double ax, Format f) {
+BRDFGEN_INLINE int quantumExponent(double ax, Format f) {
   const FormatTraits t = traits(f);
-  if (ax < t.minNormal()) return t.minExponent - t.digits + 1;
   const int e = static_cast<int>(std::bit_cast<uint64_t>(ax) >> 52) - 1023;  // ax in [2^e, 2^(e+1))
-  return e + 1 - t.digits;
+  // below the smallest normal (double subnormals and zero included, e < minExponent) the
+  // spacing is the subnormal one
+  return std::max(e, t.minExponent) + 1 - t.digits;
 }
 
 // The spacing of format values at x (the ULP of x's binade; subnormal spacing below).
-// This and the roundings below are the interval model's innermost operations, so they are
-// exact arithmetic on the double's bits rather than frexp/ldexp/floor library calls.
-inline double quantum(double x, Format f) {
+// This and the roundings below are exact arithmetic on the double's bits rather than
+// frexp/ldexp/floor library calls.
+BRDFGEN_INLINE double quantum(double x, Format f) {
   const double ax = std::fabs(x);
-  if (!(ax <= std::numeric_limits<double>::max())) return kInf;  // inf, NaN: no spacing
+  if (!(ax <= std::numeric_limits<double>::max())) [[unlikely]] return kInf;  // inf, NaN: no spacing
   return pow2(quantumExponent(ax, f));
 }
 
 // floor and ceil of |y| < 2^62 through an integer conversion (no SSE4.1 round, no libm).
-inline double floorSmall(double y) {
+BRDFGEN_INLINE double floorSmall(double y) {
   const double t = static_cast<double>(static_cast<int64_t>(y));
   return t > y ? t - 1 : t;
 }
-inline double ceilSmall(double y) {
+BRDFGEN_INLINE double ceilSmall(double y) {
   const double t = static_cast<double>(static_cast<int64_t>(y));
   return t < y ? t + 1 : t;
 }
 
-// The doubles next to x, as std::nextafter(x, -inf) / (x, +inf), without the library call.
-inline double nextDown(double x) {
-  if (std::isnan(x) || x == -kInf) return x;
-  if (x == 0) return -std::numeric_limits<double>::denorm_min();
+// The doubles next to x, as std::nextafter(x, -inf) / (x, +inf), without the library call:
+// one step of the bit pattern (toward larger magnitude for a negative x), with the three
+// exceptions selected rather than branched to.
+BRDFGEN_INLINE double nextDown(double x) {
   const uint64_t b = std::bit_cast<uint64_t>(x);
-  return std::bit_cast<double>(x > 0 ? b - 1 : b + 1);
+  const double stepped = std::bit_cast<double>(static_cast<int64_t>(b) < 0 ? b + 1 : b - 1);
+  const double r = x == 0 ? -std::numeric_limits<double>::denorm_min() : stepped;
+  return (x != x || x == -kInf) ? x : r;
 }
-inline double nextUp(double x) { return -nextDown(-x); }
+BRDFGEN_INLINE double nextUp(double x) { return -nextDown(-x); }
+
+namespace format_detail {
+// fp32: the host's double -> float conversion gives one of x's two float neighbours (the
+// nearest, in the model's round-to-nearest; a neighbour in any mode); where it is on the
+// wrong side of x, the float next to it toward x is the other one. Overflow: FLT_MAX or inf
+// come out of the conversion and step to the right one the same way. The +0.0 makes the
+// zero positive, as the arithmetic forms below return it.
+BRDFGEN_INLINE double roundFloat(double x, bool up) {
+  const float f = static_cast<float>(x);
+  const double d = f;
+  const bool wrong = up ? d < x : d > x;
+  const uint32_t b = std::bit_cast<uint32_t>(f);
+  // away from zero is +1 in the bits: toward +inf for a positive f, toward -inf for a negative one
+  const bool away = std::signbit(f) != up;
+  const uint32_t stepped = away ? b + 1 : b - 1;
+  return static_cast<double>(std::bit_cast<float>(wrong ? stepped : b)) + 0.0;
+}
+// Any format: x / 2^k is exact and below 2^digits in magnitude (x within the format's range),
+// so its floor or ceil times 2^k is the format value.
+BRDFGEN_INLINE double roundScaled(double x, bool up, Format f) {
+  const int k = quantumExponent(std::fabs(x), f);
+  const double y = x * pow2(-k);
+  return (up ? ceilSmall(y) : floorSmall(y)) * pow2(k);
+}
+}  // namespace format_detail
 
 // Largest format value <= x (overflow to -inf below -max).
-inline double roundDown(double x, Format f) {
-  if (std::isnan(x) || std::isinf(x)) return x;
+BRDFGEN_INLINE double roundDown(double x, Format f) {
+  if (f == Format::fp32) return format_detail::roundFloat(x, false);
   const double mx = traits(f).maxFinite;
-  if (x > mx) return mx;
-  if (x < -mx) return -kInf;
-  // x / 2^k is exact and below 2^25 in magnitude (x is within the format's range)
-  const int k = quantumExponent(std::fabs(x), f);
-  return floorSmall(x * pow2(-k)) * pow2(k);
+  if (!(std::fabs(x) <= mx)) [[unlikely]] {
+    if (std::isnan(x) || std::isinf(x)) return x;
+    return x > mx ? mx : -kInf;
+  }
+  return format_detail::roundScaled(x, false, f);
 }
 
 // Smallest format value >= x (overflow to +inf above max).
-inline double roundUp(double x, Format f) {
-  if (std::isnan(x) || std::isinf(x)) return x;
+BRDFGEN_INLINE double roundUp(double x, Format f) {
+  if (f == Format::fp32) return format_detail::roundFloat(x, true);
   const double mx = traits(f).maxFinite;
-  if (x > mx) return kInf;
-  if (x < -mx) return -mx;
-  const int k = quantumExponent(std::fabs(x), f);
-  return ceilSmall(x * pow2(-k)) * pow2(k);
+  if (!(std::fabs(x) <= mx)) [[unlikely]] {
+    if (std::isnan(x) || std::isinf(x)) return x;
+    return x > mx ? kInf : -mx;
+  }
+  return format_detail::roundScaled(x, true, f);
 }
 
 // Round to nearest, ties to even: what the host does when it stores an input. Exact

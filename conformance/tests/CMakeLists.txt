@@ -19,6 +19,12 @@ add_custom_command(TARGET brdfgen_tests POST_BUILD
   COMMENT "Listing GoogleTest suites for CTest")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${BRDFGEN_CTEST_FILE})
 
+# The bound-identity test at full size (test_bound_identity.cpp: >= 10^6 vectors against the
+# frozen interval implementation, a few minutes): label full, `ctest -L full`.
+add_test(NAME BoundIdentity1e6
+         COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=BoundIdentityFull.*)
+set_tests_properties(BoundIdentity1e6 PROPERTIES LABELS full TIMEOUT 7200)
+
 # Opt-in: the suite over the whole key space (`check --full`), or a seeded sample of N keys,
 # as one CTest test labelled "full" (`cmake -DBRDFGEN_FULL_CHECK=ALL` or `=2000`, then
 # `ctest -L full`). It prints the rate and the projected full-space time (docs/compile-rate.md).

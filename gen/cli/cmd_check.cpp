@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -38,6 +39,7 @@ struct CheckOptions {
   // the contract's domain, stability, include mode (docs/tolerance.md)
   bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
   std::string inputs = "given";
+  bool timing = false;  // --timing: where each check's time went
 };
 
 // More random vectors than a check could run in a day on any device.
@@ -175,12 +177,21 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     const auto result = conformance::runCheck(req, *backend,
                                               [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
+    const auto reportStart = std::chrono::steady_clock::now();
     if (stages[0] != Stage::compute) fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
     fmt::print("{}", conformance::formatCheckTable(result));
     if (!result.passed()) {
       fmt::print("{}", conformance::formatFailures(result));
       fmt::print("{}", conformance::formatExplanation(
                            conformance::explainFailures(result, resolvedFor(s.key, s.precision), s.precision)));
+    }
+    if (o.timing) {
+      const double report = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStart).count();
+      fmt::print("  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device), "
+                 "report {:.3f} s; wall {:.3f} s\n",
+                 result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
+                 result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, report,
+                 result.wallSeconds + report);
     }
     fmt::print("\n");
     allPassed = allPassed && result.passed();
@@ -418,6 +429,8 @@ void addCheck(CLI::App& app, Runner& run) {
   cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
       ->check(wholeNumber(1, 1024));
   addTimeout(*cmd);
+  cmd->add_flag("--timing", o->timing,
+                "print where each check's time went: vector generation, device, judge (wall and CPU), report");
   cmd->add_flag("--strict-domain", o->strictDomain,
                 "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "
                 "outside [0, 1]) for conformance too, not for robustness only");
