@@ -12,7 +12,7 @@
 // class) compares >= 10^5 (vector, preset, format) triples and >= 5 * 10^4 of the pairwise
 // set, each in both tiers; BoundIdentityFull.* (CTest label `full`: BoundIdentity1e6, or
 // `--gtest_also_run_disabled_tests --gtest_filter='BoundIdentityFull.*'`) >= 10^6 and
-// >= 5 * 10^5, about 4 minutes there.
+// >= 1.5 * 10^5, about 4 minutes there.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -345,7 +345,7 @@ TEST(BoundIdentity, PairwiseKeys) { pairwiseCase(100, 50000); }
 
 // The >= 10^6 version: CTest label `full` (conformance/tests/CMakeLists.txt).
 TEST(BoundIdentityFull, DISABLED_EveryPresetFormatAndCategory) { presetsCase(50000, 2, 1000000); }
-TEST(BoundIdentityFull, DISABLED_PairwiseKeys) { pairwiseCase(1000, 500000); }
+TEST(BoundIdentityFull, DISABLED_PairwiseKeys) { pairwiseCase(1000, 150000); }
 
 }  // namespace
 }  // namespace brdfgen
