@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <ctime>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -21,6 +22,16 @@
 
 namespace brdfgen::conformance {
 namespace {
+
+// Seconds of CPU the process has used, all threads (check --timing's judge CPU).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 void add(CategoryTally& t, const Judgement& j) {
   ++t.vectors;
@@ -199,6 +210,8 @@ void PathRun::process(std::span<const vectors::BrdfInput> inputs, std::span<cons
   judgeAll(inputs, category, outputs.data());
 }
 
+void PathRun::addGenerationSeconds(double seconds) { s_->result.generationSeconds += seconds; }
+
 std::span<vectors::BrdfInput> PathRun::inputSpace(size_t n) {
   const std::span<float> floats = s_->program->mapInput(n * vectors::kInputFloats);
   return {reinterpret_cast<vectors::BrdfInput*>(floats.data()), n};
@@ -221,10 +234,14 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
   s.inContract.resize(n);
+  const auto judgeStart = std::chrono::steady_clock::now();
+  const double judgeCpuStart = processCpuSeconds();
   parallelFor(n, [&](size_t i) {
     s.judgements[i] = judge(s.setup, inputs[i], &outputs[i * vectors::kOutputFloats]);
     s.inContract[i] = inContract(inputs[i], s.format);
   });
+  s.result.judgeSeconds += secondsSince(judgeStart);
+  s.result.judgeCpuSeconds += processCpuSeconds() - judgeCpuStart;
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
     Judgement& j = s.judgements[i];
@@ -319,9 +336,11 @@ void PathRun::processStream(const ProgressFn& progress) {
     uint64_t done = 0;
     while (true) {
       const std::span<vectors::BrdfInput> inputs = inputSpace(req.chunk);
+      const auto generationStart = std::chrono::steady_clock::now();
       const size_t n = stream.next(inputs, category);
       if (n == 0) break;
       prepare(inputs, n);
+      addGenerationSeconds(secondsSince(generationStart));
       processMapped(n, std::span<const uint8_t>(category.data(), n));
       done += n;
       if (progress) progress(done, total);
@@ -351,6 +370,7 @@ void PathRun::processStream(const ProgressFn& progress) {
   bool stop = false;            // a stage failed: the others give up
   std::exception_ptr failure;
   double deviceNs = 0;
+  double generationSeconds = 0;  // the producer's, off the critical path
   auto fail = [&] {
     std::lock_guard lock(mutex);
     if (!failure) failure = std::current_exception();
@@ -366,8 +386,10 @@ void PathRun::processStream(const ProgressFn& progress) {
           if (stop) return;
         }
         Chunk& c = chunk[k % 3];
+        const auto generationStart = std::chrono::steady_clock::now();
         const size_t n = stream.next(c.inputs, c.category);
         prepare(c.inputs, n);
+        generationSeconds += secondsSince(generationStart);
         std::lock_guard lock(mutex);
         c.n = n;
         if (n == 0) end = k;
@@ -422,6 +444,7 @@ void PathRun::processStream(const ProgressFn& progress) {
     fail();
   }
   producer.join();
+  addGenerationSeconds(generationSeconds);
   device.join();
   if (failure) std::rethrow_exception(failure);
   s.result.deviceSeconds += deviceNs * 1e-9;

@@ -99,6 +99,9 @@ struct CheckResult {
   std::vector<Failure> failures;          // the first keepFailures, in order
   std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
+  // Where the wall time went (`check --timing`): making and rounding the vectors, judging
+  // them (wall, and CPU time of the whole process while it judged: every thread judges).
+  double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
   bool passed() const {
     return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);
   }
@@ -129,6 +132,8 @@ class PathRun {
   // device's input memory while a device thread runs chunk k+1 and this thread judges
   // chunk k where the device wrote it, in order, so the result is the serial loop's.
   void processStream(const ProgressFn& progress = {});
+  // Time the caller spent making and rounding the inputs (CheckResult::generationSeconds).
+  void addGenerationSeconds(double seconds);
   CheckResult finish();
 
  private:

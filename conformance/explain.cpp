@@ -7,6 +7,7 @@
 
 #include "conformance/parallel.h"
 #include "model/error.h"
+#include "model/precision.h"
 
 namespace brdfgen::conformance {
 namespace {
@@ -19,7 +20,7 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
   Explanation e;
   e.failures = r.failSamples.size();
   if (r.failSamples.empty()) return e;
-  const ref::Format format = precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(precision);
   std::vector<std::pair<std::string, VariantKey>> keys;
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {

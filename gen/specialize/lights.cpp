@@ -85,7 +85,7 @@ std::string lightLabel(const Scene& scene, const SceneLight& l) {
 }  // namespace
 
 Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::vector<Removal>& removed) {
-  const Format F = syntax.precision() == Precision::fp16 ? Format::fp16 : Format::fp32;
+  const Format F = ref::formatOf(syntax.precision());
   TailWriter w(syntax);
   Tail tail;
   tail.shade.generic = !specialize;
