@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -28,14 +29,18 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
   const VariantKey resolved = resolvedFor(key, precision);
   const JudgeSetup setup = judgeSetup(resolved, format, /*equivalentSpellings=*/true);
   std::vector<uint8_t> verdict(which.size());
+  std::vector<double> distance(which.size());
   parallelFor(which.size(), [&](size_t k) {
     const size_t i = which[k];
-    verdict[k] = static_cast<uint8_t>(judge(setup, cap.inputs[i], &cap.outputs[i * 3]).verdict);
+    const Judgement j = judge(setup, cap.inputs[i], &cap.outputs[i * 3]);
+    verdict[k] = static_cast<uint8_t>(j.verdict);
+    distance[k] = std::isfinite(j.relError) ? std::min(j.relError, 1.0) : (j.modelNonFinite ? 0.0 : 1.0);
   });
   KeyScore s;
   s.key = key;
   std::map<std::string, uint64_t> fails;
   for (size_t k = 0; k < which.size(); ++k) {
+    s.modelDistance += distance[k];
     ++s.vectors;
     const auto v = static_cast<Verdict>(verdict[k]);
     if (v != Verdict::fail) ++s.admitted;
@@ -138,9 +143,16 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
     return fewest;
   };
   for (const auto& k : finalists) r.ranked.push_back(score(k, req.precision, cap, all));
+  // Then, between keys as near a preset, the model nearer the outputs (KeyScore::modelDistance);
+  // distances are compared in steps of 0.01 (rounding noise between equivalent spellings is
+  // ~1e-7 per vector, ~1e-3 over 10^4 vectors; one vector a clamp moves by 10 % is 0.1), so
+  // equivalent keys keep the first-found order.
+  auto steps = [](const KeyScore& s) { return std::llround(s.modelDistance * 100.0); };
   std::stable_sort(r.ranked.begin(), r.ranked.end(), [&](const KeyScore& a, const KeyScore& b) {
     if (a.fail != b.fail) return a.fail < b.fail;
-    return axesFromPresets(a.key) < axesFromPresets(b.key);
+    const size_t da = axesFromPresets(a.key), db = axesFromPresets(b.key);
+    if (da != db) return da < db;
+    return steps(a) < steps(b);
   });
   r.keysExamined = examined.size();
   // 5. The nearest preset: the fewest axes apart from the best key.

@@ -25,6 +25,11 @@ struct IdentifyRequest {
 struct KeyScore {
   VariantKey key;
   uint64_t vectors = 0, admitted = 0, warn = 0, fail = 0;
+  // Sum over the vectors of min(relError, 1): how far the key's double model is from the device
+  // outputs. The last tie-break of the ranking: a clamp whose effect stays inside the tolerance
+  // (Filament's D cap at r = 0.045, where D's peak interval is wide in fp32) still moves the
+  // model towards the outputs.
+  double modelDistance = 0;
   std::vector<std::pair<std::string, uint64_t>> failsPerCategory;
   double failShare() const { return vectors ? double(fail) / double(vectors) : 1.0; }
 };

@@ -145,6 +145,7 @@ double derivedMinimumRoughness(const VariantKey& key, Precision precision) {
   }
   VariantKey probe = key;
   probe[Axis::clamp].param = 0.0;  // a placeholder: the probe feeds r itself
+  probe[Axis::dclamp] = {"none", std::nullopt};  // the bound is the NDF's own (memoized per ndf, remap)
   const TermPlan plan = planFor(probe);
   const double r = precision == Precision::fp16 ? ref::minimumRoughness<ref::Format::fp16>(plan, probe)
                                                 : ref::minimumRoughness<ref::Format::fp32>(plan, probe);
@@ -166,6 +167,7 @@ std::vector<std::string> derivationNotes(const VariantKey& resolved, Precision p
   if (!resolved.is(Axis::clamp, "auto") || !resolved[Axis::clamp].param) return notes;
   const double r = *resolved[Axis::clamp].param;
   VariantKey probe = resolved;
+  probe[Axis::dclamp] = {"none", std::nullopt};
   const TermPlan plan = planFor(probe);
   const std::string d(plan[Slot::D]->templateName), p(name(precision));
   notes.push_back(fmt::format("clamp=auto: r >= {} (exactly, a {} value), derived by brdfgen for ndf={}, remap={}, {}:",

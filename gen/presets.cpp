@@ -36,6 +36,39 @@ const std::vector<Preset>& presets() {
        "glTF 2.0 metallic-roughness: GGX, separable Smith GGX visibility, Schlick, Lambert, "
        "dielectric/metal Fresnel mix",
        "The Khronos Group, glTF 2.0 Specification, Appendix B: BRDF Implementation"},
+      // Issue 11: engines' current code, formulas and constants read from their public sources
+      // (docs/variants.md, "Presets"; clean-room includes in conformance/tests/data/).
+      {"filament-2024",
+       "ndf=ggx,remap=squared,clamp=perceptual:0.045,g=smith-correlated,denom=visibility,"
+       "ndotv=clamp-min,fresnel=schlick,f90=from-f0,diffuse=lambert,split=metalness,dclamp=max:65464.3273898023",
+       "Filament's standard model as its current shaders compute it, desktop: D_GGX with k = min(k, 453.5) "
+       "(D <= 453.5^2 / pi), height-correlated Smith, Schlick with f90 from f0, Lambert, r >= 0.045, n.v >= 1e-4",
+       "google/filament shaders/src/surface_brdf.fs (D_GGX, V_SmithGGXCorrelated, fresnel), "
+       "commit 15bf5d21e0b26770e7a3fb7f2fee776fd7a6d12d"},
+      {"filament-mobile-2024",
+       "ndf=ggx-lagrange,remap=squared,clamp=perceptual:0.089,g=smith-correlated-fast,denom=visibility,"
+       "ndotv=clamp-min,fresnel=schlick,f90=from-f0,diffuse=lambert,split=metalness,dclamp=max:65464.3273898023,"
+       "vclamp=eps:7.7e-06",
+       "Filament's standard model under TARGET_MOBILE, current shaders: D_GGX via |n x h|^2 with k <= 453.5, "
+       "Hammon's fast Smith with PREVENT_DIV0(0.5, ..., 0.0000077), Schlick with f90 from f0, Lambert, r >= 0.089",
+       "google/filament shaders/src/surface_brdf.fs (D_GGX, V_SmithGGXCorrelated_Fast), "
+       "commit 15bf5d21e0b26770e7a3fb7f2fee776fd7a6d12d",
+       Precision::fp16},
+      {"three",
+       "ndf=ggx,remap=squared,clamp=perceptual:0.0525,g=smith-correlated,denom=visibility,"
+       "ndotv=saturate,fresnel=schlick-sg,f90=one,diffuse=lambert,split=metalness,vclamp=eps:1e-06",
+       "three.js MeshStandardMaterial, direct light: D_GGX, V_GGX_SmithCorrelated = 0.5 / max(gv + gl, 1e-6), "
+       "spherical-Gaussian Schlick, Lambert times (1 - metalness), r >= 0.0525",
+       "mrdoob/three.js src/renderers/shaders/ShaderChunk/lights_physical_pars_fragment.glsl.js (BRDF_GGX, "
+       "RE_Direct_Physical), bsdfs.glsl.js (F_Schlick, BRDF_Lambert), common.glsl.js (EPSILON 1e-6), "
+       "lights_physical_fragment.glsl.js (roughness >= 0.0525); the single-scattering BRDF_GGX releases"},
+      {"gltf-viewer",
+       "ndf=ggx,remap=squared,clamp=none,g=smith-correlated,denom=visibility,"
+       "ndotv=saturate,fresnel=schlick,f90=one,diffuse=lambert,split=lecture",
+       "Khronos glTF Sample Viewer: D_GGX, height-correlated V_GGX (0 where GGXV + GGXL = 0), Schlick, "
+       "Lambert weighted by (1 - F) (1 - metallic), no roughness clamp",
+       "KhronosGroup/glTF-Sample-Viewer source/Renderer/shaders/brdf.glsl (V_GGX, D_GGX, BRDF_lambertian, "
+       "BRDF_specularGGX), commit 00536c7d42e3c8f5be5823f4ae2376085ed9dea6, and its pbr.frag punctual loop"},
   };
   return list;
 }

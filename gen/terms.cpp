@@ -20,7 +20,10 @@ const std::vector<TermRow>& termRows() {
 #define BRDF_TERM(axis, value, tmpl, slot, expr) \
   TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr},
 #define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false},
+#define BRDF_TERM_WHEN(axis, value, when_axis, when_value, tmpl, slot, expr) \
+  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr, true, true, Axis::when_axis, when_value},
 #include "gen/terms.def"
+#undef BRDF_TERM_WHEN
 #undef BRDF_VALUE
 #undef BRDF_TERM
   };
@@ -31,10 +34,13 @@ TermPlan planFor(const VariantKey& key) {
   if (!isResolved(key))
     throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
   TermPlan plan;
-  for (const TermRow& row : termRows()) {
-    if (!row.computes || key[row.axis].value != row.value) continue;
-    plan.rows[static_cast<size_t>(row.slot)] = &row;
-  }
+  // Unconditional rows first, then the conditional ones that apply, which replace them.
+  for (const bool conditional : {false, true})
+    for (const TermRow& row : termRows()) {
+      if (!row.computes || row.conditional != conditional || key[row.axis].value != row.value) continue;
+      if (row.conditional && key[row.whenAxis].value != row.whenValue) continue;
+      plan.rows[static_cast<size_t>(row.slot)] = &row;
+    }
   // The denominator decides how G enters: folded into a visibility term V, or as G.
   const bool visibility = key.is(Axis::denom, "visibility");
   plan.rows[static_cast<size_t>(visibility ? Slot::G : Slot::V)] = nullptr;

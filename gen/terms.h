@@ -20,6 +20,11 @@ struct TermRow {
   Slot slot;
   std::string_view expression;    // shader text, neutral vocabulary
   bool computes = true;           // false for BRDF_VALUE rows: the value computes no local
+  // BRDF_TERM_WHEN rows: the row applies only when whenAxis has whenValue, and then it
+  // replaces the unconditional row for the slot.
+  bool conditional = false;
+  Axis whenAxis = Axis::ndf;
+  std::string_view whenValue;
 };
 const std::vector<TermRow>& termRows();
 

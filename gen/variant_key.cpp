@@ -22,6 +22,8 @@ const std::array<AxisInfo, kAxisCount>& axes() {
       {Axis::f90, "f90", "fresnel", "Fresnel reflectance at grazing"},
       {Axis::diffuse, "diffuse", "diffuse", "diffuse lobe Fd"},
       {Axis::split, "split", "split", "diffuse/specular energy split"},
+      {Axis::dclamp, "dclamp", "ndf", "clamp on D (absent: none)", "none"},
+      {Axis::vclamp, "vclamp", "geometry", "clamp on V (absent: none)", "none"},
   }};
   return table;
 }
@@ -63,6 +65,11 @@ constexpr ParamSpec kParams[] = {
     {Axis::clamp, "auto", std::nullopt, "minimum perceptual roughness, derived per NDF, remap and precision", true},
     {Axis::denom, "clamped", 1e-4, "epsilon of max(4 NdotV NdotL, eps)"},
     {Axis::ndotv, "abs-eps", 1e-5, "epsilon of |n.v| + eps"},
+    {Axis::ndotv, "saturate-eps", 1e-5, "epsilon of saturate(n.v + eps)"},
+    {Axis::dclamp, "eps", 1e-6, "epsilon of max(denominator of D, eps)"},
+    {Axis::dclamp, "max", 65504.0, "largest D: min(D, max); 65504 is the fp16 maximum"},
+    {Axis::vclamp, "eps", 1e-6, "epsilon of max(denominator of V, eps)"},
+    {Axis::vclamp, "max", 65504.0, "largest V: min(V, max); 65504 is the fp16 maximum"},
 };
 
 const ParamSpec* paramSpec(Axis axis, std::string_view value) {
@@ -144,10 +151,13 @@ VariantKey VariantKey::parse(std::string_view text) {
       av.param = spec->defaultParam;
     }
   }
-  for (const auto& a : axes())
-    if (!seen[static_cast<size_t>(a.axis)])
+  for (const auto& a : axes()) {
+    if (seen[static_cast<size_t>(a.axis)]) continue;
+    if (a.omittedValue.empty())
       throw UserError("variant key lacks axis '" + std::string(a.name) + "'; accepted: " +
                       joined(axisValues(a.axis)));
+    key.values_[static_cast<size_t>(a.axis)].value = std::string(a.omittedValue);
+  }
   return key;
 }
 
@@ -155,6 +165,7 @@ std::string VariantKey::str() const {
   std::string out;
   for (const auto& a : axes()) {
     const AxisValue& v = (*this)[a.axis];
+    if (!a.omittedValue.empty() && v.value == a.omittedValue && !v.param) continue;
     if (!out.empty()) out += ',';
     out += std::string(a.name) + "=" + v.value;
     if (v.param && !hasDerivedParam(a.axis, v.value)) out += ":" + formatNumber(*v.param);
@@ -199,6 +210,23 @@ std::optional<std::string> invalidReason(const VariantKey& k) {
                              "use split=lecture, split=gltf or split=metalness");
   if (k.is(Axis::fresnel, "dielectric-exact") && !k.is(Axis::f90, "one"))
     return std::string("fresnel=dielectric-exact derives grazing reflectance from the IOR; use f90=one");
+  // The clamps on D and V (issue 11). A clamp that has nothing to act on would be a second
+  // spelling of vclamp=none / dclamp=none, so it is not a key of its own:
+  // - vclamp acts on the visibility V, which only denom=visibility computes (the G-form
+  //   denominators have no V: their own guard is denom=clamped).
+  // - g=implicit's V is the constant 1/4: it has no denominator to floor, and min(1/4, max)
+  //   is 1/4 for every max a V clamp is meant for.
+  // - ndf=blinn-phong's D = (p + 2) / (2 pi) (n.h)^p has no roughness in a denominator
+  //   (its a2 enters the exponent p = 2 / a2 - 2, which the roughness clamp guards).
+  // Kept valid: dclamp=max with every ndf, vclamp with every other g; a cap or eps that no
+  // vector of the domain reaches is still the code an engine writes (docs/identify.md).
+  if (!k.is(Axis::vclamp, "none") && !k.is(Axis::denom, "visibility"))
+    return std::string("vclamp clamps the visibility term V, which only denom=visibility computes; use vclamp=none");
+  if (!k.is(Axis::vclamp, "none") && k.is(Axis::g, "implicit"))
+    return std::string("g=implicit's V is the constant 1/4, which vclamp=" + k[Axis::vclamp].value +
+                       " cannot change; use vclamp=none");
+  if (k.is(Axis::dclamp, "eps") && k.is(Axis::ndf, "blinn-phong"))
+    return std::string("ndf=blinn-phong has no denominator for dclamp=eps to floor; use dclamp=none or dclamp=max");
   return std::nullopt;
 }
 

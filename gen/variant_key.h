@@ -13,14 +13,18 @@
 
 namespace brdfgen {
 
-enum class Axis { ndf, remap, clamp, g, denom, ndotv, fresnel, f90, diffuse, split };
-constexpr size_t kAxisCount = 10;
+// dclamp and vclamp (issue 11) come last and may be left out of a key: an absent one is
+// `none`, and str() prints them only when they are not none, so every key written before
+// they existed parses and prints as it did.
+enum class Axis { ndf, remap, clamp, g, denom, ndotv, fresnel, f90, diffuse, split, dclamp, vclamp };
+constexpr size_t kAxisCount = 12;
 
 struct AxisInfo {
   Axis axis;
   std::string_view name;    // as in keys: "ndf"
   std::string_view family;  // template folder: "ndf", "geometry", ...
   std::string_view title;   // for `list`
+  std::string_view omittedValue = {};  // the value an absent axis takes ("" = the axis is required)
 };
 const std::array<AxisInfo, kAxisCount>& axes();
 const AxisInfo& info(Axis);

@@ -20,10 +20,19 @@ Claims claimsOf(const VariantKey& k) {
   else
     c.reciprocal = {true, "every term is symmetric in v and l (h, v.h = l.h, and n.v, n.l enter alike)"};
 
-  c.normalizedD = {true, "ndf=" + k[Axis::ndf].value + " is normalized in projected area for every alpha"};
+  if (!k.is(Axis::dclamp, "none"))
+    c.normalizedD = {false, "dclamp=" + k[Axis::dclamp].value +
+                                " cuts D where it acts (near the peak at low roughness): D integrates to less than 1 there"};
+  else
+    c.normalizedD = {true, "ndf=" + k[Axis::ndf].value + " is normalized in projected area for every alpha"};
 
-  if (smithGgx(k) && k.is(Axis::ndotv, "abs-eps"))
-    c.weakFurnace = {false, "ndotv=abs-eps evaluates G1 at n.v + eps: the furnace is off by O(eps / n.v)"};
+  if (smithGgx(k) && (k.is(Axis::ndotv, "abs-eps") || k.is(Axis::ndotv, "saturate-eps")))
+    c.weakFurnace = {false, "ndotv=" + k[Axis::ndotv].value +
+                                " evaluates G1 at n.v + eps: the furnace is off by O(eps / n.v)"};
+  else if (smithGgx(k) && !k.is(Axis::dclamp, "none"))
+    c.weakFurnace = {false, "dclamp=" + k[Axis::dclamp].value + " cuts D, so the furnace falls short of 1 where it acts"};
+  else if (smithGgx(k) && !k.is(Axis::vclamp, "none"))
+    c.weakFurnace = {false, "vclamp=" + k[Axis::vclamp].value + " cuts V, so the furnace falls short of 1 where it acts"};
   else if (smithGgx(k))
     c.weakFurnace = {true, "g=" + k[Axis::g].value + " is built on GGX's exact Smith G1, and D is GGX"};
   else
@@ -33,9 +42,10 @@ Claims claimsOf(const VariantKey& k) {
                                       ": the G is not the Smith G1 of this D"};
 
   // Weak furnace + G2 <= G1, and every denom guard only lowers the lobe: max(n.v, n.l) >= n.v,
-  // max(4 n.v n.l, eps) >= 4 n.v n.l; a larger n.v (clamp-min, abs-eps) lowers G1(n.v)/n.v.
+  // max(4 n.v n.l, eps) >= 4 n.v n.l; a larger n.v (clamp-min, abs-eps, saturate-eps) lowers
+  // G1(n.v)/n.v; dclamp and vclamp (a floor under a denominator, a cap) only lower D and V.
   if (smithGgx(k))
-    c.energyBounded = {true, "exact Smith G with GGX; every denom guard and n.v guard only lowers the lobe"};
+    c.energyBounded = {true, "exact Smith G with GGX; every denom, n.v, D and V guard only lowers the lobe"};
   else
     c.energyBounded = {false, "g=" + k[Axis::g].value + " with ndf=" + k[Axis::ndf].value +
                                   " has no Smith bound (single scattering may gain energy)"};

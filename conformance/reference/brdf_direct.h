@@ -88,7 +88,11 @@ struct Terms {
       if (spelling.hammonMix && (termRow->slot == Slot::G || termRow->slot == Slot::V) &&
           key.is(Axis::g, "smith-correlated-fast")) {
         const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
-        if (termRow->slot == Slot::V) V = 0.5 / sum;
+        // the key's vclamp applies to the re-spelled V as to its own row (terms.def's vclamp
+        // rows for g=smith-correlated-fast: a floor under the sum, a cap on V)
+        const real vparam = real(key[Axis::vclamp].param.value_or(0.0));
+        if (termRow->slot == Slot::V) V = 0.5 / (key.is(Axis::vclamp, "eps") ? max(sum, vparam) : sum);
+        if (termRow->slot == Slot::V && key.is(Axis::vclamp, "max")) V = min(V, vparam);
         if (termRow->slot == Slot::G) G = 2.0 * NdotV * NdotL / sum;
       }
     }

@@ -64,6 +64,7 @@ std::vector<VariantKey> valueKeys() {
       items[std::string(a.name)] = v;
       if (a.axis == Axis::diffuse && v == "none") items["split"] = "none";
       if (a.axis == Axis::split && v == "none") items["diffuse"] = "none";
+      if (a.axis == Axis::vclamp && v != "none") items["denom"] = "visibility";  // V exists only there
       VariantKey key = keyFrom(items);
       EXPECT_FALSE(invalidReason(key).has_value()) << key.str() << ": " << invalidReason(key).value_or("");
       out.push_back(key);
@@ -85,11 +86,13 @@ TEST(TermsCoverage, EveryAxisValueOfTheCatalogueIsInTheTable) {
        {"schlick-ggx-direct", "schlick-ggx-ibl", "smith-separable", "smith-correlated", "smith-correlated-fast",
         "kelemen", "implicit"}},
       {Axis::denom, {"max-ndotv-ndotl", "clamped", "visibility"}},
-      {Axis::ndotv, {"saturate", "clamp-min", "abs-eps"}},
+      {Axis::ndotv, {"saturate", "clamp-min", "abs-eps", "saturate-eps"}},
       {Axis::fresnel, {"schlick", "schlick-sg", "dielectric-exact"}},
       {Axis::f90, {"one", "from-f0"}},
       {Axis::diffuse, {"lambert", "lambert-lecture", "burley", "oren-nayar", "none"}},
       {Axis::split, {"lecture", "gltf", "metalness", "none"}},
+      {Axis::dclamp, {"none", "eps", "max"}},
+      {Axis::vclamp, {"none", "eps", "max"}},
   };
   for (const auto& a : axes()) EXPECT_EQ(axisValues(a.axis), expected.at(a.axis)) << a.name;
 }
@@ -100,26 +103,72 @@ TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
       {Axis::ndotv, {Slot::NdotV}}, {Axis::clamp, {Slot::r, Slot::a2}}, {Axis::remap, {Slot::alpha}},
       {Axis::ndf, {Slot::D}},       {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
       {Axis::g, {Slot::G, Slot::V}}, {Axis::denom, {Slot::spec}},       {Axis::diffuse, {Slot::Fd}},
-      {Axis::split, {Slot::diffuse}},
+      {Axis::split, {Slot::diffuse}}, {Axis::dclamp, {Slot::D}},        {Axis::vclamp, {Slot::V}},
   };
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
       std::set<Slot> slots;
+      std::set<std::pair<Slot, std::string_view>> conditional;  // BRDF_TERM_WHEN: one row per other value
       size_t rows = 0;
       for (const TermRow& row : termRows()) {
         if (row.axis != a.axis || row.value != v) continue;
         ++rows;
         if (row.computes) {
-          EXPECT_TRUE(slots.insert(row.slot).second) << a.name << "=" << v << " computes " << name(row.slot) << " twice";
+          if (row.conditional)
+            EXPECT_TRUE(conditional.insert({row.slot, row.whenValue}).second)
+                << a.name << "=" << v << " computes " << name(row.slot) << " twice for " << row.whenValue;
+          else
+            EXPECT_FALSE(slots.count(row.slot)) << a.name << "=" << v << " computes " << name(row.slot) << " twice";
+          slots.insert(row.slot);
           EXPECT_FALSE(row.expression.empty());
         }
       }
       EXPECT_GE(rows, 1u) << a.name << "=" << v;
-      if (v == "none" && (a.axis == Axis::diffuse || a.axis == Axis::split))
+      if (v == "none" && (a.axis == Axis::diffuse || a.axis == Axis::split || a.axis == Axis::dclamp ||
+                          a.axis == Axis::vclamp))
         EXPECT_TRUE(slots.empty()) << a.name << "=none computes nothing";
       else
         EXPECT_EQ(slots, owns.at(a.axis)) << a.name << "=" << v;
     }
+}
+
+// The clamps replace the D (V) row of the key's ndf (g): every valid key with a clamp plans the
+// clamp's row for the slot, conditioned on the key's own ndf (g), and a key without one plans the
+// ndf's (g's) row. Enumerated over the axes that decide it (ndf x dclamp, g x denom x vclamp).
+TEST(TermsCoverage, EveryValidClampKeyPlansItsClampRow) {
+  auto items = lectureItems();
+  size_t checked = 0;
+  for (const std::string& ndf : axisValues(Axis::ndf))
+    for (const std::string& dc : axisValues(Axis::dclamp)) {
+      items = lectureItems();
+      items["ndf"] = ndf;
+      items["dclamp"] = dc;
+      const VariantKey k = keyFrom(items);
+      if (invalidReason(k)) continue;
+      const TermRow* row = planFor(k)[Slot::D];
+      ASSERT_NE(row, nullptr) << k.str();
+      EXPECT_EQ(row->axis, dc == "none" ? Axis::ndf : Axis::dclamp) << k.str();
+      if (dc != "none") EXPECT_EQ(row->whenValue, ndf) << k.str();
+      ++checked;
+    }
+  for (const std::string& g : axisValues(Axis::g))
+    for (const std::string& denom : axisValues(Axis::denom))
+      for (const std::string& vc : axisValues(Axis::vclamp)) {
+        items = lectureItems();
+        items["g"] = g;
+        items["denom"] = denom;
+        items["vclamp"] = vc;
+        const VariantKey k = keyFrom(items);
+        if (invalidReason(k)) continue;
+        const TermPlan plan = planFor(k);
+        const TermRow* row = plan[denom == "visibility" ? Slot::V : Slot::G];
+        ASSERT_NE(row, nullptr) << k.str();
+        EXPECT_EQ(row->axis, vc == "none" ? Axis::g : Axis::vclamp) << k.str();
+        if (vc != "none") EXPECT_EQ(row->whenValue, g) << k.str();
+        ++checked;
+      }
+  // 11 (ndf, dclamp) and 33 (g, denom, vclamp) valid combinations (docs/variants.md, Count)
+  EXPECT_EQ(checked, 11u + 33u);
 }
 
 TEST(TermsCoverage, EveryGRowHasAVSibling) {

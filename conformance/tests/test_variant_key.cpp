@@ -42,7 +42,8 @@ VariantKey lectureWith(const std::string& changes) {
   take(std::string(findPreset("lecture").key));
   take(changes);
   std::string text;
-  for (const auto& a : axes()) text += (text.empty() ? "" : ",") + items[std::string(a.name)];
+  for (const auto& a : axes())  // the optional axes (dclamp, vclamp) only where given
+    if (!items[std::string(a.name)].empty()) text += (text.empty() ? "" : ",") + items[std::string(a.name)];
   return VariantKey::parse(text);
 }
 
@@ -88,6 +89,61 @@ TEST(VariantKey, CountIsWellOverOneHundredThousand) {
   EXPECT_EQ(n, allValidKeys().size());
 }
 
+// The count derived from the axes and the validity predicates (docs/variants.md, "Count"):
+// (ndf, dclamp): 3 values each for ggx, ggx-lagrange, beckmann, 2 for blinn-phong (no dclamp=eps);
+// (g, denom, vclamp): vclamp=none only with the two G-form denominators (7 x 2), three vclamp values
+// for the 6 g values with a V that is not constant under denom=visibility, one for g=implicit;
+// (fresnel, f90): 3 x 2 - 1 (dielectric-exact needs f90=one); (diffuse, split): 4 x 3 + 1 (none with
+// none). Before issue 11: 4 x 2 x 4 x 21 x 3 x 5 x 13 = 131 040.
+TEST(VariantKey, CountFollowsFromTheAxesAndThePredicates) {
+  const size_t ndfDclamp = 3 * 3 + 2, remap = 2, clamp = 4, gDenomVclamp = 7 * 2 + 6 * 3 + 1, ndotv = 4;
+  const size_t fresnelF90 = 3 * 2 - 1, diffuseSplit = 4 * 3 + 1;
+  EXPECT_EQ(countValidKeys(), ndfDclamp * remap * clamp * gDenomVclamp * ndotv * fresnelF90 * diffuseSplit);
+  EXPECT_EQ(countValidKeys(), 755040u);
+}
+
+// dclamp and vclamp may be left out (then none) and are printed only when not none, so every key
+// written before they existed reads and prints as it did.
+TEST(VariantKey, ClampAxesAreOptionalAndPrintedOnlyWhenSet) {
+  const std::string lecture =
+      "ndf=ggx,remap=squared,clamp=lecture,g=schlick-ggx-direct,denom=max-ndotv-ndotl,ndotv=saturate,"
+      "fresnel=schlick,f90=one,diffuse=lambert-lecture,split=lecture";
+  const VariantKey k = VariantKey::parse(lecture);
+  EXPECT_TRUE(k.is(Axis::dclamp, "none"));
+  EXPECT_TRUE(k.is(Axis::vclamp, "none"));
+  EXPECT_EQ(k.str(), lecture);
+  EXPECT_EQ(VariantKey::parse(lecture + ",dclamp=none,vclamp=none"), k);
+  EXPECT_EQ(VariantKey::parse(lecture + ",dclamp=none").str(), lecture);
+  const VariantKey m = VariantKey::parse(lecture + ",dclamp=max");
+  EXPECT_EQ(m.str(), lecture + ",dclamp=max:65504");
+  EXPECT_EQ(VariantKey::parse(m.str()), m);
+  EXPECT_NE(errorOf(lecture + ",vclamp=eps:x").find("bad parameter"), std::string::npos);
+  EXPECT_NE(errorOf(lecture + ",dclamp=cap").find("accepted: none, eps, max"), std::string::npos);
+}
+
+TEST(VariantKeyValidity, ClampsNeedSomethingToClamp) {
+  const std::string base =
+      "ndf=ggx,remap=squared,clamp=none,g=smith-correlated,denom=visibility,ndotv=saturate,"
+      "fresnel=schlick,f90=one,diffuse=lambert,split=metalness";
+  EXPECT_FALSE(invalidReason(VariantKey::parse(base + ",vclamp=eps")).has_value());
+  EXPECT_FALSE(invalidReason(VariantKey::parse(base + ",dclamp=eps,vclamp=max")).has_value());
+  auto reason = [&](const std::string& change) {
+    std::string text = base;
+    for (const char* from : {"g=smith-correlated", "denom=visibility", "ndf=ggx"}) {
+      const std::string axis = std::string(from).substr(0, std::string(from).find('='));
+      if (change.rfind(axis + "=", 0) == 0 || change.find("," + axis + "=") != std::string::npos) {
+        const size_t at = text.find(from);
+        text.erase(at, std::string(from).size() + 1);
+      }
+    }
+    return invalidReason(VariantKey::parse(change + "," + text)).value_or("");
+  };
+  EXPECT_NE(reason("denom=clamped,vclamp=eps").find("only denom=visibility"), std::string::npos);
+  EXPECT_NE(reason("g=implicit,vclamp=max").find("constant 1/4"), std::string::npos);
+  EXPECT_NE(reason("ndf=blinn-phong,dclamp=eps").find("no denominator"), std::string::npos);
+  EXPECT_EQ(reason("ndf=blinn-phong,dclamp=max"), "");
+}
+
 TEST(VariantKey, UnknownAxisListsTheAxes) {
   const std::string e = errorOf("colour=red");
   EXPECT_NE(e.find("unknown axis 'colour'"), std::string::npos) << e;
@@ -124,6 +180,14 @@ TEST(VariantKey, ParametersRoundTrip) {
   EXPECT_EQ(d[Axis::ndotv].param, 1e-5);
   EXPECT_NE(d.str().find("clamp=perceptual:0.045"), std::string::npos) << d.str();
   EXPECT_EQ(VariantKey::parse(d.str()), d);
+  // issue 11's parameterized values: their defaults, printed
+  const VariantKey c = lectureWith("denom=visibility,ndotv=saturate-eps,dclamp=eps,vclamp=max");
+  EXPECT_EQ(c[Axis::ndotv].param, 1e-5);
+  EXPECT_EQ(c[Axis::dclamp].param, 1e-6);
+  EXPECT_EQ(c[Axis::vclamp].param, 65504.0);
+  EXPECT_NE(c.str().find("ndotv=saturate-eps:1e-05"), std::string::npos) << c.str();
+  EXPECT_NE(c.str().find(",dclamp=eps:1e-06,vclamp=max:65504"), std::string::npos) << c.str();
+  EXPECT_EQ(VariantKey::parse(c.str()), c);
   // Numbers print the shortest way that reads back to the same double.
   const VariantKey odd = lectureWith("denom=clamped:3.0000000000000004e-05");
   EXPECT_EQ(VariantKey::parse(odd.str()), odd);
