@@ -143,16 +143,16 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
     return fewest;
   };
   for (const auto& k : finalists) r.ranked.push_back(score(k, req.precision, cap, all));
-  // Then, between keys as near a preset, the model nearer the outputs (KeyScore::modelDistance);
-  // distances are compared in steps of 0.01 (rounding noise between equivalent spellings is
-  // ~1e-7 per vector, ~1e-3 over 10^4 vectors; one vector a clamp moves by 10 % is 0.1), so
-  // equivalent keys keep the first-found order.
+  // Fewest failures first; then the key whose double model is nearer the outputs
+  // (KeyScore::modelDistance, compared in steps of 0.01: rounding noise between equivalent
+  // spellings is ~1e-7 per vector, ~1e-3 over 10^4 vectors, while one vector a clamp moves by
+  // 10 % is 0.1); then, among keys the outputs cannot tell apart, the fewest axes away from a
+  // preset (the simpler explanation).
   auto steps = [](const KeyScore& s) { return std::llround(s.modelDistance * 100.0); };
   std::stable_sort(r.ranked.begin(), r.ranked.end(), [&](const KeyScore& a, const KeyScore& b) {
     if (a.fail != b.fail) return a.fail < b.fail;
-    const size_t da = axesFromPresets(a.key), db = axesFromPresets(b.key);
-    if (da != db) return da < db;
-    return steps(a) < steps(b);
+    if (steps(a) != steps(b)) return steps(a) < steps(b);
+    return axesFromPresets(a.key) < axesFromPresets(b.key);
   });
   r.keysExamined = examined.size();
   // 5. The nearest preset: the fewest axes apart from the best key.
