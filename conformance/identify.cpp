@@ -143,16 +143,19 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
     return fewest;
   };
   for (const auto& k : finalists) r.ranked.push_back(score(k, req.precision, cap, all));
-  // Fewest failures first; then the key whose double model is nearer the outputs
-  // (KeyScore::modelDistance, compared in steps of 0.01: rounding noise between equivalent
-  // spellings is ~1e-7 per vector, ~1e-3 over 10^4 vectors, while one vector a clamp moves by
-  // 10 % is 0.1); then, among keys the outputs cannot tell apart, the fewest axes away from a
-  // preset (the simpler explanation).
+  // Fewest failures first; then the fewest axes away from a preset (the simpler explanation);
+  // then, between keys as near a preset, the key whose double model is nearer the outputs
+  // (KeyScore::modelDistance in steps of 0.01: rounding noise between equivalent spellings is
+  // ~1e-7 per vector, ~1e-3 over 10^4 vectors, while one vector a clamp moves by 10 % is 0.1).
+  // The model distance comes last, not before the presets: the double model itself is
+  // ill-conditioned at D's peak for tiny roughness (ggx's n.h^2 (a2 - 1) + 1 cancels in double
+  // too at r = 1e-4), where it would prefer ggx-lagrange to the equivalent ggx for no reason.
   auto steps = [](const KeyScore& s) { return std::llround(s.modelDistance * 100.0); };
   std::stable_sort(r.ranked.begin(), r.ranked.end(), [&](const KeyScore& a, const KeyScore& b) {
     if (a.fail != b.fail) return a.fail < b.fail;
-    if (steps(a) != steps(b)) return steps(a) < steps(b);
-    return axesFromPresets(a.key) < axesFromPresets(b.key);
+    const size_t da = axesFromPresets(a.key), db = axesFromPresets(b.key);
+    if (da != db) return da < db;
+    return steps(a) < steps(b);
   });
   r.keysExamined = examined.size();
   // 5. The nearest preset: the fewest axes apart from the best key.

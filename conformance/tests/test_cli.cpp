@@ -78,7 +78,11 @@ TEST(Cli, ListShowsWhatEachPresetClaims) {
   for (const auto& p : j["presets"]) {
     ASSERT_EQ(p["claims"].size(), 5u) << p["name"];
     const bool reciprocal = p["claims"]["reciprocal"]["claimed"];
-    EXPECT_EQ(reciprocal, p["name"] == "gltf") << p["name"] << ": only gltf guards neither n.v nor the denominator";
+    // reciprocal where neither n.v nor the denominator is guarded one-sidedly: gltf, and of issue
+    // 11's presets three and gltf-viewer (saturated n.v, a visibility term symmetric in v and l)
+    const std::string name = p["name"];
+    EXPECT_EQ(reciprocal, name == "gltf" || name == "three" || name == "gltf-viewer")
+        << name << ": only gltf, three and gltf-viewer guard neither n.v nor the denominator";
     EXPECT_FALSE(p["claims"]["reciprocal"]["why"].get<std::string>().empty());
   }
   const auto text = testing::runCli("list");
