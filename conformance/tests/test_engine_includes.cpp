@@ -118,11 +118,10 @@ TEST_F(EngineIncludes, FailAgainstTheNeighbourPreset) {
 
 // One include per new axis value: a preset's key with that axis changed, emitted by brdfgen, is
 // identified with the value (base presets chosen where the value acts on the stiff vectors:
-// n.v = 0 or 1e-7 at grazing, D's peak at r = 1e-4 and 0.045). dclamp=max is the exception that
-// docs/identify.md describes: wherever D exceeds 65504 its fp32 interval contains the cap, so a
-// preset without the cap admits every vector too, and only the model-distance tie-break between
-// presets names it: changed into filament-2024 (whose own cap is 65464.33), the best key is a
-// dclamp=max key of the nearest preset, filament-2024, not filament.
+// n.v = 0 or 1e-7 at grazing, D's peak at r = 1e-4). dclamp=max is not among them: wherever D
+// exceeds 65504 in fp32 its interval contains the cap, so the preset without it admits every
+// vector and is nearer a preset (docs/identify.md); dclamp=max is tested on an engine's include
+// instead (filament_2024.glsl is identified as filament-2024, dclamp=max:65464.3273898023, above).
 TEST_F(EngineIncludes, OneChangedNewAxisValueIsFound) {
   struct Change {
     const char* preset;
@@ -132,7 +131,6 @@ TEST_F(EngineIncludes, OneChangedNewAxisValueIsFound) {
   const Change changes[] = {
       {"gltf-viewer", Axis::ndotv, "saturate-eps"},
       {"gltf", Axis::dclamp, "eps"},
-      {"filament-2024", Axis::dclamp, "max"},
       {"gltf-viewer", Axis::vclamp, "eps"},
       {"gltf-viewer", Axis::vclamp, "max"},
   };
@@ -140,9 +138,7 @@ TEST_F(EngineIncludes, OneChangedNewAxisValueIsFound) {
     const VariantKey key = changed(c.preset, c.axis, c.value);
     const auto r = identify(emitInclude(key, {Language::glsl, Precision::fp32, ""}).text);
     ASSERT_TRUE(r.matched()) << key.str() << "\n" << conformance::formatIdentify(r);
-    EXPECT_EQ(r.ranked.front().key[c.axis].value, key[c.axis].value) << key.str() << "\n" << conformance::formatIdentify(r);
-    if (c.axis != Axis::dclamp || std::string(c.value) != "max")
-      EXPECT_EQ(r.ranked.front().key[c.axis], key[c.axis]) << key.str() << "\n" << conformance::formatIdentify(r);
+    EXPECT_EQ(r.ranked.front().key[c.axis], key[c.axis]) << key.str() << "\n" << conformance::formatIdentify(r);
     EXPECT_EQ(r.nearestPreset, c.preset) << conformance::formatIdentify(r);
   }
 }
