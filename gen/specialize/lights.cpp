@@ -7,6 +7,7 @@
 #include "gen/emitter.h"
 #include "gen/sections.h"
 #include "gen/specialize/expr.h"
+#include "model/precision.h"
 #include "gen/template_store.h"
 
 namespace brdfgen::specializer {
