@@ -202,13 +202,18 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
 }
 
 PairwiseSet pairwiseKeys() {
-  const KeySpace space = enumerateKeySpace();
-  const PairCover cover = coverPairs(space.valid, space.sizes);
-  PairwiseSet out;
-  out.allowedPairs = cover.allowedPairs;
-  out.validKeys = space.valid.size();
-  for (size_t r : cover.rows) out.keys.push_back(space.key(space.valid[r]));
-  return out;
+  // Built once per process: over the 755 040 valid keys it takes seconds of CPU, and the
+  // table it depends on is compiled in.
+  static const PairwiseSet set = [] {
+    const KeySpace space = enumerateKeySpace();
+    const PairCover cover = coverPairs(space.valid, space.sizes);
+    PairwiseSet out;
+    out.allowedPairs = cover.allowedPairs;
+    out.validKeys = space.valid.size();
+    for (size_t r : cover.rows) out.keys.push_back(space.key(space.valid[r]));
+    return out;
+  }();
+  return set;
 }
 
 std::vector<VariantKey> valueCoveringKeys(const VariantKey& base) {

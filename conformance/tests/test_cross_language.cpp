@@ -23,8 +23,18 @@ void PrintTo(const CrossCase& c, std::ostream* os) {
   *os << "pairwise key " << c.index << " " << name(c.precision) << " " << pairwiseKeys().keys[c.index].str();
 }
 
+// The pairwise set takes seconds of CPU to build over the 755 040 valid keys, and GoogleTest
+// instantiates every parameterized suite in every process: CTest runs one process per suite
+// (discover_suites.cmake), so only the processes whose filter can select this suite (or no
+// filter: listing, a developer's run) build it; the others see it uninstantiated.
+bool filterMaySelectThisSuite() {
+  const std::string filter = ::testing::GTEST_FLAG(filter);
+  return filter == "*" || filter.find("Pairwise") != std::string::npos;
+}
+
 std::vector<CrossCase> crossCases() {
   std::vector<CrossCase> out;
+  if (!filterMaySelectThisSuite()) return out;
   for (size_t i = 0; i < pairwiseKeys().keys.size(); ++i)
     for (Precision p : {Precision::fp32, Precision::fp16}) out.push_back({i, p});
   return out;
@@ -60,6 +70,7 @@ TEST_P(PairwiseCrossLanguage, GlslAndHlslBothMatchTheReference) {
   RecordProperty("max_glsl_hlsl_ulps", std::to_string(cross.maxDisagreementUlps.back().second));
 }
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PairwiseCrossLanguage);
 INSTANTIATE_TEST_SUITE_P(Keys, PairwiseCrossLanguage, ::testing::ValuesIn(crossCases()), crossName);
 
 }  // namespace

@@ -92,6 +92,10 @@ std::vector<ClaimCase> claimCases() {
     for (const auto& p : presets())
       for (Precision prec : {Precision::fp32, Precision::fp16})
         out.push_back({std::string(p.name), presetKey(p.name), lang, prec, prec == Precision::fp32});
+    // The pairwise set costs seconds of CPU to build; only a process whose filter can
+    // select this suite builds it (CTest runs one process per suite).
+    const std::string filter = ::testing::GTEST_FLAG(filter);
+    if (filter != "*" && filter.find("ClaimedProperties") == std::string::npos) continue;
     const auto set = pairwiseKeys();
     for (size_t i = 0; i < set.keys.size(); ++i)
       out.push_back({"pairwise" + std::to_string(i), set.keys[i], lang, Precision::fp32, false});
