@@ -19,6 +19,7 @@ add_library(brdfgen_gen STATIC
   io.cpp
   pairwise.cpp
   scene.cpp
+  spirv_facts.cpp
   specialize.cpp
   specialize/expr.cpp
   specialize/lights.cpp

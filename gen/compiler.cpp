@@ -2,6 +2,7 @@
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GLSL.std.450.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 #include <glslang/SPIRV/spirv.hpp>
 #include <spirv-tools/libspirv.hpp>
@@ -285,14 +286,15 @@ std::string disassemble(const std::vector<uint32_t>& words) {
 
 namespace {
 
-// GLSL.std.450 instruction numbers of the functions a GPU evaluates with its
-// transcendental unit (or a polynomial): everything from Round.. is cheap except these.
+// The GLSL.std.450 functions a GPU evaluates with its transcendental unit (or a
+// polynomial); every other extended instruction is cheap.
 bool isTranscendental(uint32_t glslInst) {
-  switch (glslInst) {
-    case 13: case 14: case 15: case 16: case 17: case 18:  // Sin Cos Tan Asin Acos Atan
-    case 25: case 26: case 27: case 28: case 29: case 30:  // Atan2 Pow Exp Log Exp2 Log2
-    case 31: case 32:                                      // Sqrt InverseSqrt
-    case 66: case 69:                                      // Length Normalize
+  switch (static_cast<GLSLstd450>(glslInst)) {
+    case GLSLstd450Sin: case GLSLstd450Cos: case GLSLstd450Tan:
+    case GLSLstd450Asin: case GLSLstd450Acos: case GLSLstd450Atan: case GLSLstd450Atan2:
+    case GLSLstd450Pow: case GLSLstd450Exp: case GLSLstd450Log: case GLSLstd450Exp2: case GLSLstd450Log2:
+    case GLSLstd450Sqrt: case GLSLstd450InverseSqrt:
+    case GLSLstd450Length: case GLSLstd450Normalize:
       return true;
     default:
       return false;

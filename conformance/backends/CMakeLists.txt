@@ -1,7 +1,18 @@
 # Device backends. Each backend is one .cpp; the suite above sees only backend.h.
-add_library(brdfgen_backends STATIC vulkan_backend.cpp vulkan_graphics.cpp cpu_backend.cpp select.cpp)
+# The Vulkan backend is split by job in vulkan/ (vulkan_backend.cpp says which file does what);
+# it reads a kernel's SPIR-V facts with the generator's SPIRV-Tools parser (gen/spirv_facts.h).
+add_library(brdfgen_backends STATIC
+  vulkan_backend.cpp
+  vulkan/context.cpp
+  vulkan/physical_device.cpp
+  vulkan/pipeline_cache_file.cpp
+  vulkan/storage_buffer.cpp
+  vulkan/vk_core.cpp
+  vulkan_graphics.cpp
+  cpu_backend.cpp
+  select.cpp)
 target_include_directories(brdfgen_backends PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt)
+target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt brdfgen_gen)
 # The GL backend resolves every GL function through eglGetProcAddress, so libEGL is all
 # it calls. FindOpenGL only defines OpenGL::EGL (which drags in OpenGL::OpenGL) when
 # libopengl-dev is there too; without it the backend is left out instead of failing.

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "conformance/backends/vulkan/vk_core.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "model/error.h"
 
@@ -299,6 +301,58 @@ TEST_F(VulkanBackendTest, ProgramOutlivesBackend) {
   auto program = backend_->load(kernel(doubling(64), 64, "orphan"));
   backend_.reset();
   expectDoubling(*program, 5000, 4);
+}
+
+// The child of ALostDeviceFailsThisRunAndEveryLaterOne: 0 when every step held, else the
+// step that failed (its reason on stderr).
+int runLostDeviceChild() {
+  auto backend = openVulkan("");
+  auto program = backend->load(kernel(doubling(64), 64, "lost-kernel"));
+  std::vector<float> in(100, 1.0f), out(100);
+  program->run(in, out, 100, 0);
+  if (out[99] != 2.0f) {
+    std::fprintf(stderr, "the kernel did not run before the loss\n");
+    return 2;
+  }
+  try {
+    vk::check(VK_ERROR_DEVICE_LOST, "vkWaitForFences", "lost-kernel");
+    std::fprintf(stderr, "VK_ERROR_DEVICE_LOST was not a failure\n");
+    return 3;
+  } catch (const DeviceFailure& e) {
+    const std::string want =
+        "device lost (VK_ERROR_DEVICE_LOST from vkWaitForFences) running kernel 'lost-kernel'; the run failed";
+    if (e.what() != want) {
+      std::fprintf(stderr, "message: %s\n", e.what());
+      return 4;
+    }
+  }
+  try {
+    program->run(in, out, 100, 0);
+    std::fprintf(stderr, "a run on the lost device went ahead\n");
+    return 5;
+  } catch (const DeviceFailure& e) {
+    if (std::string(e.what()).find("was lost; the run of kernel 'lost-kernel' failed") == std::string::npos) {
+      std::fprintf(stderr, "later run's message: %s\n", e.what());
+      return 6;
+    }
+  }
+  return 0;
+}
+
+// VK_ERROR_DEVICE_LOST (which lavapipe never returns, so the result is fed in where every
+// Vulkan call's result goes, vk::check): this run fails with DeviceFailure naming the call and
+// the kernel (a failed check, exit 1, as the watchdog's timeout in test_hardening.cpp), the
+// device is abandoned, and every later run on it fails at once instead of touching it. In a
+// child process of its own ("threadsafe" death test: a re-executed binary), since an
+// abandoned device stays abandoned for the rest of the process.
+TEST(VulkanDeviceLostDeathTest, ALostDeviceFailsThisRunAndEveryLaterOne) {
+  try {
+    if (listVulkanDevices().empty()) GTEST_SKIP() << "no Vulkan device";
+  } catch (const UserError& e) {
+    GTEST_SKIP() << e.what();
+  }
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(std::exit(runLostDeviceChild()), ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

@@ -1,0 +1,70 @@
+// The opened device: what every program of one VkDevice shares (queue, descriptor-set and
+// pipeline layout, pipeline cache, memory types). Internal to conformance/backends.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+#include "conformance/backends/vulkan/physical_device.h"
+#include "conformance/backends/vulkan/vk_core.h"
+
+namespace brdfgen::backends::vk {
+
+struct PushConstants {
+  uint32_t count;
+  uint32_t seed;
+  uint32_t base;  // see the ABI comment in backend.h
+};
+
+class DeviceHandle {
+ public:
+  explicit DeviceHandle(VkDevice device) : device_(device) {}
+  DeviceHandle(const DeviceHandle&) = delete;
+  DeviceHandle& operator=(const DeviceHandle&) = delete;
+  ~DeviceHandle() {
+    if (!abandoned()) vkDestroyDevice(device_, nullptr);
+  }
+  VkDevice get() const { return device_; }
+
+ private:
+  VkDevice device_;
+};
+
+// Opens the device with one queue of `family`, enabling the 16-bit features and
+// robustBufferAccess where the device has them.
+VkDevice createDevice(const Probe& p, uint32_t family);
+
+// A compute queue family, preferring one that can write timestamps; throws UserError when
+// the device has none.
+uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits);
+
+struct Context {
+  Context(Instance instance_, Probe probe_);
+
+  // Never throws: losing the cache only costs compile time on the next start.
+  void saveCache(const void* writer) noexcept;
+
+  uint32_t findMemoryType(uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer) const;
+
+  const VkPhysicalDeviceLimits& limits() const { return probe.props.limits; }
+
+  // Declaration order is destruction order in reverse: children, device, instance.
+  Instance instance;
+  Probe probe;
+  uint32_t timestampBits = 0;
+  uint32_t queueFamily;
+  DeviceHandle device;
+  VkQueue queue = VK_NULL_HANDLE;
+  std::mutex queueMutex;  // vkQueueSubmit needs the queue externally synchronised
+  VkPhysicalDeviceMemoryProperties memory{};
+  UniqueSetLayout setLayout;
+  UniquePipelineLayout layout;
+  UniquePipelineCache cache;
+  std::vector<std::filesystem::path> cachePaths;
+  std::atomic<bool> cacheDirty{false};
+};
+
+}  // namespace brdfgen::backends::vk
