@@ -29,7 +29,8 @@ half brdf_length(half3 x) { return brdf_sqrt(brdf_dot(x, x)); }
 half3 brdf_normalize(half3 x) { return x / brdf_length(x); }
 static const half brdf_PI = 3.14159265358979h;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 half brdf_D_GGX(half NdotH, half a2)
 {
     half NdotH2 = NdotH * NdotH;
@@ -37,20 +38,24 @@ half brdf_D_GGX(half NdotH, half a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
+// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has
+// f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically
+// Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
 half brdf_F90_FromF0(half3 f0)
 {
     half k = 50.0h * 0.33h;
     return brdf_saturate(brdf_dot(f0, half3(k, k, k)));
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 half3 brdf_F_Schlick(half VdotH, half3 f0, half f90)
 {
     return f0 + (f90 - f0) * brdf_pow(1.0h - VdotH, 5.0h);
 }
 
-// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV +
+// GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
 half brdf_V_SmithGGXCorrelated(half NdotV, half NdotL, half a2)
 {
     half GGXV = NdotL * brdf_sqrt(NdotV * NdotV * (1.0h - a2) + a2);
@@ -58,7 +63,8 @@ half brdf_V_SmithGGXCorrelated(half NdotV, half NdotL, half a2)
     return 0.5h / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 half3 brdf_Spec_Visibility(half D, half3 F, half V, half NdotL)
 {
     return (D * V) * F * NdotL;
@@ -70,7 +76,9 @@ half brdf_Fd_Lambert(half NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 half3 brdf_DiffuseMetalness(half diffuse, half metalness)
 {
     half w = diffuse * (1.0h - metalness);

@@ -10,7 +10,10 @@ float brdf_saturate(float x) { return clamp(x, 0.0, 1.0); }
 vec3 brdf_saturate(vec3 x) { return clamp(x, 0.0, 1.0); }
 const float brdf_PI = 3.14159265358979;
 
-// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16 range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in Filament", Normal distribution function]. Reads alpha, not a2.
+// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes
+// from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16
+// range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in
+// Filament", Normal distribution function]. Reads alpha, not a2.
 float brdf_D_GGXLagrange(vec3 n, vec3 h, float NdotH, float alpha)
 {
     vec3 NxH = cross(n, h);
@@ -19,20 +22,26 @@ float brdf_D_GGXLagrange(vec3 n, vec3 h, float NdotH, float alpha)
     return k * k * (1.0 / brdf_PI);
 }
 
-// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
+// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has
+// f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically
+// Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
 float brdf_F90_FromF0(vec3 f0)
 {
     float k = 50.0 * 0.33;
     return brdf_saturate(dot(f0, vec3(k, k, k)));
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 vec3 brdf_F_Schlick(float VdotH, vec3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// V_SmithGGXCorrelatedFastEps: Hammon's fast correlated Smith with its denominator floored, 0.5 / max(GGXV + GGXL, eps) (vclamp=eps) [Hammon 2017, "PBR Diffuse Lighting for GGX+Smith Microsurfaces"; Filament V_SmithGGXCorrelated_Fast with PREVENT_DIV0(0.5, mix(2 NoL NoV, NoL + NoV, roughness), 0.0000077) under TARGET_MOBILE (shaders/src/surface_brdf.fs)].
+// V_SmithGGXCorrelatedFastEps: Hammon's fast correlated Smith with its denominator floored, 0.5 /
+// max(GGXV + GGXL, eps) (vclamp=eps) [Hammon 2017, "PBR Diffuse Lighting for GGX+Smith
+// Microsurfaces"; Filament V_SmithGGXCorrelated_Fast with PREVENT_DIV0(0.5, mix(2 NoL NoV, NoL +
+// NoV, roughness), 0.0000077) under TARGET_MOBILE (shaders/src/surface_brdf.fs)].
 float brdf_V_SmithGGXCorrelatedFastEps(float NdotV, float NdotL, float alpha, float eps)
 {
     float GGXV = NdotL * (NdotV * (1.0 - alpha) + alpha);
@@ -40,7 +49,8 @@ float brdf_V_SmithGGXCorrelatedFastEps(float NdotV, float NdotL, float alpha, fl
     return 0.5 / max(GGXV + GGXL, eps);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 vec3 brdf_Spec_Visibility(float D, vec3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -52,7 +62,9 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 vec3 brdf_DiffuseMetalness(float diffuse, float metalness)
 {
     float w = diffuse * (1.0 - metalness);

@@ -12,7 +12,10 @@ float16_t brdf_saturate(float16_t x) { return clamp(x, 0.0hf, 1.0hf); }
 f16vec3 brdf_saturate(f16vec3 x) { return clamp(x, 0.0hf, 1.0hf); }
 const float16_t brdf_PI = 3.14159265358979hf;
 
-// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16 range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in Filament", Normal distribution function]. Reads alpha, not a2.
+// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes
+// from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16
+// range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in
+// Filament", Normal distribution function]. Reads alpha, not a2.
 float16_t brdf_D_GGXLagrange(f16vec3 n, f16vec3 h, float16_t NdotH, float16_t alpha)
 {
     f16vec3 NxH = cross(n, h);
@@ -21,20 +24,25 @@ float16_t brdf_D_GGXLagrange(f16vec3 n, f16vec3 h, float16_t NdotH, float16_t al
     return k * k * (1.0hf / brdf_PI);
 }
 
-// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
+// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has
+// f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically
+// Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
 float16_t brdf_F90_FromF0(f16vec3 f0)
 {
     float16_t k = 50.0hf * 0.33hf;
     return brdf_saturate(dot(f0, f16vec3(k, k, k)));
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 f16vec3 brdf_F_Schlick(float16_t VdotH, f16vec3 f0, float16_t f90)
 {
     return f0 + (f90 - f0) * pow(1.0hf - VdotH, 5.0hf);
 }
 
-// V_SmithGGXCorrelatedFast: G_SmithGGXCorrelatedFast / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Hammon 2017; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelatedFast: G_SmithGGXCorrelatedFast / (4 n.v n.l) with the dots cancelled, 0.5 /
+// (GGXV + GGXL) [Hammon 2017; Filament, "Physically Based Rendering in Filament", Geometric
+// shadowing].
 float16_t brdf_V_SmithGGXCorrelatedFast(float16_t NdotV, float16_t NdotL, float16_t alpha)
 {
     float16_t GGXV = NdotL * (NdotV * (1.0hf - alpha) + alpha);
@@ -42,7 +50,8 @@ float16_t brdf_V_SmithGGXCorrelatedFast(float16_t NdotV, float16_t NdotL, float1
     return 0.5hf / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 f16vec3 brdf_Spec_Visibility(float16_t D, f16vec3 F, float16_t V, float16_t NdotL)
 {
     return (D * V) * F * NdotL;
@@ -54,7 +63,9 @@ float16_t brdf_Fd_Lambert(float16_t NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 f16vec3 brdf_DiffuseMetalness(float16_t diffuse, float16_t metalness)
 {
     float16_t w = diffuse * (1.0hf - metalness);

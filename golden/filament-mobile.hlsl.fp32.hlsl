@@ -7,7 +7,10 @@
 
 static const float brdf_PI = 3.14159265358979;
 
-// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16 range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in Filament", Normal distribution function]. Reads alpha, not a2.
+// D_GGXLagrange: GGX as k^2 / pi with k = alpha / (|n x h|^2 + (n.h alpha)^2): 1 - (n.h)^2 comes
+// from Lagrange's identity |n x h|^2, free of cancellation, and no intermediate leaves the fp16
+// range; Filament's mobile form [Walter et al. 2007; Filament, "Physically Based Rendering in
+// Filament", Normal distribution function]. Reads alpha, not a2.
 float brdf_D_GGXLagrange(float3 n, float3 h, float NdotH, float alpha)
 {
     float3 NxH = cross(n, h);
@@ -16,20 +19,25 @@ float brdf_D_GGXLagrange(float3 n, float3 h, float NdotH, float alpha)
     return k * k * (1.0 / brdf_PI);
 }
 
-// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
+// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has
+// f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically
+// Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
 float brdf_F90_FromF0(float3 f0)
 {
     float k = 50.0 * 0.33;
     return saturate(dot(f0, float3(k, k, k)));
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 float3 brdf_F_Schlick(float VdotH, float3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// V_SmithGGXCorrelatedFast: G_SmithGGXCorrelatedFast / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Hammon 2017; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelatedFast: G_SmithGGXCorrelatedFast / (4 n.v n.l) with the dots cancelled, 0.5 /
+// (GGXV + GGXL) [Hammon 2017; Filament, "Physically Based Rendering in Filament", Geometric
+// shadowing].
 float brdf_V_SmithGGXCorrelatedFast(float NdotV, float NdotL, float alpha)
 {
     float GGXV = NdotL * (NdotV * (1.0 - alpha) + alpha);
@@ -37,7 +45,8 @@ float brdf_V_SmithGGXCorrelatedFast(float NdotV, float NdotL, float alpha)
     return 0.5 / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 float3 brdf_Spec_Visibility(float D, float3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -49,7 +58,9 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 float3 brdf_DiffuseMetalness(float diffuse, float metalness)
 {
     float w = diffuse * (1.0 - metalness);

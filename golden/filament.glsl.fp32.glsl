@@ -10,7 +10,8 @@ float brdf_saturate(float x) { return clamp(x, 0.0, 1.0); }
 vec3 brdf_saturate(vec3 x) { return clamp(x, 0.0, 1.0); }
 const float brdf_PI = 3.14159265358979;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float brdf_D_GGX(float NdotH, float a2)
 {
     float NdotH2 = NdotH * NdotH;
@@ -18,20 +19,24 @@ float brdf_D_GGX(float NdotH, float a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
+// F90_FromF0: grazing reflectance saturate(50 * 0.33 * (f0.r + f0.g + f0.b)): no real material has
+// f0 below 2%, so less is taken as baked-in occlusion [Schuler 2009, "An Efficient and Physically
+// Plausible Real-Time Shading Model", ShaderX7; Filament brdf.fs, fresnel()].
 float brdf_F90_FromF0(vec3 f0)
 {
     float k = 50.0 * 0.33;
     return brdf_saturate(dot(f0, vec3(k, k, k)));
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 vec3 brdf_F_Schlick(float VdotH, vec3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV +
+// GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
 float brdf_V_SmithGGXCorrelated(float NdotV, float NdotL, float a2)
 {
     float GGXV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
@@ -39,7 +44,8 @@ float brdf_V_SmithGGXCorrelated(float NdotV, float NdotL, float a2)
     return 0.5 / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 vec3 brdf_Spec_Visibility(float D, vec3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -51,7 +57,9 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 vec3 brdf_DiffuseMetalness(float diffuse, float metalness)
 {
     float w = diffuse * (1.0 - metalness);

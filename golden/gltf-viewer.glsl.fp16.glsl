@@ -12,7 +12,8 @@ float16_t brdf_saturate(float16_t x) { return clamp(x, 0.0hf, 1.0hf); }
 f16vec3 brdf_saturate(f16vec3 x) { return clamp(x, 0.0hf, 1.0hf); }
 const float16_t brdf_PI = 3.14159265358979hf;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
 {
     float16_t NdotH2 = NdotH * NdotH;
@@ -20,13 +21,15 @@ float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 f16vec3 brdf_F_Schlick(float16_t VdotH, f16vec3 f0, float16_t f90)
 {
     return f0 + (f90 - f0) * pow(1.0hf - VdotH, 5.0hf);
 }
 
-// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV +
+// GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
 float16_t brdf_V_SmithGGXCorrelated(float16_t NdotV, float16_t NdotL, float16_t a2)
 {
     float16_t GGXV = NdotL * sqrt(NdotV * NdotV * (1.0hf - a2) + a2);
@@ -34,7 +37,8 @@ float16_t brdf_V_SmithGGXCorrelated(float16_t NdotV, float16_t NdotL, float16_t 
     return 0.5hf / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 f16vec3 brdf_Spec_Visibility(float16_t D, f16vec3 F, float16_t V, float16_t NdotL)
 {
     return (D * V) * F * NdotL;
@@ -46,7 +50,8 @@ float16_t brdf_Fd_Lambert(float16_t NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 f16vec3 brdf_DiffuseEnergyConserve(float16_t diffuse, f16vec3 F, float16_t metalness)
 {
     return diffuse * (1.0hf - F) * (1.0hf - metalness);

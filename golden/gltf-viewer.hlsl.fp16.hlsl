@@ -29,7 +29,8 @@ half brdf_length(half3 x) { return brdf_sqrt(brdf_dot(x, x)); }
 half3 brdf_normalize(half3 x) { return x / brdf_length(x); }
 static const half brdf_PI = 3.14159265358979h;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 half brdf_D_GGX(half NdotH, half a2)
 {
     half NdotH2 = NdotH * NdotH;
@@ -37,13 +38,15 @@ half brdf_D_GGX(half NdotH, half a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 half3 brdf_F_Schlick(half VdotH, half3 f0, half f90)
 {
     return f0 + (f90 - f0) * brdf_pow(1.0h - VdotH, 5.0h);
 }
 
-// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV +
+// GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
 half brdf_V_SmithGGXCorrelated(half NdotV, half NdotL, half a2)
 {
     half GGXV = NdotL * brdf_sqrt(NdotV * NdotV * (1.0h - a2) + a2);
@@ -51,7 +54,8 @@ half brdf_V_SmithGGXCorrelated(half NdotV, half NdotL, half a2)
     return 0.5h / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 half3 brdf_Spec_Visibility(half D, half3 F, half V, half NdotL)
 {
     return (D * V) * F * NdotL;
@@ -63,7 +67,8 @@ half brdf_Fd_Lambert(half NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 half3 brdf_DiffuseEnergyConserve(half diffuse, half3 F, half metalness)
 {
     return diffuse * (1.0h - F) * (1.0h - metalness);

@@ -7,7 +7,8 @@
 
 static const float brdf_PI = 3.14159265358979;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float brdf_D_GGX(float NdotH, float a2)
 {
     float NdotH2 = NdotH * NdotH;
@@ -15,13 +16,15 @@ float brdf_D_GGX(float NdotH, float a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 float3 brdf_F_Schlick(float VdotH, float3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV + GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
+// V_SmithGGXCorrelated: G_SmithGGXCorrelated / (4 n.v n.l) with the dots cancelled, 0.5 / (GGXV +
+// GGXL) [Heitz 2014; Filament, "Physically Based Rendering in Filament", Geometric shadowing].
 float brdf_V_SmithGGXCorrelated(float NdotV, float NdotL, float a2)
 {
     float GGXV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
@@ -29,7 +32,8 @@ float brdf_V_SmithGGXCorrelated(float NdotV, float NdotL, float a2)
     return 0.5 / (GGXV + GGXL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 float3 brdf_Spec_Visibility(float D, float3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -41,7 +45,8 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 float3 brdf_DiffuseEnergyConserve(float diffuse, float3 F, float metalness)
 {
     return diffuse * (1.0 - F) * (1.0 - metalness);

@@ -12,7 +12,8 @@ float16_t brdf_saturate(float16_t x) { return clamp(x, 0.0hf, 1.0hf); }
 f16vec3 brdf_saturate(f16vec3 x) { return clamp(x, 0.0hf, 1.0hf); }
 const float16_t brdf_PI = 3.14159265358979hf;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
 {
     float16_t NdotH2 = NdotH * NdotH;
@@ -20,13 +21,15 @@ float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 f16vec3 brdf_F_Schlick(float16_t VdotH, f16vec3 f0, float16_t f90)
 {
     return f0 + (f90 - f0) * pow(1.0hf - VdotH, 5.0hf);
 }
 
-// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al. 2007; Karis 2013, "Specular BRDF Reference"].
+// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al.
+// 2007; Karis 2013, "Specular BRDF Reference"].
 float16_t brdf_V_SmithGGX(float16_t NdotV, float16_t NdotL, float16_t a2)
 {
     float16_t smithV = NdotV + sqrt(a2 + (1.0hf - a2) * NdotV * NdotV);
@@ -34,7 +37,8 @@ float16_t brdf_V_SmithGGX(float16_t NdotV, float16_t NdotL, float16_t a2)
     return 1.0hf / (smithV * smithL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 f16vec3 brdf_Spec_Visibility(float16_t D, f16vec3 F, float16_t V, float16_t NdotL)
 {
     return (D * V) * F * NdotL;
@@ -46,7 +50,9 @@ float16_t brdf_Fd_Lambert(float16_t NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 - metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0 specification, Appendix B, fresnel_mix and the metal/dielectric mix].
+// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 -
+// metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0
+// specification, Appendix B, fresnel_mix and the metal/dielectric mix].
 f16vec3 brdf_DiffuseGltf(float16_t diffuse, float16_t VdotH, float16_t metalness)
 {
     float16_t Fdielectric = 0.04hf + (1.0hf - 0.04hf) * pow(1.0hf - VdotH, 5.0hf);

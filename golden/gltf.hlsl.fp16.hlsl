@@ -29,7 +29,8 @@ half brdf_length(half3 x) { return brdf_sqrt(brdf_dot(x, x)); }
 half3 brdf_normalize(half3 x) { return x / brdf_length(x); }
 static const half brdf_PI = 3.14159265358979h;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 half brdf_D_GGX(half NdotH, half a2)
 {
     half NdotH2 = NdotH * NdotH;
@@ -37,13 +38,15 @@ half brdf_D_GGX(half NdotH, half a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 half3 brdf_F_Schlick(half VdotH, half3 f0, half f90)
 {
     return f0 + (f90 - f0) * brdf_pow(1.0h - VdotH, 5.0h);
 }
 
-// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al. 2007; Karis 2013, "Specular BRDF Reference"].
+// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al.
+// 2007; Karis 2013, "Specular BRDF Reference"].
 half brdf_V_SmithGGX(half NdotV, half NdotL, half a2)
 {
     half smithV = NdotV + brdf_sqrt(a2 + (1.0h - a2) * NdotV * NdotV);
@@ -51,7 +54,8 @@ half brdf_V_SmithGGX(half NdotV, half NdotL, half a2)
     return 1.0h / (smithV * smithL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 half3 brdf_Spec_Visibility(half D, half3 F, half V, half NdotL)
 {
     return (D * V) * F * NdotL;
@@ -63,7 +67,9 @@ half brdf_Fd_Lambert(half NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 - metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0 specification, Appendix B, fresnel_mix and the metal/dielectric mix].
+// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 -
+// metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0
+// specification, Appendix B, fresnel_mix and the metal/dielectric mix].
 half3 brdf_DiffuseGltf(half diffuse, half VdotH, half metalness)
 {
     half Fdielectric = 0.04h + (1.0h - 0.04h) * brdf_pow(1.0h - VdotH, 5.0h);

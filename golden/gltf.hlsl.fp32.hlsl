@@ -7,7 +7,8 @@
 
 static const float brdf_PI = 3.14159265358979;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float brdf_D_GGX(float NdotH, float a2)
 {
     float NdotH2 = NdotH * NdotH;
@@ -15,13 +16,15 @@ float brdf_D_GGX(float NdotH, float a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 float3 brdf_F_Schlick(float VdotH, float3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al. 2007; Karis 2013, "Specular BRDF Reference"].
+// V_SmithGGX: G_SmithGGX(n.v) G_SmithGGX(n.l) / (4 n.v n.l) with the dots cancelled [Walter et al.
+// 2007; Karis 2013, "Specular BRDF Reference"].
 float brdf_V_SmithGGX(float NdotV, float NdotL, float a2)
 {
     float smithV = NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV);
@@ -29,7 +32,8 @@ float brdf_V_SmithGGX(float NdotV, float NdotL, float a2)
     return 1.0 / (smithV * smithL);
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 float3 brdf_Spec_Visibility(float D, float3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -41,7 +45,9 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 - metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0 specification, Appendix B, fresnel_mix and the metal/dielectric mix].
+// DiffuseGltf: glTF's dielectric/metal mix for the diffuse lobe, diffuse (1 - F_dielectric) (1 -
+// metalness) with F_dielectric the Schlick Fresnel of IOR 1.5 (f0 = 0.04, f90 = 1) [glTF 2.0
+// specification, Appendix B, fresnel_mix and the metal/dielectric mix].
 float3 brdf_DiffuseGltf(float diffuse, float VdotH, float metalness)
 {
     float Fdielectric = 0.04 + (1.0 - 0.04) * pow(1.0 - VdotH, 5.0);

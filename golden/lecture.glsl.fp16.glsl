@@ -12,7 +12,8 @@ float16_t brdf_saturate(float16_t x) { return clamp(x, 0.0hf, 1.0hf); }
 f16vec3 brdf_saturate(f16vec3 x) { return clamp(x, 0.0hf, 1.0hf); }
 const float16_t brdf_PI = 3.14159265358979hf;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
 {
     float16_t NdotH2 = NdotH * NdotH;
@@ -20,32 +21,37 @@ float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 f16vec3 brdf_F_Schlick(float16_t VdotH, f16vec3 f0, float16_t f90)
 {
     return f0 + (f90 - f0) * pow(1.0hf - VdotH, 5.0hf);
 }
 
-// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real
+// Shading in Unreal Engine 4"].
 float16_t brdf_G_SchlickGGX(float16_t NdotX, float16_t roughness)
 {
     float16_t k = pow(roughness + 1.0hf, 2.0hf) / 8.0hf;
     return NdotX / (NdotX * (1.0hf - k) + k);
 }
 
-// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
+// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance
+// denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
 f16vec3 brdf_Spec_MaxNdotVNdotL(float16_t D, f16vec3 F, float16_t G, float16_t rawNdotV, float16_t rawNdotL)
 {
     return (D * F * G) / (4.0hf * max(rawNdotV, rawNdotL));
 }
 
-// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture, "Diffuse BRDF - Lambert"].
+// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture,
+// "Diffuse BRDF - Lambert"].
 float16_t brdf_Fd_LambertLecture(float16_t NdotL)
 {
     return NdotL;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 f16vec3 brdf_DiffuseEnergyConserve(float16_t diffuse, f16vec3 F, float16_t metalness)
 {
     return diffuse * (1.0hf - F) * (1.0hf - metalness);

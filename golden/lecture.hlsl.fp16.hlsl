@@ -29,7 +29,8 @@ half brdf_length(half3 x) { return brdf_sqrt(brdf_dot(x, x)); }
 half3 brdf_normalize(half3 x) { return x / brdf_length(x); }
 static const half brdf_PI = 3.14159265358979h;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 half brdf_D_GGX(half NdotH, half a2)
 {
     half NdotH2 = NdotH * NdotH;
@@ -37,32 +38,37 @@ half brdf_D_GGX(half NdotH, half a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 half3 brdf_F_Schlick(half VdotH, half3 f0, half f90)
 {
     return f0 + (f90 - f0) * brdf_pow(1.0h - VdotH, 5.0h);
 }
 
-// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real
+// Shading in Unreal Engine 4"].
 half brdf_G_SchlickGGX(half NdotX, half roughness)
 {
     half k = brdf_pow(roughness + 1.0h, 2.0h) / 8.0h;
     return NdotX / (NdotX * (1.0h - k) + k);
 }
 
-// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
+// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance
+// denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
 half3 brdf_Spec_MaxNdotVNdotL(half D, half3 F, half G, half rawNdotV, half rawNdotL)
 {
     return (D * F * G) / (4.0h * brdf_max(rawNdotV, rawNdotL));
 }
 
-// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture, "Diffuse BRDF - Lambert"].
+// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture,
+// "Diffuse BRDF - Lambert"].
 half brdf_Fd_LambertLecture(half NdotL)
 {
     return NdotL;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 half3 brdf_DiffuseEnergyConserve(half diffuse, half3 F, half metalness)
 {
     return diffuse * (1.0h - F) * (1.0h - metalness);

@@ -7,7 +7,8 @@
 
 static const float brdf_PI = 3.14159265358979;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float brdf_D_GGX(float NdotH, float a2)
 {
     float NdotH2 = NdotH * NdotH;
@@ -15,32 +16,37 @@ float brdf_D_GGX(float NdotH, float a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering"].
+// F_Schlick: Schlick's Fresnel approximation [Schlick 1994, "An Inexpensive BRDF Model for
+// Physically-based Rendering"].
 float3 brdf_F_Schlick(float VdotH, float3 f0, float f90)
 {
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// G_SchlickGGX: Schlick's G1 fitted to GGX, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real
+// Shading in Unreal Engine 4"].
 float brdf_G_SchlickGGX(float NdotX, float roughness)
 {
     float k = pow(roughness + 1.0, 2.0) / 8.0;
     return NdotX / (NdotX * (1.0 - k) + k);
 }
 
-// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
+// Spec_MaxNdotVNdotL: D F G / (4 max(n.v, n.l)), the lecture's guard of the Cook-Torrance
+// denominator [pbr-direct-light lecture, "Microfacet - Overall code"]; the dots are not saturated.
 float3 brdf_Spec_MaxNdotVNdotL(float D, float3 F, float G, float rawNdotV, float rawNdotL)
 {
     return (D * F * G) / (4.0 * max(rawNdotV, rawNdotL));
 }
 
-// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture, "Diffuse BRDF - Lambert"].
+// Fd_LambertLecture: Lambert as the lecture writes it, n.l with no 1/pi [pbr-direct-light lecture,
+// "Diffuse BRDF - Lambert"].
 float brdf_Fd_LambertLecture(float NdotL)
 {
     return NdotL;
 }
 
-// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving energy - Code"].
+// DiffuseEnergyConserve: diffuse * (1 - F) * (1 - metalness) [pbr-direct-light lecture, "Conserving
+// energy - Code"].
 float3 brdf_DiffuseEnergyConserve(float diffuse, float3 F, float metalness)
 {
     return diffuse * (1.0 - F) * (1.0 - metalness);

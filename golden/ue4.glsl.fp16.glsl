@@ -12,7 +12,8 @@ float16_t brdf_saturate(float16_t x) { return clamp(x, 0.0hf, 1.0hf); }
 f16vec3 brdf_saturate(f16vec3 x) { return clamp(x, 0.0hf, 1.0hf); }
 const float16_t brdf_PI = 3.14159265358979hf;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
 {
     float16_t NdotH2 = NdotH * NdotH;
@@ -20,20 +21,23 @@ float16_t brdf_D_GGX(float16_t NdotH, float16_t a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
+// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit
+// 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
 f16vec3 brdf_F_SchlickSG(float16_t VdotH, f16vec3 f0, float16_t f90)
 {
     return f0 + (f90 - f0) * exp2((-5.55473hf * VdotH - 6.98316hf) * VdotH);
 }
 
-// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r +
+// 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
 float16_t brdf_V_SchlickGGX(float16_t NdotV, float16_t NdotL, float16_t roughness)
 {
     float16_t k = pow(roughness + 1.0hf, 2.0hf) / 8.0hf;
     return 0.25hf / ((NdotV * (1.0hf - k) + k) * (NdotL * (1.0hf - k) + k));
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 f16vec3 brdf_Spec_Visibility(float16_t D, f16vec3 F, float16_t V, float16_t NdotL)
 {
     return (D * V) * F * NdotL;
@@ -45,7 +49,9 @@ float16_t brdf_Fd_Lambert(float16_t NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 f16vec3 brdf_DiffuseMetalness(float16_t diffuse, float16_t metalness)
 {
     float16_t w = diffuse * (1.0hf - metalness);

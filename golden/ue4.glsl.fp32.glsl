@@ -10,7 +10,8 @@ float brdf_saturate(float x) { return clamp(x, 0.0, 1.0); }
 vec3 brdf_saturate(vec3 x) { return clamp(x, 0.0, 1.0); }
 const float brdf_PI = 3.14159265358979;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 float brdf_D_GGX(float NdotH, float a2)
 {
     float NdotH2 = NdotH * NdotH;
@@ -18,20 +19,23 @@ float brdf_D_GGX(float NdotH, float a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
+// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit
+// 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
 vec3 brdf_F_SchlickSG(float VdotH, vec3 f0, float f90)
 {
     return f0 + (f90 - f0) * exp2((-5.55473 * VdotH - 6.98316) * VdotH);
 }
 
-// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r +
+// 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
 float brdf_V_SchlickGGX(float NdotV, float NdotL, float roughness)
 {
     float k = pow(roughness + 1.0, 2.0) / 8.0;
     return 0.25 / ((NdotV * (1.0 - k) + k) * (NdotL * (1.0 - k) + k));
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 vec3 brdf_Spec_Visibility(float D, vec3 F, float V, float NdotL)
 {
     return (D * V) * F * NdotL;
@@ -43,7 +47,9 @@ float brdf_Fd_Lambert(float NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 vec3 brdf_DiffuseMetalness(float diffuse, float metalness)
 {
     float w = diffuse * (1.0 - metalness);

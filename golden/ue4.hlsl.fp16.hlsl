@@ -34,7 +34,8 @@ half brdf_length(half3 x) { return brdf_sqrt(brdf_dot(x, x)); }
 half3 brdf_normalize(half3 x) { return x / brdf_length(x); }
 static const half brdf_PI = 3.14159265358979h;
 
-// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces"], written as in the lecture.
+// D_GGX: Trowbridge-Reitz / GGX normal distribution [Walter et al. 2007, "Microfacet Models for
+// Refraction through Rough Surfaces"], written as in the lecture.
 half brdf_D_GGX(half NdotH, half a2)
 {
     half NdotH2 = NdotH * NdotH;
@@ -42,20 +43,23 @@ half brdf_D_GGX(half NdotH, half a2)
     return a2 / (brdf_PI * denomToSquare * denomToSquare);
 }
 
-// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
+// F_SchlickSG: Schlick's Fresnel with (1 - v.h)^5 replaced by the spherical-Gaussian fit
+// 2^((-5.55473 v.h - 6.98316) v.h) [Karis 2013, "Real Shading in Unreal Engine 4"; Lagarde 2012].
 half3 brdf_F_SchlickSG(half VdotH, half3 f0, half f90)
 {
     return f0 + (f90 - f0) * brdf_exp2((-5.55473h * VdotH - 6.98316h) * VdotH);
 }
 
-// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r + 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
+// V_SchlickGGX: G_SchlickGGX(n.v) G_SchlickGGX(n.l) / (4 n.v n.l) with the dots cancelled, k = (r +
+// 1)^2 / 8 for direct light [Karis 2013, "Real Shading in Unreal Engine 4"].
 half brdf_V_SchlickGGX(half NdotV, half NdotL, half roughness)
 {
     half k = brdf_pow(roughness + 1.0h, 2.0h) / 8.0h;
     return 0.25h / ((NdotV * (1.0h - k) + k) * (NdotL * (1.0h - k) + k));
 }
 
-// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
+// Spec_Visibility: D V F n.l, with 1 / (4 n.v n.l) folded into the visibility term V = G / (4 n.v
+// n.l) [Heitz 2014; Filament; glTF 2.0 Appendix B].
 half3 brdf_Spec_Visibility(half D, half3 F, half V, half NdotL)
 {
     return (D * V) * F * NdotL;
@@ -67,7 +71,9 @@ half brdf_Fd_Lambert(half NdotL)
     return NdotL / brdf_PI;
 }
 
-// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe, dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically Based Rendering in Filament", Standard model].
+// DiffuseMetalness: diffuse (1 - metalness) with no Fresnel weight: metals have no diffuse lobe,
+// dielectrics keep all of it [Karis 2013, "Real Shading in Unreal Engine 4"; Filament, "Physically
+// Based Rendering in Filament", Standard model].
 half3 brdf_DiffuseMetalness(half diffuse, half metalness)
 {
     half w = diffuse * (1.0h - metalness);

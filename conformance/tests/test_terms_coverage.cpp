@@ -2,6 +2,7 @@
 // term template is reachable from a valid key, every axis value has rows, G and V come in
 // pairs, each value compiles in every target, and a few reference terms are checked
 // against closed forms they must satisfy.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -190,7 +191,14 @@ TEST(TermsCoverage, EveryRowWithATemplateHasItsFileNamingItsSource) {
     ASSERT_NO_THROW(text = templateText(path)) << path;
     const std::string first(text.substr(0, text.find('\n')));
     EXPECT_EQ(first.rfind("// " + std::string(row.templateName) + ": ", 0), 0u) << path << ": " << first;
-    EXPECT_NE(first.find('['), std::string::npos) << path << " names no source: " << first;
+    // The header comment (its leading // lines, wrapped at 100 columns) names the source.
+    std::string header;
+    for (size_t at = 0; at < text.size() && text.substr(at, 2) == "//";) {
+      const size_t end = std::min(text.find('\n', at), text.size());
+      header += std::string(text.substr(at, end - at)) + " ";
+      at = end + 1;
+    }
+    EXPECT_NE(header.find('['), std::string::npos) << path << " names no source: " << header;
     // The function the row calls is the one the template defines.
     EXPECT_NE(text.find(" " + std::string(row.templateName) + "("), std::string_view::npos) << path;
     // The expression calls it.

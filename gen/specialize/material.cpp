@@ -70,8 +70,10 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
       const size_t at = text.find(kMetalnessFactor);
       if (at != std::string::npos && text.find(kMetalnessFactor, at + 1) == std::string::npos) {
         text.erase(at, kMetalnessFactor.size());
-        const size_t eol = text.find('\n');
-        text.insert(eol + 1, "// Specialized: the scene fixes metalness = 0, so the factor (1 - metalness) is 1 and is left out.\n");
+        size_t afterHeader = 0;  // the line after the template's header comment
+        while (text.compare(afterHeader, 2, "//") == 0 && text.find('\n', afterHeader) != std::string::npos)
+          afterHeader = text.find('\n', afterHeader) + 1;
+        text.insert(afterHeader, "// Specialized: the scene fixes metalness = 0, so the factor (1 - metalness) is 1 and is left out.\n");
         spec.templates[path] = text;
         removed.push_back({"the factor (1.0 - metalness) of " + path,
                            "material.metalness = 0: the factor is exactly 1", "material.metalness", m.metalnessLine,
