@@ -17,6 +17,7 @@
 #include "conformance/properties/claims.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
+#include "model/precision.h"
 #include "model/error.h"
 #include "model/terms.h"
 
@@ -177,7 +178,7 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
                                                                         ? nullptr
                                                                         : &*req.includeOrigin));
   }
-  s.format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  s.format = ref::formatOf(req.precision);
   s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs);
   s.claimsNonNegative = claimsOf(s.req.key).nonNegative.claimed;
   s.result.strictDomain = req.strictDomain;
@@ -300,7 +301,7 @@ namespace {
 // Rounds a chunk to the format and hands it to every path.
 template <class Each>
 void streamChunks(const CheckRequest& req, const ProgressFn& progress, Each&& each) {
-  const ref::Format format = req.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(req.precision);
   vectors::VectorStream stream(req.selection);
   std::vector<vectors::BrdfInput> inputs(req.chunk);
   std::vector<uint8_t> category(req.chunk);
@@ -464,7 +465,7 @@ CrossResult runCross(const std::vector<CheckRequest>& requests, const std::vecto
   CrossResult out;
   if (requests.empty()) return out;
   const CheckRequest& first = requests.front();
-  const ref::Format format = first.precision == Precision::fp16 ? ref::Format::fp16 : ref::Format::fp32;
+  const ref::Format format = ref::formatOf(first.precision);
   std::vector<PathRun> paths;
   for (size_t p = 0; p < requests.size(); ++p) paths.emplace_back(requests[p], *backends[p]);
   std::vector<std::vector<float>> outputs(paths.size(), std::vector<float>(first.chunk * vectors::kOutputFloats));

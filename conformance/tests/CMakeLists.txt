@@ -77,6 +77,14 @@ if(BRDFGEN_VENDORED_BUILD_TEST)
                        SKIP_REGULAR_EXPRESSION "ConsumerProject: SKIPPED")
 endif()
 
+# The written style (CONTRIBUTING.md, cmake/check_style.cmake): C++ as clang-format 14 leaves it
+# (skipped without clang-format), template comment lines within 100 columns.
+add_test(NAME CodeFormat COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODE=format
+                                 -P ${PROJECT_SOURCE_DIR}/cmake/check_style.cmake)
+set_tests_properties(CodeFormat PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME TemplateLineLength COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODE=templates
+                                         -P ${PROJECT_SOURCE_DIR}/cmake/check_style.cmake)
+
 # The layers point down (cmake/check_layers.cmake): on this tree it passes; on a copy of model/
 # given one include from conformance/ it must fail and name the file and line.
 add_test(NAME Layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
