@@ -135,6 +135,14 @@ double minimumRoughness(const TermPlan& plan, const VariantKey& key) {
 
 namespace {
 
+// The plan clamp=auto probes: the key's own NDF and remap, r fed directly, no dclamp.
+TermPlan probePlan(const VariantKey& key, VariantKey& probe) {
+  probe = key;
+  probe[Axis::clamp] = {"auto", 0.0};  // a placeholder: the probe feeds r itself
+  probe[Axis::dclamp] = {"none", std::nullopt};  // the bound is the NDF's own (memoized per ndf, remap)
+  return planFor(probe);
+}
+
 double derivedMinimumRoughness(const VariantKey& key, Precision precision) {
   static std::mutex mutex;
   static std::map<std::tuple<std::string, std::string, Precision>, double> memo;
@@ -143,10 +151,8 @@ double derivedMinimumRoughness(const VariantKey& key, Precision precision) {
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = memo.find(id); it != memo.end()) return it->second;
   }
-  VariantKey probe = key;
-  probe[Axis::clamp].param = 0.0;  // a placeholder: the probe feeds r itself
-  probe[Axis::dclamp] = {"none", std::nullopt};  // the bound is the NDF's own (memoized per ndf, remap)
-  const TermPlan plan = planFor(probe);
+  VariantKey probe;
+  const TermPlan plan = probePlan(key, probe);
   const double r = precision == Precision::fp16 ? ref::minimumRoughness<ref::Format::fp16>(plan, probe)
                                                 : ref::minimumRoughness<ref::Format::fp32>(plan, probe);
   std::lock_guard<std::mutex> lock(mutex);
@@ -155,6 +161,13 @@ double derivedMinimumRoughness(const VariantKey& key, Precision precision) {
 }
 
 }  // namespace
+
+bool autoClampHolds(const VariantKey& key, Precision precision, double r) {
+  VariantKey probe;
+  const TermPlan plan = probePlan(key, probe);
+  return precision == Precision::fp16 ? ref::acceptable<ref::Format::fp16>(plan, probe, r)
+                                      : ref::acceptable<ref::Format::fp32>(plan, probe, r);
+}
 
 VariantKey resolvedFor(const VariantKey& key, Precision precision) {
   VariantKey out = key;

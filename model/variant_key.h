@@ -66,6 +66,11 @@ bool isResolved(const VariantKey& key);
 // The key with every derived number filled in for `precision` (other keys unchanged).
 // The emitter and the reference must both see the resolved key.
 VariantKey resolvedFor(const VariantKey& key, Precision precision);
+// clamp=auto's criterion at one roughness r (a value of `precision`'s format): the key's D
+// (its NDF and remap, no dclamp) is finite at every probed n.h and nonzero at the peak when
+// every operation rounds to nearest and subnormals flush to zero. resolvedFor picks the
+// smallest r at which it holds (and at every probed r above).
+bool autoClampHolds(const VariantKey& key, Precision precision, double r);
 // Comment lines (without "// ") explaining each derived number of a resolved key: the
 // value, and why. Empty when the key has none.
 std::vector<std::string> derivationNotes(const VariantKey& resolved, Precision precision);
