@@ -77,6 +77,10 @@ std::string expandAssembly(std::string_view text, const TermPlan& plan, const Va
 
 }  // namespace
 
+std::string_view helperText(Language lang, std::string_view helper) {
+  return templateText("helpers/" + std::string(name(lang)) + "/" + std::string(helper) + ".tmpl");
+}
+
 std::string spell(std::string_view text, const Syntax& syntax, bool typesOnly) {
   std::string out;
   out.reserve(text.size() + text.size() / 4);
@@ -211,8 +215,8 @@ Emitted emitInclude(const VariantKey& requested, const EmitOptions& options) {
   std::vector<std::string> used(helpers.size());
   std::string callers = body;
   for (size_t i = helpers.size(); i-- > 0;) {
-    if (!containsWord(callers, helpers[i].name)) continue;
-    used[i] = spell(helpers[i].text, syntax, /*typesOnly=*/true);
+    if (!containsWord(callers, helpers[i])) continue;
+    used[i] = spell(helperText(syntax.language(), helpers[i]), syntax, /*typesOnly=*/true);
     callers += used[i];
   }
   for (const auto& text : used) out += text;

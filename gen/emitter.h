@@ -50,6 +50,10 @@ Emitted emitInclude(const VariantKey& key, const EmitOptions& options);
 // helpers, which call the target's builtins by their real names).
 std::string spell(std::string_view text, const Syntax& syntax, bool typesOnly = false);
 
+// The text of one of Syntax::helpers(), in neutral vocabulary: the template
+// templates/helpers/<language>/<helper>.tmpl (vocabulary.def says which words are helpers).
+std::string_view helperText(Language lang, std::string_view helper);
+
 // A double as a float literal of the target ("0.045", "1e-07", "2.0").
 std::string floatLiteral(double value, const Syntax& syntax);
 // The same in the neutral vocabulary of templates ("0.045", "2.0").

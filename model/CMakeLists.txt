@@ -1,7 +1,8 @@
 # The bottom layer: what the generator and the checker share. The variant key and its presets,
-# the one table of terms (terms.def) and its plan, the template vocabulary's spelling (syntax),
-# the equivalent spellings, clamp=auto's derivation, and the reference model (math.h, format.h,
-# interval.h, brdf_direct.h, brdf_shade.h) whose term bodies are the templates themselves.
+# the one table of terms (terms.def) and its plan, the template vocabulary (vocabulary.def) and
+# its spelling (syntax), the equivalent spellings, clamp=auto's derivation, and the reference
+# model (math.h, format.h, interval.h, brdf_direct.h, brdf_shade.h) whose term bodies are the
+# templates themselves.
 # It includes nothing from gen/, conformance/ or cli/ (the Layering test checks it).
 file(GLOB_RECURSE BRDFGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${BRDFGEN_TEMPLATE_DIR}/*.tmpl)
 # The term templates as C++ for the reference (brdf_direct.h's Terms<real>): a term's body is
@@ -21,6 +22,7 @@ add_library(brdfgen_model STATIC
   syntax.cpp
   terms.cpp
   variant_key.cpp
+  vocabulary.cpp
   ${BRDFGEN_REFERENCE_TERMS})
 target_include_directories(brdfgen_model PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(brdfgen_model PUBLIC fmt::fmt)

@@ -15,6 +15,7 @@
 #include "model/format.h"
 #include "model/terms.h"
 #include "model/variant_key.h"
+#include "model/vocabulary_check.h"
 
 namespace brdfgen {
 namespace ref {
@@ -49,7 +50,12 @@ struct Nearest {
   friend Nearest log2(Nearest x) { return std::log2(x.v); }
   friend Nearest pow(Nearest x, Nearest y) { return std::pow(x.v, y.v); }
   friend Nearest dot(const Vec3<Nearest>& a, const Vec3<Nearest>& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+  // mix as the SPIR-V spec defines it, x (1 - a) + y a, each operation rounded (no D calls it)
+  friend Nearest mix(Nearest x, Nearest y, Nearest a) { return x * (Nearest(1.0) - a) + y * a; }
 };
+// Every word of model/vocabulary.def (the vector ones from math.h's templates over Nearest).
+static_assert(definesVocabulary<Nearest<Format::fp32>>());
+static_assert(definesVocabulary<Nearest<Format::fp16>>());
 
 // The slots alpha, a2 and D of `plan` for one roughness r and one half vector h = (s, 0, c)
 // around n = (0, 0, 1), with n.h = c.

@@ -1,7 +1,7 @@
 // Everything that differs between the shading languages and precisions lives here,
 // in the spirit of MaterialX's Syntax classes: templates are written once, in a neutral
-// vocabulary (real, real3, saturate, mix, rsqrt, PI, plain float literals), and the
-// Syntax spells each word for the target.
+// vocabulary (real, real3, saturate, mix, rsqrt, PI, plain float literals: the table
+// model/vocabulary.def), and the Syntax spells each word for the target.
 #pragma once
 #include <string>
 #include <string_view>
@@ -34,14 +34,12 @@ class Syntax {
   // Lines the include needs before anything else (extensions).
   std::string prelude() const;
 
-  // Helper functions the target needs to spell the vocabulary (GLSL's saturate; HLSL fp16's
-  // 16-bit intrinsics). A helper is emitted only when the include calls it.
-  struct Helper {
-    std::string name;  // e.g. "brdf_saturate"
-    std::string text;  // its definitions (all overloads), in neutral vocabulary
-  };
-  // In dependency order: a helper only calls helpers listed before it.
-  std::vector<Helper> helpers() const;
+  // The helper functions the target calls to spell the vocabulary (GLSL's brdf_saturate; HLSL
+  // fp16's 16-bit intrinsics): the spellings `brdf_...` of vocabulary.def's functions, in its
+  // row order, which is dependency order (a helper only calls helpers listed before it). Their
+  // text is a template, templates/helpers/<language>/<name>.tmpl (read by the emitter); the
+  // emitter emits a helper only when the include calls it.
+  std::vector<std::string_view> helpers() const;
 
  private:
   Language lang_;

@@ -1,17 +1,21 @@
 // The specializer's folding evaluator: a slot expression's value over the scene's domain in
 // format F, as an interval (what any conforming device may compute, model/
 // interval.h) and, when every input is a constant, the value a round-to-nearest device
-// computes. It takes out, in place, every clamp (max, min, clamp, saturate) whose operand the
-// interval keeps inside the clamp's bounds, and records each one.
+// computes. It takes out, in place, every clamp (the `clamp` rows of model/vocabulary.def:
+// max, min, clamp, saturate) whose operand the interval keeps inside the clamp's bounds, and
+// records each one; the other functions of reals are folded through the table.
 #pragma once
 #include <cmath>
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "model/format.h"
 #include "model/interval.h"
+#include "model/vocabulary_check.h"
 #include "gen/specialize/expr.h"
 
 namespace brdfgen::specializer {
@@ -34,6 +38,40 @@ template <Format F>
 double near(double x) {
   return ref::roundNearest(x, F);
 }
+
+// The value a device computes with every operation rounded to nearest in F (no flush): + - *
+// / exact in double, then rounded; the functions a correctly rounded stand-in; the clamps
+// exact; mix and the vector functions through their expansion. The folding evaluator's scalar
+// (a Val's step): it defines every word of model/vocabulary.def (the static_assert below).
+template <Format F>
+struct Stepped {
+  double v = 0;
+  Stepped(double x) : v(x) {}  // NOLINT: literals convert, as in the shader
+  friend Stepped operator+(Stepped a, Stepped b) { return near<F>(a.v + b.v); }
+  friend Stepped operator-(Stepped a, Stepped b) { return near<F>(a.v - b.v); }
+  friend Stepped operator*(Stepped a, Stepped b) { return near<F>(a.v * b.v); }
+  friend Stepped operator/(Stepped a, Stepped b) { return near<F>(a.v / b.v); }
+  friend Stepped operator-(Stepped a) { return -a.v; }
+  friend Stepped max(Stepped a, Stepped b) { return std::fmax(a.v, b.v); }
+  friend Stepped min(Stepped a, Stepped b) { return std::fmin(a.v, b.v); }
+  friend Stepped clamp(Stepped x, Stepped lo, Stepped hi) { return std::fmin(std::fmax(x.v, lo.v), hi.v); }
+  friend Stepped saturate(Stepped x) { return std::fmin(std::fmax(x.v, 0.0), 1.0); }
+  friend Stepped abs(Stepped x) { return near<F>(std::fabs(x.v)); }
+  friend Stepped sqrt(Stepped x) { return near<F>(std::sqrt(x.v)); }
+  friend Stepped rsqrt(Stepped x) { return near<F>(1.0 / std::sqrt(x.v)); }
+  friend Stepped exp(Stepped x) { return near<F>(std::exp(x.v)); }
+  friend Stepped exp2(Stepped x) { return near<F>(std::exp2(x.v)); }
+  friend Stepped log(Stepped x) { return near<F>(std::log(x.v)); }
+  friend Stepped log2(Stepped x) { return near<F>(std::log2(x.v)); }
+  friend Stepped pow(Stepped x, Stepped y) { return near<F>(std::pow(x.v, y.v)); }
+  // x (1 - a) + y a, as the SPIR-V spec defines mix
+  friend Stepped mix(Stepped x, Stepped y, Stepped a) { return x * (Stepped(1.0) - a) + y * a; }
+  friend Stepped dot(const ref::Vec3<Stepped>& a, const ref::Vec3<Stepped>& b) {
+    return (a.x * b.x + a.y * b.y) + a.z * b.z;
+  }
+};
+static_assert(ref::definesVocabulary<Stepped<Format::fp32>>());
+static_assert(ref::definesVocabulary<Stepped<Format::fp16>>());
 
 template <Format F>
 Val<F> point(double v) {
@@ -95,6 +133,9 @@ class Evaluator {
   }
 
  private:
+  // The calls of the vocabulary (model/vocabulary.def): a clamp row through its take-out rule
+  // clamp_<word> below, a function row of reals folded by fold(), every other call (a term
+  // function, a vector, a type) not evaluated.
   std::optional<Val<F>> call(Expr& e) {
     const std::string& f = e.text;
     std::vector<Val<F>> a;
@@ -105,62 +146,90 @@ class Evaluator {
     }
     bool constant = true;
     for (const auto& v : a) constant = constant && v.constant;
-    auto unary = [&](auto ivf, auto df) -> std::optional<Val<F>> {
-      if (a.size() != 1) return std::nullopt;
-      return Val<F>{ivf(a[0].iv), near<F>(df(a[0].step)), constant};
-    };
-    // A clamp whose operand the interval keeps inside its bounds is the operand itself. A
-    // bound of 0 needs the operand strictly inside, so a -0 can never come out as +0.
-    auto inactiveBelow = [](const Interval<F>& x, const Interval<F>& lo) {
-      return !x.nan && !lo.nan && x.lo >= lo.hi && (lo.hi != 0 || x.lo > 0);
-    };
-    auto inactiveAbove = [](const Interval<F>& x, const Interval<F>& hi) {
-      return !x.nan && !hi.nan && x.hi <= hi.lo && (hi.lo != 0 || x.hi < 0);
-    };
-    auto takeOut = [&](size_t operand) -> std::optional<Val<F>> {
-      drops_.push_back({print(e), print(e.kids[operand]), a[operand].iv.lo, a[operand].iv.hi});
-      Val<F> v = a[operand];
-      Expr keep = std::move(e.kids[operand]);
-      e = std::move(keep);
-      return v;
-    };
-    if ((f == "max" || f == "min") && a.size() == 2) {
-      const bool isMax = f == "max";
-      for (size_t x = 0; x < 2; ++x) {
-        const size_t c = 1 - x;
-        if (!a[c].constant || a[x].constant) continue;
-        if (isMax ? inactiveBelow(a[x].iv, a[c].iv) : inactiveAbove(a[x].iv, a[c].iv)) return takeOut(x);
-      }
-      return Val<F>{isMax ? ref::max(a[0].iv, a[1].iv) : ref::min(a[0].iv, a[1].iv),
-                    isMax ? std::fmax(a[0].step, a[1].step) : std::fmin(a[0].step, a[1].step), constant};
+    using real = Real;  // the signatures of vocabulary.def, read by fold()
+    using real3 = ref::Vec3<Real>;
+#define BRDF_WORD(kind, word, signature, ...) BRDF_EVALUATOR_##kind(word, signature)
+#define BRDF_EVALUATOR_type(word, signature)
+#define BRDF_EVALUATOR_constant(word, signature)
+#define BRDF_EVALUATOR_clamp(word, signature) \
+  if (f == #word) return clamp_##word(e, a, constant);
+#define BRDF_EVALUATOR_function(word, signature)                                                  \
+  if (f == #word)                                                                                 \
+    return fold(Signature<signature>{}, a, constant, [](const auto&... x) {                       \
+      using ref::word;                                                                            \
+      return word(x...);                                                                          \
+    });
+#include "model/vocabulary.def"
+#undef BRDF_WORD
+#undef BRDF_EVALUATOR_type
+#undef BRDF_EVALUATOR_constant
+#undef BRDF_EVALUATOR_clamp
+#undef BRDF_EVALUATOR_function
+    return std::nullopt;  // a term function or a type: not evaluated
+  }
+
+  struct Real {};  // the scalar of a signature
+  template <class S>
+  struct Signature {};
+  // A function of reals: its interval from the word's Interval<F> implementation, its value
+  // from Stepped<F>'s (each operation rounded to nearest). Another arity, or a function of
+  // vectors: not evaluated.
+  template <class R, class... A, class Fn>
+  static std::optional<Val<F>> fold(Signature<R(A...)>, const std::vector<Val<F>>& a, bool constant, Fn fn) {
+    if constexpr ((std::is_same_v<R, Real> && ... && std::is_same_v<A, Real>)) {
+      if (a.size() != sizeof...(A)) return std::nullopt;
+      return [&]<size_t... I>(std::index_sequence<I...>) {
+        return Val<F>{fn(a[I].iv...), fn(Stepped<F>(a[I].step)...).v, constant};
+      }(std::index_sequence_for<A...>{});
+    } else {
+      return std::nullopt;
     }
-    if (f == "clamp" && a.size() == 3) {
-      if (!a[0].constant && a[1].constant && a[2].constant && inactiveBelow(a[0].iv, a[1].iv) &&
-          inactiveAbove(a[0].iv, a[2].iv))
-        return takeOut(0);
-      return Val<F>{ref::clamp(a[0].iv, a[1].iv, a[2].iv), std::fmin(std::fmax(a[0].step, a[1].step), a[2].step),
-                    constant};
+  }
+
+  // A clamp whose operand the interval keeps inside its bounds is the operand itself. A
+  // bound of 0 needs the operand strictly inside, so a -0 can never come out as +0.
+  static bool inactiveBelow(const Interval<F>& x, const Interval<F>& lo) {
+    return !x.nan && !lo.nan && x.lo >= lo.hi && (lo.hi != 0 || x.lo > 0);
+  }
+  static bool inactiveAbove(const Interval<F>& x, const Interval<F>& hi) {
+    return !x.nan && !hi.nan && x.hi <= hi.lo && (hi.lo != 0 || x.hi < 0);
+  }
+  std::optional<Val<F>> takeOut(Expr& e, const std::vector<Val<F>>& a, size_t operand) {
+    drops_.push_back({print(e), print(e.kids[operand]), a[operand].iv.lo, a[operand].iv.hi});
+    Val<F> v = a[operand];
+    Expr keep = std::move(e.kids[operand]);
+    e = std::move(keep);
+    return v;
+  }
+  std::optional<Val<F>> maxOrMin(Expr& e, const std::vector<Val<F>>& a, bool constant, bool isMax) {
+    if (a.size() != 2) return std::nullopt;
+    for (size_t x = 0; x < 2; ++x) {
+      const size_t c = 1 - x;
+      if (!a[c].constant || a[x].constant) continue;
+      if (isMax ? inactiveBelow(a[x].iv, a[c].iv) : inactiveAbove(a[x].iv, a[c].iv)) return takeOut(e, a, x);
     }
-    if (f == "saturate" && a.size() == 1) {
-      if (!a[0].constant && inactiveBelow(a[0].iv, Interval<F>(0.0)) && inactiveAbove(a[0].iv, Interval<F>(1.0)))
-        return takeOut(0);
-      return Val<F>{ref::saturate(a[0].iv), std::fmin(std::fmax(a[0].step, 0.0), 1.0), constant};
-    }
-    if (f == "abs") return unary([](auto x) { return ref::abs(x); }, [](double x) { return std::fabs(x); });
-    if (f == "sqrt") return unary([](auto x) { return ref::sqrt(x); }, [](double x) { return std::sqrt(x); });
-    if (f == "rsqrt") return unary([](auto x) { return ref::rsqrt(x); }, [](double x) { return 1.0 / std::sqrt(x); });
-    if (f == "exp") return unary([](auto x) { return ref::exp(x); }, [](double x) { return std::exp(x); });
-    if (f == "exp2") return unary([](auto x) { return ref::exp2(x); }, [](double x) { return std::exp2(x); });
-    if (f == "log") return unary([](auto x) { return ref::log(x); }, [](double x) { return std::log(x); });
-    if (f == "log2") return unary([](auto x) { return ref::log2(x); }, [](double x) { return std::log2(x); });
-    if (f == "pow" && a.size() == 2)
-      return Val<F>{ref::pow(a[0].iv, a[1].iv), near<F>(std::pow(a[0].step, a[1].step)), constant};
-    if (f == "mix" && a.size() == 3) {
-      const double t = a[2].step;
-      return Val<F>{ref::mix(a[0].iv, a[1].iv, a[2].iv),
-                    near<F>(near<F>(a[0].step * near<F>(1.0 - t)) + near<F>(a[1].step * t)), constant};
-    }
-    return std::nullopt;  // a term function or a vector: not evaluated
+    return Val<F>{isMax ? ref::max(a[0].iv, a[1].iv) : ref::min(a[0].iv, a[1].iv),
+                  isMax ? std::fmax(a[0].step, a[1].step) : std::fmin(a[0].step, a[1].step), constant};
+  }
+  std::optional<Val<F>> clamp_max(Expr& e, const std::vector<Val<F>>& a, bool constant) {
+    return maxOrMin(e, a, constant, true);
+  }
+  std::optional<Val<F>> clamp_min(Expr& e, const std::vector<Val<F>>& a, bool constant) {
+    return maxOrMin(e, a, constant, false);
+  }
+  std::optional<Val<F>> clamp_clamp(Expr& e, const std::vector<Val<F>>& a, bool constant) {
+    if (a.size() != 3) return std::nullopt;
+    if (!a[0].constant && a[1].constant && a[2].constant && inactiveBelow(a[0].iv, a[1].iv) &&
+        inactiveAbove(a[0].iv, a[2].iv))
+      return takeOut(e, a, 0);
+    return Val<F>{ref::clamp(a[0].iv, a[1].iv, a[2].iv), std::fmin(std::fmax(a[0].step, a[1].step), a[2].step),
+                  constant};
+  }
+  std::optional<Val<F>> clamp_saturate(Expr& e, const std::vector<Val<F>>& a, bool constant) {
+    if (a.size() != 1) return std::nullopt;
+    if (!a[0].constant && inactiveBelow(a[0].iv, Interval<F>(0.0)) && inactiveAbove(a[0].iv, Interval<F>(1.0)))
+      return takeOut(e, a, 0);
+    return Val<F>{ref::saturate(a[0].iv), std::fmin(std::fmax(a[0].step, 0.0), 1.0), constant};
   }
 
   const std::map<std::string, Val<F>>& env_;

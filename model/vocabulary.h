@@ -1,0 +1,31 @@
+// The template vocabulary (model/vocabulary.def) as data: each word's kind, signature, its
+// spelling in the four targets and why a target spells it as it does. Syntax::identifier and
+// Syntax::helpers read it; docs/architecture.md's table is checked against it.
+#pragma once
+#include <array>
+#include <span>
+#include <string_view>
+
+namespace brdfgen {
+
+enum class WordKind { type, constant, function, clamp };
+
+struct VocabularyWord {
+  WordKind kind;
+  std::string_view word;
+  std::string_view signature;  // "real(real, real)"; a constant's type; "NONE" for a type
+  std::array<std::string_view, 4> spelling;  // glsl fp32, glsl fp16, hlsl fp32, hlsl fp16
+  std::string_view reason;
+  // A function spelled brdf_... in a target calls the helper of that name
+  // (templates/helpers/<language>/<spelling>.tmpl).
+  bool helperIn(size_t target) const {
+    return (kind == WordKind::function || kind == WordKind::clamp) && spelling[target].starts_with("brdf_");
+  }
+};
+
+// The rows of vocabulary.def, in order.
+std::span<const VocabularyWord> vocabulary();
+
+std::string_view name(WordKind);
+
+}  // namespace brdfgen
