@@ -41,7 +41,7 @@ struct Locals {
 
 // Every term template as a member function of Terms<real>, real = double, Interval<F> or
 // any scalar with the template vocabulary (model/auto_clamp.cpp's Nearest<F>). The
-// vocabulary (dot, saturate, rsqrt, ...) is math.h's and interval.h's; PI is the include's
+// vocabulary (model/vocabulary.def) is math.h's and interval.h's; PI is the include's
 // brdf_PI, the literal 3.14159265358979 rounded to real, as the shader declares it.
 // The data members are brdf_direct's inputs and locals, the names terms.def's expressions
 // read: row() computes one row's slot from them, as the shader's line does.

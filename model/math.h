@@ -1,5 +1,5 @@
-// The shader vocabulary in C++ (real, real3, dot, normalize, saturate, mix, pow, ...) so
-// that the reference functions read like their templates. Scalars are `double` here, or
+// The shader vocabulary (model/vocabulary.def: real, real3, dot, normalize, saturate, mix,
+// pow, ...) in C++, so that the reference functions read like their templates. Scalars are `double` here, or
 // Interval<F> (interval.h) for the tolerance model; vector functions are written once in
 // terms of the scalar ones, the way the Vulkan precision rules define them ("inherited
 // from" their expansion).
