@@ -1,34 +1,14 @@
-#include "model/vocabulary.h"
-
+// Every scalar type of the reference defines every word of model/vocabulary.def
+// (model/vocabulary_check.h): double (model/math.h) and Interval<F> for each format
+// (model/interval.h). Nearest<F> is checked in model/auto_clamp.cpp, the specializer's
+// Stepped<F> in gen/specialize/evaluator.h.
 #include "model/interval.h"
 #include "model/vocabulary_check.h"
 
-namespace brdfgen {
+namespace brdfgen::ref {
 
-namespace {
-constexpr VocabularyWord kWords[] = {
-#define BRDF_WORD(kind, word, signature, glsl32, glsl16, hlsl32, hlsl16, reason) \
-  {WordKind::kind, #word, #signature, {glsl32, glsl16, hlsl32, hlsl16}, reason},
-#include "model/vocabulary.def"
-#undef BRDF_WORD
-};
-}  // namespace
+static_assert(definesVocabulary<double>());
+static_assert(definesVocabulary<Interval<Format::fp32>>());
+static_assert(definesVocabulary<Interval<Format::fp16>>());
 
-std::span<const VocabularyWord> vocabulary() { return kWords; }
-
-std::string_view name(WordKind k) {
-  switch (k) {
-    case WordKind::type: return "type";
-    case WordKind::constant: return "constant";
-    case WordKind::function: return "function";
-    case WordKind::clamp: return "clamp";
-  }
-  return "?";
-}
-
-// Every scalar type of the reference defines every word (model/vocabulary_check.h).
-static_assert(ref::definesVocabulary<double>());
-static_assert(ref::definesVocabulary<ref::Interval<ref::Format::fp32>>());
-static_assert(ref::definesVocabulary<ref::Interval<ref::Format::fp16>>());
-
-}  // namespace brdfgen
+}  // namespace brdfgen::ref

@@ -1,6 +1,7 @@
 // The template vocabulary (model/vocabulary.def) as data: each word's kind, signature, its
 // spelling in the four targets and why a target spells it as it does. Syntax::identifier and
-// Syntax::helpers read it; docs/architecture.md's table is checked against it.
+// Syntax::helpers read it; docs/architecture.md's table is checked against it. (The
+// compile-time checks of the scalar types: model/vocabulary_check.h, model/vocabulary.cpp.)
 #pragma once
 #include <array>
 #include <span>
@@ -24,8 +25,22 @@ struct VocabularyWord {
 };
 
 // The rows of vocabulary.def, in order.
-std::span<const VocabularyWord> vocabulary();
+inline constexpr VocabularyWord kVocabulary[] = {
+#define BRDF_WORD(kind, word, signature, glsl32, glsl16, hlsl32, hlsl16, reason) \
+  {WordKind::kind, #word, #signature, {glsl32, glsl16, hlsl32, hlsl16}, reason},
+#include "model/vocabulary.def"
+#undef BRDF_WORD
+};
+inline std::span<const VocabularyWord> vocabulary() { return kVocabulary; }
 
-std::string_view name(WordKind);
+inline std::string_view name(WordKind k) {
+  switch (k) {
+    case WordKind::type: return "type";
+    case WordKind::constant: return "constant";
+    case WordKind::function: return "function";
+    case WordKind::clamp: return "clamp";
+  }
+  return "?";
+}
 
 }  // namespace brdfgen
