@@ -57,9 +57,15 @@ TEST(VocabularyTable, WordsAreUniqueAndEveryFunctionHasASignature) {
   std::set<std::string_view> words;
   for (const VocabularyWord& w : vocabulary()) {
     EXPECT_TRUE(words.insert(w.word).second) << w.word << " has two rows";
-    if (w.kind == WordKind::function || w.kind == WordKind::clamp) EXPECT_NE(w.signature.find('('), w.signature.npos);
-    for (size_t t = 0; t < 4; ++t)
-      if (w.spelling[t].starts_with("brdf_") && !w.helperIn(t)) EXPECT_EQ(w.kind, WordKind::constant) << w.word;
+    if (w.kind == WordKind::function || w.kind == WordKind::clamp) {
+      EXPECT_NE(w.signature.find('('), w.signature.npos) << w.word;
+    }
+    for (size_t t = 0; t < 4; ++t) {
+      // a brdf_ spelling that is no helper is the include's own global (brdf_PI)
+      if (w.spelling[t].starts_with("brdf_") && !w.helperIn(t)) {
+        EXPECT_EQ(w.kind, WordKind::constant) << w.word;
+      }
+    }
   }
   EXPECT_GE(words.size(), 22u);
 }
@@ -84,8 +90,11 @@ TEST(VocabularyTable, HelpersAreTemplatesInDependencyOrder) {
               << path << " calls " << helpers[later] << ", listed after it in vocabulary.def";
       }
     }
-  for (std::string_view n : templateNames())
-    if (n.starts_with("helpers/")) EXPECT_TRUE(used.count(std::string(n))) << n << " is no target's helper";
+  for (std::string_view n : templateNames()) {
+    if (n.starts_with("helpers/")) {
+      EXPECT_TRUE(used.count(std::string(n))) << n << " is no target's helper";
+    }
+  }
   EXPECT_EQ(used.size(), 18u);  // GLSL's saturate, HLSL fp16's 17
 }
 
