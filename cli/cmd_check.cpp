@@ -8,19 +8,19 @@
 #include <map>
 #include <sstream>
 
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/pipeline_cache.h"
+#include "cli/progress.h"
+#include "cli/shard.h"
 #include "conformance/backends/select.h"
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/explain.h"
 #include "conformance/junit.h"
 #include "conformance/sweep.h"
-#include "cli/commands.h"
-#include "cli/options.h"
-#include "cli/pipeline_cache.h"
-#include "cli/progress.h"
-#include "cli/shard.h"
-#include "model/error.h"
 #include "gen/io.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
@@ -107,14 +107,16 @@ bool warningsFailForInclude(const CheckOptions& o, const Selected& s, conformanc
   const auto r = conformance::runCheck(own, backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
   bar.finish();
   if (r.total.warn == 0 && r.total.fail == 0) {
-    fmt::print("include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
-               "your include counts as a failure (--lenient: warnings pass)\n",
-               s.label());
+    fmt::print(
+        "include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
+        "your include counts as a failure (--lenient: warnings pass)\n",
+        s.label());
     return true;
   }
-  fmt::print("include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
-             "stay warnings\n",
-             s.label(), r.total.warn, r.total.fail);
+  fmt::print(
+      "include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
+      "stay warnings\n",
+      s.label(), r.total.warn, r.total.fail);
   return false;
 }
 
@@ -127,7 +129,8 @@ bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& ba
                                                            requestFor(o, s, api, include, Stage::fragment)};
   const std::vector<std::string> names = {"compute shader", "fragment shader"};
   Progress bar(fmt::format("{} [{}, {}] compute vs fragment", s.label(), name(s.lang), name(s.precision)));
-  const auto cross = conformance::runCross(requests, {&backend, &backend}, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+  const auto cross =
+      conformance::runCross(requests, {&backend, &backend}, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
   bar.finish();
   fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}, {}] compute vs fragment stage\n  variant {}",
                                                              s.label(), name(s.lang), name(s.precision), s.key.str()),
@@ -136,7 +139,8 @@ bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& ba
   if (apart > 0) {
     std::string where;
     for (const auto& [category, ulps] : cross.maxDisagreementUlps)
-      if (ulps > 0 && category != "all") where += fmt::format("{}{} ({:.1f} ulp)", where.empty() ? "" : ", ", category, ulps);
+      if (ulps > 0 && category != "all")
+        where += fmt::format("{}{} ({:.1f} ulp)", where.empty() ? "" : ", ", category, ulps);
     fmt::print("  the stages disagree in: {} (each stage is judged against the reference above)\n", where);
   } else {
     fmt::print("  the stages agree bit for bit on every vector\n");
@@ -168,7 +172,8 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
       junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
-      skipped.push_back(fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
+      skipped.push_back(
+          fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
       continue;
     }
     if (stages.size() > 1) {
@@ -179,11 +184,11 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     if (!include.empty()) req.warnIsFail = warningsFailForInclude(o, s, api, *backend, stages[0]);
     const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
     Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
-    const auto result = conformance::runCheck(req, *backend,
-                                              [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+    const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
     const auto reportStart = std::chrono::steady_clock::now();
-    if (stages[0] != Stage::compute) fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
+    if (stages[0] != Stage::compute)
+      fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
     fmt::print("{}", conformance::formatCheckTable(result));
     if (!result.passed()) {
       fmt::print("{}", conformance::formatFailures(result));
@@ -192,11 +197,12 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     }
     if (o.timing) {
       const double report = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStart).count();
-      fmt::print("  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device), "
-                 "report {:.3f} s; wall {:.3f} s\n",
-                 result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
-                 result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, report,
-                 result.wallSeconds + report);
+      fmt::print(
+          "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device), "
+          "report {:.3f} s; wall {:.3f} s\n",
+          result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
+          result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, report,
+          result.wallSeconds + report);
     }
     fmt::print("\n");
     allPassed = allPassed && result.passed();
@@ -254,7 +260,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
       Selected s = sel;
       s.lang = p.lang;
       std::string why = unavailable.count(p.backend) ? unavailable[p.backend]
-                                                      : whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision);
+                                                     : whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision);
       if (!why.empty()) {
         skipped.push_back(p.name + ": " + why);
         junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, p.backend, selectionOf(o), why);
@@ -268,9 +274,9 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     Progress bar(fmt::format("{} [{}] across paths", sel.label(), name(sel.precision)));
     const auto cross = conformance::runCross(requests, devices, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
-    fmt::print("{}", conformance::formatCrossTable(
-                         fmt::format("{} [{}] across paths\n  variant {}", sel.label(), name(sel.precision), sel.key.str()),
-                         cross, names, skipped));
+    fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}] across paths\n  variant {}", sel.label(),
+                                                               name(sel.precision), sel.key.str()),
+                                                   cross, names, skipped));
     for (size_t p = 0; p < cross.paths.size(); ++p) {
       if (!cross.paths[p].passed()) fmt::print("  {}:\n{}", names[p], conformance::formatFailures(cross.paths[p]));
       allPassed = allPassed && cross.paths[p].passed();
@@ -329,7 +335,9 @@ PipelineCost measurePipelineCost(const CheckOptions& o, const conformance::Sweep
   return cost;
 }
 
-std::string targetName(const conformance::SweepTarget& t) { return fmt::format("{} {}", name(t.lang), name(t.precision)); }
+std::string targetName(const conformance::SweepTarget& t) {
+  return fmt::format("{} {}", name(t.lang), name(t.precision));
+}
 
 // --full / --limit N: every (key, target) checked on several threads; the rate and the
 // projected time for the whole key space, cold and warm; --shard I/N takes every N-th key.
@@ -342,7 +350,7 @@ int checkKeySpace(const CheckOptions& o) {
   const std::vector<VariantKey> selected = keySpace(o.full, o.limit, o.keySeed, what);
   conformance::SweepRequest req;
   req.keys = shard ? shardKeys(selected, *shard) : selected;  // before any device work: bad input first
-  PipelineCacheDir cache(o.pipelineCache);  // before the Vulkan instance exists
+  PipelineCacheDir cache(o.pipelineCache);                    // before the Vulkan instance exists
   auto backend = backends::openBackend(o.backend, o.device);
   cache.load(backend->device());
   req.api = conformance::apiOf(o.backend);
@@ -400,10 +408,11 @@ int checkKeySpace(const CheckOptions& o) {
   if (r.failed + r.errors > shown)
     fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - shown);
   const double perMinute = r.checksPerMinute(), keysPerMinute = perMinute / req.targets.size();
-  fmt::print("checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
-             "could not run\n",
-             req.keys.size(), req.targets.size(), r.checks, r.vectors, r.threads, formatDuration(r.seconds), r.passed,
-             r.failed, r.errors);
+  fmt::print(
+      "checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
+      "could not run\n",
+      req.keys.size(), req.targets.size(), r.checks, r.vectors, r.threads, formatDuration(r.seconds), r.passed,
+      r.failed, r.errors);
   fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
              req.targets.size());
   if (keysPerMinute > 0)
@@ -425,10 +434,9 @@ int checkKeySpace(const CheckOptions& o) {
   const double ratio = cost.cold > 0 ? std::clamp(cost.warm / cost.cold, 0.0, 1.0) : 1.0;
   const double coldPer = perCheck_ / (warmShare * ratio + 1 - warmShare), warmPer = coldPer * ratio;
   const double allChecks = double(validKeys) * double(req.targets.size());
-  const std::string state = warmBefore == 0 ? "cold"
-                            : warmBefore == r.checks
-                                ? "warm"
-                                : fmt::format("mixed ({:.0f} % warm)", 100 * warmShare);
+  const std::string state = warmBefore == 0          ? "cold"
+                            : warmBefore == r.checks ? "warm"
+                                                     : fmt::format("mixed ({:.0f} % warm)", 100 * warmShare);
   fmt::print("pipelines: this run's were {}: {} of {} checks had their pipeline in {}\n", state, warmBefore, r.checks,
              cache.kept() ? "--pipeline-cache " + cache.dir()
                           : std::string("the cache (a private, empty one: --pipeline-cache DIR keeps pipelines "
@@ -436,20 +444,23 @@ int checkKeySpace(const CheckOptions& o) {
   if (cost.sample == 0)
     fmt::print("pipeline cost: none (the cpu backend runs the reference itself, no pipeline is built)\n");
   else
-    fmt::print("pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms of CPU per check cold, {:.1f} ms warm, "
-               "a warm check {:.0f} % of a cold one ({})\n",
-               cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio,
-               o.backend == "opengl"                   ? "the GL driver's shader cache"
-               : backend->device().driver == "llvmpipe" ? "Mesa's shader cache; lavapipe's VkPipelineCache holds nothing"
-                                                        : "the driver's shader cache and brdfgen's VkPipelineCache");
+    fmt::print(
+        "pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms of CPU per check cold, {:.1f} ms warm, "
+        "a warm check {:.0f} % of a cold one ({})\n",
+        cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio,
+        o.backend == "opengl"                    ? "the GL driver's shader cache"
+        : backend->device().driver == "llvmpipe" ? "Mesa's shader cache; lavapipe's VkPipelineCache holds nothing"
+                                                 : "the driver's shader cache and brdfgen's VkPipelineCache");
   const std::string coldNote = warmBefore == 0 ? " <- this run" : "";
   const std::string warmNote = warmBefore == r.checks ? " <- this run" : "";
-  fmt::print("projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
-             "{}{}\n",
-             static_cast<uint64_t>(allChecks), formatDuration(coldPer * allChecks), coldNote);
-  fmt::print("projected for the whole key space ({} checks), warm pipelines (--pipeline-cache DIR kept from an "
-             "earlier --full run): {}{}\n",
-             static_cast<uint64_t>(allChecks), formatDuration(warmPer * allChecks), warmNote);
+  fmt::print(
+      "projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
+      "{}{}\n",
+      static_cast<uint64_t>(allChecks), formatDuration(coldPer * allChecks), coldNote);
+  fmt::print(
+      "projected for the whole key space ({} checks), warm pipelines (--pipeline-cache DIR kept from an "
+      "earlier --full run): {}{}\n",
+      static_cast<uint64_t>(allChecks), formatDuration(warmPer * allChecks), warmNote);
   fmt::print("which applies: {}\n",
              warmBefore == r.checks
                  ? "warm, for a run whose keys are all in the cache, as this one's were; cold for keys it has not seen"
@@ -477,8 +488,11 @@ int checkKeySpace(const CheckOptions& o) {
     run.selectedKeys = selected.size();
     std::vector<std::string> categories;
     for (size_t c : req.selection.categories) categories.push_back(std::string(vectors::categories()[c].name));
-    run.vectors = {{"seed", req.selection.seed}, {"random", req.selection.randomCount}, {"categories", categories},
-                   {"per_check", perCheck}, {"api", o.backend}};
+    run.vectors = {{"seed", req.selection.seed},
+                   {"random", req.selection.randomCount},
+                   {"categories", categories},
+                   {"per_check", perCheck},
+                   {"api", o.backend}};
     for (const auto& t : req.targets) run.targets.push_back(targetName(t));
     run.shard = shard.value_or(Shard{});
     run.device = backend->device().name;
@@ -496,16 +510,28 @@ int checkKeySpace(const CheckOptions& o) {
       }
       results.push_back(j);
     }
-    report.update({{"keys", req.keys.size()}, {"targets", req.targets.size()}, {"checks", r.checks},
-                   {"passed", r.passed}, {"failed", r.failed}, {"errors", r.errors},
-                   {"vectors", r.vectors}, {"seconds", r.seconds}, {"threads", r.threads},
-                   {"checks_per_minute", perMinute}, {"valid_keys", validKeys},
-                   {"pipelines", {{"state", state}, {"warm_checks", warmBefore}, {"sample", cost.sample},
-                                  {"cold_cpu_seconds_per_check", cost.cold}, {"warm_cpu_seconds_per_check", cost.warm},
-                                  {"warm_over_cold", ratio},
-                                  {"cache", cache.kept() ? cache.dir() : ""}}},
+    report.update({{"keys", req.keys.size()},
+                   {"targets", req.targets.size()},
+                   {"checks", r.checks},
+                   {"passed", r.passed},
+                   {"failed", r.failed},
+                   {"errors", r.errors},
+                   {"vectors", r.vectors},
+                   {"seconds", r.seconds},
+                   {"threads", r.threads},
+                   {"checks_per_minute", perMinute},
+                   {"valid_keys", validKeys},
+                   {"pipelines",
+                    {{"state", state},
+                     {"warm_checks", warmBefore},
+                     {"sample", cost.sample},
+                     {"cold_cpu_seconds_per_check", cost.cold},
+                     {"warm_cpu_seconds_per_check", cost.warm},
+                     {"warm_over_cold", ratio},
+                     {"cache", cache.kept() ? cache.dir() : ""}}},
                    {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
-                   {"failures", failures}, {"results", results}});
+                   {"failures", failures},
+                   {"results", results}});
     writeFileAtomically(o.json, report.dump(2) + "\n");
   }
   if (!o.junit.empty()) {
@@ -552,7 +578,8 @@ void addCheck(CLI::App& app, Runner& run) {
                   "compute (default), fragment (the same vectors through a fragment shader of a graphics pipeline, "
                   "one per pixel; vulkan only) or all (both, and where they disagree)");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
-  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)")->check(wholeNumber(0, kMaxVectors));
+  cmd->add_option("--vectors", o->count, "random vectors per run (default: 100000)")
+      ->check(wholeNumber(0, kMaxVectors));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--category", o->categories, "vector categories to run, repeatable (default: all)");
   o->include.add(*cmd, "check your own include (defining brdf_direct) against --preset/--variant's reference");
@@ -566,13 +593,15 @@ void addCheck(CLI::App& app, Runner& run) {
   auto* full = cmd->add_flag("--full", o->full,
                              "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
                              "prints the rate and the projected time");
-  auto* limit = cmd->add_option("--limit", o->limit, "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
+  auto* limit = cmd->add_option("--limit", o->limit,
+                                "like --full, for the first N valid keys (with --key-seed: N drawn at random)")
                     ->check(wholeNumber(1, 1000000000));
   full->excludes(limit);
   cmd->add_option("--key-seed", o->keySeed, "with --limit: draw the N keys uniformly with this seed")
       ->needs(limit)
       ->check(wholeNumber(0, kAnyUint64));
-  cmd->add_option("-j,--jobs", o->jobs, "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
+  cmd->add_option("-j,--jobs", o->jobs,
+                  "with --full/--limit: checks run at once (default: 1; each check judges on every hardware thread)")
       ->check(wholeNumber(1, 1024));
   cmd->add_option("--shard", o->shard,
                   "with --full/--limit: check the I-th of N disjoint parts of the keys (every N-th key from the "

@@ -8,16 +8,16 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/progress.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/compare/compare.h"
 #include "conformance/compare/report.h"
 #include "conformance/render/compare_pictures.h"
 #include "conformance/scene_kernel.h"
-#include "cli/commands.h"
-#include "cli/options.h"
-#include "cli/progress.h"
-#include "model/error.h"
 #include "gen/io.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen::cli {
@@ -123,13 +123,16 @@ void addCompare(CLI::App& app, Runner& run) {
   cmd->add_option("--category", o->categories, "vector categories, repeatable (default: all)");
   cmd->add_option("--device", o->device, "Vulkan device name substring or index (see `brdfgen devices`)");
   cmd->add_option("--baseline", o->baseline, "variant or preset the run times are relative to (default: the first)");
-  cmd->add_option("--rounds", o->rounds, "timing rounds, variants interleaved (default: 21)")->check(wholeNumber(1, 100000));
-  cmd->add_option("--repeats", o->repeats, "timed dispatches per variant per round (default: 3)")->check(wholeNumber(1, 100000));
+  cmd->add_option("--rounds", o->rounds, "timing rounds, variants interleaved (default: 21)")
+      ->check(wholeNumber(1, 100000));
+  cmd->add_option("--repeats", o->repeats, "timed dispatches per variant per round (default: 3)")
+      ->check(wholeNumber(1, 100000));
   addTimeout(*cmd);
   cmd->add_option("--clock", o->clock,
                   "rank run times by 'device' timestamps or, on a CPU device, the process's 'cpu' time (default "
                   "'auto': cpu on a CPU device, device elsewhere)");
-  cmd->add_option("--dispatch-ms", o->dispatchMs, "size dispatches so the baseline takes about this many ms (default: 10)");
+  cmd->add_option("--dispatch-ms", o->dispatchMs,
+                  "size dispatches so the baseline takes about this many ms (default: 10)");
   // --scene FILE: the scene's unspecialized and specialized includes side by side (docs/scenes.md).
   auto scene = std::make_shared<std::string>();
   cmd->add_option("--scene", *scene, "compare a scene's unspecialized and specialized include (docs/scenes.md)");
@@ -137,9 +140,9 @@ void addCompare(CLI::App& app, Runner& run) {
     run = [o, scene] {
       if (!scene->empty()) {
         auto backend = backends::openVulkan(o->device);
-        fmt::print("{}", conformance::formatSceneComparison(conformance::compareScene(
-                             *backend, loadScene(*scene), parseLanguage(o->lang), parsePrecision(o->precision), o->vectors,
-                             o->seed)));
+        fmt::print("{}", conformance::formatSceneComparison(
+                             conformance::compareScene(*backend, loadScene(*scene), parseLanguage(o->lang),
+                                                       parsePrecision(o->precision), o->vectors, o->seed)));
         return 0;
       }
       compare::CompareRequest req;
@@ -174,9 +177,10 @@ void addCompare(CLI::App& app, Runner& run) {
       const std::string pictures = render::writeComparePictures(result, *backend, o->out);
       writeFileAtomically((std::filesystem::path(o->out) / "report.md").string(),
                           compare::toMarkdown(result, commandLine(*o)) + pictures);
-      fmt::print("\nwrote {0}/report.md, {0}/report.json, {0}/report.csv, {0}/error-vs-time.svg, and the sphere "
-                 "grids and difference maps (spheres-*.png, diff-*.png)\n",
-                 o->out);
+      fmt::print(
+          "\nwrote {0}/report.md, {0}/report.json, {0}/report.csv, {0}/error-vs-time.svg, and the sphere "
+          "grids and difference maps (spheres-*.png, diff-*.png)\n",
+          o->out);
       return 0;
     };
   });

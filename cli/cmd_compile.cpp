@@ -6,15 +6,15 @@
 
 #include <map>
 
-#include "conformance/compile_matrix.h"
-#include "conformance/junit.h"
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/shard.h"
-#include "model/error.h"
+#include "conformance/compile_matrix.h"
+#include "conformance/junit.h"
 #include "gen/io.h"
 #include "gen/pairwise.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
@@ -40,8 +40,7 @@ std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
   };
   std::vector<conformance::CompileTarget> out;
   for (const auto& t : conformance::allTargets())
-    if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision))
-      out.push_back(t);
+    if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision)) out.push_back(t);
   return out;
 }
 
@@ -54,8 +53,8 @@ void addCompile(CLI::App& app, Runner& run) {
   auto* pairwise = cmd->add_flag("--pairwise", o->pairwise,
                                  "the pairwise covering set: every allowed pair of axis values in some key "
                                  "(default)");
-  auto* allValues = cmd->add_flag("--all-values", o->allValues,
-                                  "every preset, and for every axis value a valid key with it");
+  auto* allValues =
+      cmd->add_flag("--all-values", o->allValues, "every preset, and for every axis value a valid key with it");
   auto* full = cmd->add_flag("--full", o->full, "every valid key (see `brdfgen list` for how many)");
   auto* limit = cmd->add_option("--limit", o->limit, "the first N valid keys (with --seed: N drawn at random)")
                     ->check(wholeNumber(1, 1000000000));
@@ -67,7 +66,8 @@ void addCompile(CLI::App& app, Runner& run) {
   full->excludes(limit);
   cmd->add_option("--lang", o->langs, "glsl, hlsl or all, repeatable (default: all)");
   cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
-  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")->check(wholeNumber(0, 1024));
+  cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")
+      ->check(wholeNumber(0, 1024));
   cmd->add_option("--failures", o->failures, "failures to print (default: 20)")->check(wholeNumber(0, 1000000));
   cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key");
   cmd->add_option("--shard", o->shard,
@@ -113,8 +113,8 @@ void addCompile(CLI::App& app, Runner& run) {
       std::fflush(stdout);
 
       Progress bar("compile");
-      const auto s = conformance::compileKeys(keys, targets, o->jobs,
-                                              [&](size_t done, size_t total) { bar.update(done, total); });
+      const auto s =
+          conformance::compileKeys(keys, targets, o->jobs, [&](size_t done, size_t total) { bar.update(done, total); });
       bar.finish();
       for (size_t i = 0; i < s.failures.size() && i < o->failures; ++i) {
         const auto& f = s.failures[i];
@@ -123,16 +123,18 @@ void addCompile(CLI::App& app, Runner& run) {
       if (s.failures.size() > o->failures)
         fmt::print("... and {} more failures (--failures N prints more)\n", s.failures.size() - o->failures);
       const double keysPerSecond = s.seconds > 0 ? keys.size() / s.seconds : 0;
-      fmt::print("compiled {} shaders ({} keys) on {} threads in {:.2f} s: {:.1f} shaders/s, {:.1f} keys/s; {} failed\n",
-                 s.shaders, keys.size(), s.threads, s.seconds, s.seconds > 0 ? s.shaders / s.seconds : 0,
-                 keysPerSecond, s.failures.size());
+      fmt::print(
+          "compiled {} shaders ({} keys) on {} threads in {:.2f} s: {:.1f} shaders/s, {:.1f} keys/s; {} failed\n",
+          s.shaders, keys.size(), s.threads, s.seconds, s.seconds > 0 ? s.shaders / s.seconds : 0, keysPerSecond,
+          s.failures.size());
       if (projects && keysPerSecond > 0) {
         fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validCount,
                    targets.size(), formatDuration(validCount / keysPerSecond));
         // compile stops at validated SPIR-V: no device pipeline is built, so no pipeline cache
         // is read or filled and the figure is the same for a cold or a warm cache.
-        fmt::print("pipelines: none built (glslang + SPIRV-Tools only), so the projection is the same cold or warm; "
-                   "`check --limit N` measures the device's pipelines cold and warm\n");
+        fmt::print(
+            "pipelines: none built (glslang + SPIRV-Tools only), so the projection is the same cold or warm; "
+            "`check --limit N` measures the device's pipelines cold and warm\n");
         if (shard)
           fmt::print("per shard of {} (the whole key space split {} ways, at this rate): {}\n", shard->count,
                      shard->count, formatDuration(validCount / keysPerSecond / double(shard->count)));
@@ -150,7 +152,9 @@ void addCompile(CLI::App& app, Runner& run) {
         std::map<std::pair<std::string, size_t>, std::string> failed;
         for (const auto& f : s.failures) {
           size_t t = 0;
-          while (t < targets.size() && !(targets[t].lang == f.target.lang && targets[t].precision == f.target.precision)) ++t;
+          while (t < targets.size() &&
+                 !(targets[t].lang == f.target.lang && targets[t].precision == f.target.precision))
+            ++t;
           failed[{f.key.str(), t}] = f.message;
         }
         nlohmann::json results = nlohmann::json::array();
@@ -162,8 +166,12 @@ void addCompile(CLI::App& app, Runner& run) {
             if (it != failed.end()) j["error"] = it->second;
             results.push_back(j);
           }
-        report.update({{"keys", keys.size()}, {"shaders", s.shaders}, {"failed", s.failures.size()},
-                       {"seconds", s.seconds}, {"threads", s.threads}, {"results", results}});
+        report.update({{"keys", keys.size()},
+                       {"shaders", s.shaders},
+                       {"failed", s.failures.size()},
+                       {"seconds", s.seconds},
+                       {"threads", s.threads},
+                       {"results", results}});
         writeFileAtomically(o->json, report.dump(2) + "\n");
       }
       if (!o->junit.empty()) {

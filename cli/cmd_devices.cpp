@@ -1,7 +1,7 @@
 #include <fmt/core.h>
 
-#include "conformance/backends/select.h"
 #include "cli/commands.h"
+#include "conformance/backends/select.h"
 
 namespace brdfgen::cli {
 

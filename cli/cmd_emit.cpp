@@ -1,14 +1,14 @@
 #include <fmt/core.h>
 
-#include "conformance/scene_kernel.h"
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "conformance/scene_kernel.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
-#include "model/error.h"
 #include "gen/io.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 

@@ -9,9 +9,9 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "model/error.h"
 #include "gen/golden.h"
 #include "gen/io.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen::cli {
@@ -73,9 +73,10 @@ int check(const std::string& dirName) {
     fmt::print("golden: all {} files in {} match\n", files.size(), dirName);
     return 0;
   }
-  fmt::print("golden: {} of {} files differ, {} missing, {} stale; if the change is intended, update with: "
-             "brdfgen golden --update {}\n",
-             differ, files.size(), missing, stale.size(), dirName);
+  fmt::print(
+      "golden: {} of {} files differ, {} missing, {} stale; if the change is intended, update with: "
+      "brdfgen golden --update {}\n",
+      differ, files.size(), missing, stale.size(), dirName);
   return 1;
 }
 
@@ -115,7 +116,8 @@ int update(const std::string& dirName) {
   const auto stale = staleFiles(dir);
   for (const auto& p : stale) {
     std::error_code ec;
-    if (!fs::remove(p, ec) && ec) throw UserError("cannot remove stale golden file " + p.string() + ": " + ec.message());
+    if (!fs::remove(p, ec) && ec)
+      throw UserError("cannot remove stale golden file " + p.string() + ": " + ec.message());
     fmt::print("removed {}\n", p.string());
   }
   fmt::print("golden: {} files in {}: {} written, {} unchanged, {} stale removed\n", files.size(), dirName, written,
@@ -126,7 +128,8 @@ int update(const std::string& dirName) {
 }  // namespace
 
 void addGolden(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("golden", "check or rewrite the golden includes (every preset x language x precision)");
+  auto* cmd =
+      app.add_subcommand("golden", "check or rewrite the golden includes (every preset x language x precision)");
   auto checkDir = std::make_shared<std::string>(), updateDir = std::make_shared<std::string>();
   auto* c = cmd->add_option("--check", *checkDir, "compare DIR with freshly emitted includes; exit 1 on a difference");
   auto* u = cmd->add_option("--update", *updateDir,

@@ -4,12 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "conformance/backends/select.h"
-#include "conformance/identify.h"
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "model/error.h"
+#include "conformance/backends/select.h"
+#include "conformance/identify.h"
 #include "gen/io.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen::cli {
@@ -46,14 +46,23 @@ int runIdentify(const IdentifyOptions& o) {
     for (const auto& s : r.ranked) {
       nlohmann::json fails = nlohmann::json::object();
       for (const auto& [c, n] : s.failsPerCategory) fails[c] = n;
-      ranking.push_back({{"key", s.key.str()}, {"vectors", s.vectors}, {"pass", s.admitted - s.warn}, {"warn", s.warn},
-                         {"fail", s.fail}, {"fails_per_category", fails}});
+      ranking.push_back({{"key", s.key.str()},
+                         {"vectors", s.vectors},
+                         {"pass", s.admitted - s.warn},
+                         {"warn", s.warn},
+                         {"fail", s.fail},
+                         {"fails_per_category", fails}});
     }
-    const nlohmann::json j = {{"include", o.include.file},      {"lang", o.lang},
-                              {"precision", o.precision},       {"device", r.device.name},
-                              {"vectors", r.vectors},           {"keys_examined", r.keysExamined},
-                              {"search_seconds", r.searchSeconds}, {"nearest_preset", r.nearestPreset},
-                              {"differs_from_preset", r.differsFromPreset}, {"matched", r.matched()},
+    const nlohmann::json j = {{"include", o.include.file},
+                              {"lang", o.lang},
+                              {"precision", o.precision},
+                              {"device", r.device.name},
+                              {"vectors", r.vectors},
+                              {"keys_examined", r.keysExamined},
+                              {"search_seconds", r.searchSeconds},
+                              {"nearest_preset", r.nearestPreset},
+                              {"differs_from_preset", r.differsFromPreset},
+                              {"matched", r.matched()},
                               {"ranking", ranking}};
     writeFileAtomically(o.json, j.dump(2) + "\n");
   }
@@ -63,7 +72,8 @@ int runIdentify(const IdentifyOptions& o) {
 }  // namespace
 
 void addIdentify(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("identify", "which variant an include computes: one device run, a key-space search on the CPU");
+  auto* cmd = app.add_subcommand("identify",
+                                 "which variant an include computes: one device run, a key-space search on the CPU");
   auto o = std::make_shared<IdentifyOptions>();
   o->include.add(*cmd, "the include to identify (defining brdf_direct)");
   cmd->add_option("--lang", o->lang, "glsl (default) or hlsl");
@@ -73,8 +83,9 @@ void addIdentify(CLI::App& app, Runner& run) {
       ->check(wholeNumber(1, 10000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--json", o->json, "also write the ranking as JSON to FILE");
-  cmd->footer("Exit status: 0 a key admits every in-contract vector; 1 no key does (the best is printed with its fail "
-              "share); 2 bad input or error.");
+  cmd->footer(
+      "Exit status: 0 a key admits every in-contract vector; 1 no key does (the best is printed with its fail "
+      "share); 2 bad input or error.");
   cmd->callback([&run, o] { run = [o] { return runIdentify(*o); }; });
 }
 

@@ -1,8 +1,8 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "conformance/properties/claims.h"
 #include "cli/commands.h"
+#include "conformance/properties/claims.h"
 #include "model/presets.h"
 #include "model/variant_key.h"
 
@@ -32,9 +32,10 @@ void addList(CLI::App& app, Runner& run) {
         for (const auto& p : presets()) {
           const auto claims = conformance::claimsOf(presetKey(p.name));
           nlohmann::ordered_json c;
-          for (const auto& [name, claim] : claimList(claims)) c[name] = {{"claimed", claim->claimed}, {"why", claim->why}};
-          j["presets"].push_back({{"name", p.name}, {"key", p.key}, {"description", p.description},
-                                  {"source", p.source}, {"claims", c}});
+          for (const auto& [name, claim] : claimList(claims))
+            c[name] = {{"claimed", claim->claimed}, {"why", claim->why}};
+          j["presets"].push_back(
+              {{"name", p.name}, {"key", p.key}, {"description", p.description}, {"source", p.source}, {"claims", c}});
         }
         for (const auto& a : axes())
           j["axes"].push_back({{"name", a.name}, {"title", a.title}, {"values", axisValues(a.axis)}});

@@ -12,9 +12,9 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "cli/shard.h"
-#include "model/error.h"
 #include "gen/io.h"
 #include "gen/version.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
@@ -91,10 +91,10 @@ int runMerge(const MergeOptions& o) {
   // The files must come from this build's key space, so that each shard's keys can be
   // recomputed and checked: a file edited or cut short is refused, not merged.
   if (first.doc["brdfgen_version"] != kVersion || first.doc["key_space"]["id"] != keySpaceId())
-    throw UserError(fmt::format("{} was written by brdfgen {} (key space {}); this is brdfgen {} (key space {}): "
-                                "merge with the brdfgen that ran the shards",
-                                first.path, brief(first.doc["brdfgen_version"]), brief(first.doc["key_space"]["id"]),
-                                kVersion, keySpaceId()));
+    throw UserError(fmt::format(
+        "{} was written by brdfgen {} (key space {}); this is brdfgen {} (key space {}): "
+        "merge with the brdfgen that ran the shards",
+        first.path, brief(first.doc["brdfgen_version"]), brief(first.doc["key_space"]["id"]), kVersion, keySpaceId()));
   const size_t count = first.shard.count;
   std::map<size_t, const ShardFile*> byIndex;
   for (const ShardFile& f : shards) {
@@ -118,11 +118,10 @@ int runMerge(const MergeOptions& o) {
   const bool full = sel.value("how", "") == "full";
   std::optional<uint64_t> seed;
   if (sel.contains("key_seed") && !sel["key_seed"].is_null()) seed = sel["key_seed"].get<uint64_t>();
-  const std::vector<VariantKey> all =
-      keySpace(full, full ? 0 : sel.value("limit", size_t(0)), seed, what);
+  const std::vector<VariantKey> all = keySpace(full, full ? 0 : sel.value("limit", size_t(0)), seed, what);
   if (all.size() != sel.value("keys", size_t(0)))
-    throw UserError(fmt::format("{}: its selection names {} keys but selects {} here", first.path,
-                                brief(sel["keys"]), all.size()));
+    throw UserError(
+        fmt::format("{}: its selection names {} keys but selects {} here", first.path, brief(sel["keys"]), all.size()));
   const std::vector<std::string> targets = first.doc["target_list"].get<std::vector<std::string>>();
   // results in unsharded order: key position x target
   std::vector<nlohmann::json> merged(all.size() * targets.size());
@@ -150,7 +149,8 @@ int runMerge(const MergeOptions& o) {
       }
   }
   nlohmann::json out = first.doc;
-  for (const char* timing : {"seconds", "checks_per_minute", "threads", "pipelines", "projection", "shaders_per_second"})
+  for (const char* timing :
+       {"seconds", "checks_per_minute", "threads", "pipelines", "projection", "shaders_per_second"})
     out.erase(timing);
   out["shard"] = {{"index", nullptr}, {"count", count}, {"merged", nlohmann::json::array()}};
   for (const auto& [index, f] : byIndex) out["shard"]["merged"].push_back(index);
@@ -175,13 +175,12 @@ int runMerge(const MergeOptions& o) {
       ++passed;
     } else {
       (status == "error" ? errors : failed) += 1;
-      failing.push_back(fmt::format("{} {} {}{}", status == "error" ? "ERROR" : "FAIL", res.value("target", ""),
-                                    res.value("key", ""),
-                                    res.contains("error") ? ": " + res.value("error", "")
-                                    : res.contains("fail")
-                                        ? fmt::format(": {} of {} vectors failed", res.value("fail", uint64_t(0)),
-                                                      res.value("vectors", uint64_t(0)))
-                                        : std::string()));
+      failing.push_back(
+          fmt::format("{} {} {}{}", status == "error" ? "ERROR" : "FAIL", res.value("target", ""), res.value("key", ""),
+                      res.contains("error")  ? ": " + res.value("error", "")
+                      : res.contains("fail") ? fmt::format(": {} of {} vectors failed", res.value("fail", uint64_t(0)),
+                                                           res.value("vectors", uint64_t(0)))
+                                             : std::string()));
     }
     results.push_back(res);
   }

@@ -5,13 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/commands.h"
+#include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/junit.h"
 #include "conformance/properties/properties.h"
-#include "cli/commands.h"
-#include "cli/options.h"
-#include "model/error.h"
 #include "gen/io.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
@@ -34,9 +34,10 @@ std::string verdictOf(const conformance::PropertyRow& r) {
 std::string resultOf(const conformance::PropertyRow& r) {
   if (r.isIntegral) {
     const auto& c = r.integral;
-    std::string s = fmt::format("{:.7g} {} {:.7g}: off by {:.2g}, tolerance {:.2g} = quad {:.1g} + input {:.1g} + impl {:.1g}",
-                                c.device, c.upperBound ? "vs bound" : "vs", c.expected, c.deviation(), c.tolerance(),
-                                c.quadrature, c.inputRounding, c.implementation);
+    std::string s =
+        fmt::format("{:.7g} {} {:.7g}: off by {:.2g}, tolerance {:.2g} = quad {:.1g} + input {:.1g} + impl {:.1g}",
+                    c.device, c.upperBound ? "vs bound" : "vs", c.expected, c.deviation(), c.tolerance(), c.quadrature,
+                    c.inputRounding, c.implementation);
     if (c.deviceNonFinite) s += fmt::format("; {} non-finite", c.deviceNonFinite);
     if (!c.conclusive()) s += "; the precision allows any value at some node";
     if (c.outsideInterval) s += fmt::format("; {} nodes outside their interval", c.outsideInterval);
@@ -56,19 +57,36 @@ std::string resultOf(const conformance::PropertyRow& r) {
 }
 
 nlohmann::json toJson(const conformance::PropertyRow& r) {
-  nlohmann::json j = {{"property", r.property}, {"claimed", r.claim.claimed}, {"why", r.claim.why},
-                      {"holds", r.holds()}, {"conclusive", r.conclusive()}};
+  nlohmann::json j = {{"property", r.property},
+                      {"claimed", r.claim.claimed},
+                      {"why", r.claim.why},
+                      {"holds", r.holds()},
+                      {"conclusive", r.conclusive()}};
   if (r.isIntegral) {
     const auto& c = r.integral;
-    j.update({{"at", c.at}, {"expected", c.expected}, {"upper_bound", c.upperBound}, {"device", c.device},
-              {"model", c.model}, {"tolerance", c.tolerance()}, {"quadrature", c.quadrature},
-              {"input_rounding", c.inputRounding}, {"implementation", c.implementation}, {"samples", c.samples},
-              {"outside_interval", c.outsideInterval}, {"device_non_finite", c.deviceNonFinite}});
+    j.update({{"at", c.at},
+              {"expected", c.expected},
+              {"upper_bound", c.upperBound},
+              {"device", c.device},
+              {"model", c.model},
+              {"tolerance", c.tolerance()},
+              {"quadrature", c.quadrature},
+              {"input_rounding", c.inputRounding},
+              {"implementation", c.implementation},
+              {"samples", c.samples},
+              {"outside_interval", c.outsideInterval},
+              {"device_non_finite", c.deviceNonFinite}});
   } else {
     const auto& c = r.count;
-    j.update({{"at", c.at}, {"samples", c.samples}, {"violations", c.violations}, {"admitted", c.admitted},
-              {"worst", c.worst}, {"model_asymmetry", c.modelAsymmetry}, {"model_holds", c.modelHolds},
-              {"device_non_finite", c.deviceNonFinite}, {"unstable", c.unstable}});
+    j.update({{"at", c.at},
+              {"samples", c.samples},
+              {"violations", c.violations},
+              {"admitted", c.admitted},
+              {"worst", c.worst},
+              {"model_asymmetry", c.modelAsymmetry},
+              {"model_holds", c.modelHolds},
+              {"device_non_finite", c.deviceNonFinite},
+              {"unstable", c.unstable}});
   }
   return j;
 }
@@ -130,8 +148,9 @@ int runProperties(const PropertiesOptions& o) {
       report.push_back(j);
     }
     if (!target.hasProbe)
-      fmt::print("  D normalization, weak white furnace: not measured: they need D and G1 alone, from the term "
-                 "probe of an emitted include\n");
+      fmt::print(
+          "  D normalization, weak white furnace: not measured: they need D and G1 alone, from the term "
+          "probe of an emitted include\n");
     fmt::print("  why claimed or not:\n");
     for (const auto& n : notes) fmt::print("    {}\n", n);
     fmt::print("\n");
@@ -151,7 +170,8 @@ void addProperties(CLI::App& app, Runner& run) {
   o->variants.add(*cmd, /*multiple=*/true);
   cmd->add_option("--backend", o->backend, "vulkan (default) or opengl");
   cmd->add_option("--device", o->device, "device name substring or index (see `brdfgen devices`)");
-  cmd->add_option("--vectors", o->vectors, "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)")
+  cmd->add_option("--vectors", o->vectors,
+                  "random vectors (and pairs) for non-negativity and reciprocity (default: 20000)")
       ->check(wholeNumber(1, 1000000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   addTimeout(*cmd);
@@ -159,7 +179,8 @@ void addProperties(CLI::App& app, Runner& run) {
   cmd->add_option("--junit", o->junit,
                   "also write JUnit XML to FILE: a testsuite per preset/variant x target, a testcase per property "
                   "(unclaimed ones skipped, as measurements)");
-  o->include.add(*cmd, "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
+  o->include.add(*cmd,
+                 "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
   cmd->add_flag("--allow-skip", o->allowSkip,
                 "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
   cmd->footer(kExitCodesHelp);

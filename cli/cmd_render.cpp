@@ -5,15 +5,15 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/commands.h"
+#include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/kernel.h"
 #include "conformance/render/render.h"
-#include "cli/commands.h"
-#include "cli/options.h"
-#include "model/error.h"
 #include "gen/io.h"
-#include "model/presets.h"
 #include "gen/scene.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen::cli {
 namespace {
@@ -57,7 +57,8 @@ int runRender(const RenderOptions& o) {
   render::SphereChart grid = render::roughnessMetalnessGrid();
   if (!o.scene.empty()) {
     if (!o.variants.presetNames.empty() || !o.variants.variants.empty())
-      throw UserError("--scene takes the BRDF from the scene file (its preset or variant); drop --preset and --variant");
+      throw UserError(
+          "--scene takes the BRDF from the scene file (its preset or variant); drop --preset and --variant");
     const Scene scene = loadScene(o.scene);
     target.key = scene.key;
     target.label = scene.presetName.empty() ? "scene" : scene.presetName;
@@ -92,8 +93,10 @@ int runRender(const RenderOptions& o) {
         render::Material& m = grid.cells[size_t(y) * 6 + x];
         m.roughness = static_cast<float>(r.min + (r.max - r.min) * x / 5.0);
         if (metal) m.metalness = static_cast<float>(*metal);
-        if (scene.material.f0) for (int c = 0; c < 3; ++c) m.f0[c] = static_cast<float>((*scene.material.f0)[c]);
-        else for (int c = 0; c < 3; ++c) m.f0[c] = 0.04f + (m.albedo[c] - 0.04f) * m.metalness;
+        if (scene.material.f0)
+          for (int c = 0; c < 3; ++c) m.f0[c] = static_cast<float>((*scene.material.f0)[c]);
+        else
+          for (int c = 0; c < 3; ++c) m.f0[c] = 0.04f + (m.albedo[c] - 0.04f) * m.metalness;
         if (!scene.material.diffuse) m.albedo = {0, 0, 0};
         if (y == 0) grid.colLabels[x] = fmt::format("R {:.2f}", m.roughness);
         if (x == 0) grid.rowLabels[y] = fmt::format("M {:.2f}", m.metalness);
@@ -113,8 +116,10 @@ int runRender(const RenderOptions& o) {
   ensureDirectory(o.out);
   auto backend = backends::openBackend("vulkan", o.device);
   const std::string device = backend->device().name;
-  const std::string who = fmt::format("{} ({} {}) on {}", target.label, name(target.lang), name(target.precision), device);
-  const std::string stem = safe(includeStem.empty() ? target.label : target.label.substr(0, target.label.find(" (")) + "-" + includeStem);
+  const std::string who =
+      fmt::format("{} ({} {}) on {}", target.label, name(target.lang), name(target.precision), device);
+  const std::string stem =
+      safe(includeStem.empty() ? target.label : target.label.substr(0, target.label.find(" (")) + "-" + includeStem);
   std::vector<std::string> written;
 
   // 1. roughness x metalness grid, 2. the lecture's F0 chart: fragment shader, ray-sphere.
@@ -144,10 +149,11 @@ int runRender(const RenderOptions& o) {
   plastic.albedo = {0.8f, 0.3f, 0.2f};
   plastic.roughness = o.roughness;
   const auto errors = render::computeErrorMap(*backend, target, stage, plastic);
-  writePicture(o.out, stem + "-error-map",
-               render::layoutErrorMap(errors, {who, fmt::format("{} stage; albedo (0.8 0.3 0.2), F0 0.04, roughness {:.2f}",
-                                                                conformance::name(stage), o.roughness)}),
-               errors.asImage(), written);
+  writePicture(
+      o.out, stem + "-error-map",
+      render::layoutErrorMap(errors, {who, fmt::format("{} stage; albedo (0.8 0.3 0.2), F0 0.04, roughness {:.2f}",
+                                                       conformance::name(stage), o.roughness)}),
+      errors.asImage(), written);
 
   // 5. --versus: both grids and their relative difference.
   if (!o.versus.empty()) {
@@ -165,15 +171,17 @@ int runRender(const RenderOptions& o) {
                  diff, written);
   }
   for (const auto& w : written) fmt::print("wrote {} (and .pfm)\n", w);
-  fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage){}\n", errors.pass, errors.warn, errors.fail,
-             errors.units.size(), conformance::name(stage), errors.fail ? ": FAIL (see the error map)" : "");
+  fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage){}\n", errors.pass, errors.warn,
+             errors.fail, errors.units.size(), conformance::name(stage),
+             errors.fail ? ": FAIL (see the error map)" : "");
   return errors.fail ? 1 : 0;  // the error map is a check: exit 1 when a vector failed
 }
 
 }  // namespace
 
 void addRender(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("render", "pictures drawn by the device: sphere charts, lobes, error and difference maps");
+  auto* cmd =
+      app.add_subcommand("render", "pictures drawn by the device: sphere charts, lobes, error and difference maps");
   auto o = std::make_shared<RenderOptions>();
   o->variants.add(*cmd, /*multiple=*/false);
   cmd->add_option("--scene", o->scene, "take the BRDF, the lights and the material ranges from a scene file (TOML)");

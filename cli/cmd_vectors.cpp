@@ -1,8 +1,8 @@
 #include <fmt/core.h>
 
-#include "conformance/vectors/vectors.h"
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "conformance/vectors/vectors.h"
 #include "gen/io.h"
 
 namespace brdfgen::cli {

@@ -6,12 +6,12 @@
 #include <exception>
 #include <string_view>
 
-#include "conformance/backends/backend.h"
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "model/error.h"
+#include "conformance/backends/backend.h"
 #include "gen/io.h"
 #include "gen/version.h"
+#include "model/error.h"
 
 namespace {
 

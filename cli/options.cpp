@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <functional>
 #include <charconv>
+#include <functional>
 #include <random>
 
 #include <sys/wait.h>
@@ -46,8 +46,7 @@ std::vector<Language> languages(const std::vector<std::string>& names, bool mult
 }
 
 std::vector<Precision> precisionsOf(const std::vector<std::string>& names, bool multiple) {
-  if (names.empty())
-    return multiple ? std::vector{Precision::fp32, Precision::fp16} : std::vector{Precision::fp32};
+  if (names.empty()) return multiple ? std::vector{Precision::fp32, Precision::fp16} : std::vector{Precision::fp32};
   std::vector<Precision> out;
   for (const auto& n : names) {
     if (n == "all" && multiple) return {Precision::fp32, Precision::fp16};
@@ -134,7 +133,8 @@ CLI::Validator wholeNumber(uint64_t lo, uint64_t hi) {
         uint64_t v = 0;
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits =
+            !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
         std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
         if (!digits || ec != std::errc() || ptr != end || v < lo || v > hi)
           return fmt::format("{} is not a whole number in {}", shown, range);
@@ -154,7 +154,8 @@ void addTimeout(CLI::App& cmd) {
             const char* end = text.data() + text.size();
             const auto [ptr, ec] = std::from_chars(text.data(), end, v);
             if (ec != std::errc() || ptr != end || !(v > 0) || v > 86400)
-              return (text.size() > 24 ? text.substr(0, 24) + "..." : text) + " is not a number of seconds in (0, 86400]";
+              return (text.size() > 24 ? text.substr(0, 24) + "..." : text) +
+                     " is not a number of seconds in (0, 86400]";
             return "";
           },
           "SECONDS in (0, 86400]"));
@@ -188,22 +189,21 @@ void compileInChildFirst(const std::string& file, const std::function<void()>& c
   if (pid == 0) {
     try {
       compile();
-    } catch (...) {
-    }
+    } catch (...) {}
     _exit(0);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   // The child ends with 0 unless it crashed. A crash is a signal, or, in a sanitizer build,
   // the sanitizer's exit status (AddressSanitizer catches the SIGSEGV, reports it and exits
   // with 1), so any other end counts as a crash too.
   if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
-    throw UserError(fmt::format("{}: glslang crashed compiling this include ({}): a glslang bug on malformed input; "
-                                "check the declaration syntax, e.g. of function parameters",
-                                file,
-                                WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
-                                                    : fmt::format("exit status {}", WEXITSTATUS(status))));
+    throw UserError(
+        fmt::format("{}: glslang crashed compiling this include ({}): a glslang bug on malformed input; "
+                    "check the declaration syntax, e.g. of function parameters",
+                    file,
+                    WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
+                                        : fmt::format("exit status {}", WEXITSTATUS(status))));
 }
 }  // namespace
 

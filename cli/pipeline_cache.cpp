@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "conformance/backends/vulkan_backend.h"
-#include "model/error.h"
 #include "gen/io.h"
 #include "gen/version.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
@@ -28,8 +28,8 @@ std::string indexHeader(const backends::DeviceInfo& d) {
 PipelineCacheDir::PipelineCacheDir(const std::string& dir) {
   if (dir.empty()) {
     std::string pattern = (fs::temp_directory_path() / "brdfgen-pipelines-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw UserError("cannot create a private pipeline cache directory in " +
-                                                  fs::temp_directory_path().string());
+    if (!mkdtemp(pattern.data()))
+      throw UserError("cannot create a private pipeline cache directory in " + fs::temp_directory_path().string());
     dir_ = pattern;
     private_ = true;
   } else {
@@ -76,7 +76,8 @@ void PipelineCacheDir::load(const backends::DeviceInfo& device) {
   while (std::getline(in, line)) {
     const size_t tab = line.find('\t');
     if (tab == std::string::npos || line.find('\t', tab + 1) != std::string::npos) {
-      fmt::print(stderr, "brdfgen: note: ignoring {}: a malformed line; every pipeline counts as cold\n", file.string());
+      fmt::print(stderr, "brdfgen: note: ignoring {}: a malformed line; every pipeline counts as cold\n",
+                 file.string());
       return;
     }
     entries.insert({line.substr(0, tab), line.substr(tab + 1)});

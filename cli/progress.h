@@ -1,11 +1,11 @@
 // A one-line progress bar on stderr, shown only on a terminal and only once a run has
 // taken longer than a couple of seconds, so logs and pipes stay clean.
 #pragma once
+#include <unistd.h>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace brdfgen::cli {
 

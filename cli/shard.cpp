@@ -5,14 +5,15 @@
 #include <algorithm>
 #include <charconv>
 
-#include "model/error.h"
 #include "gen/version.h"
+#include "model/error.h"
 
 namespace brdfgen::cli {
 
 namespace {
 std::optional<size_t> wholeNumberOf(std::string_view text) {
-  if (text.empty() || text.size() > 12 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (text.empty() || text.size() > 12 ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::nullopt;
   size_t v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -25,9 +26,11 @@ Shard parseShard(const std::string& text) {
   const std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
   const size_t slash = text.find('/');
   const auto index = slash == std::string::npos ? std::nullopt : wholeNumberOf(std::string_view(text).substr(0, slash));
-  const auto count = slash == std::string::npos ? std::nullopt : wholeNumberOf(std::string_view(text).substr(slash + 1));
+  const auto count =
+      slash == std::string::npos ? std::nullopt : wholeNumberOf(std::string_view(text).substr(slash + 1));
   if (!index || !count)
-    throw UserError(fmt::format("--shard {}: expected I/N, two whole numbers (e.g. --shard 0/4 is the first of 4)", shown));
+    throw UserError(
+        fmt::format("--shard {}: expected I/N, two whole numbers (e.g. --shard 0/4 is the first of 4)", shown));
   if (*count < 1) throw UserError(fmt::format("--shard {}: N must be at least 1", shown));
   if (*index >= *count)
     throw UserError(fmt::format("--shard {}: I must be in [0, {}] (shards are numbered from 0)", shown, *count - 1));
@@ -56,7 +59,9 @@ std::string keySpaceId() {
 }
 
 nlohmann::json resultsHeader(const KeySpaceRun& run) {
-  nlohmann::json selection = {{"how", run.full ? "full" : run.keySeed ? "seeded" : "first"},
+  nlohmann::json selection = {{"how", run.full      ? "full"
+                                      : run.keySeed ? "seeded"
+                                                    : "first"},
                               {"keys", run.selectedKeys}};
   selection["limit"] = run.full ? nlohmann::json(nullptr) : nlohmann::json(run.limit);
   selection["key_seed"] = run.keySeed ? nlohmann::json(*run.keySeed) : nlohmann::json(nullptr);

@@ -31,12 +31,12 @@ std::string keySpaceId();
 // What a results file records about the run, besides its per-check results: everything
 // `brdfgen merge` compares before it accepts shards as parts of one run.
 struct KeySpaceRun {
-  std::string command;          // "check" or "compile"
+  std::string command;  // "check" or "compile"
   bool full = false;
   size_t limit = 0;
   std::optional<uint64_t> keySeed;
-  size_t selectedKeys = 0;      // keys of the whole (unsharded) selection
-  nlohmann::json vectors;       // check: the vector selection; compile: null
+  size_t selectedKeys = 0;           // keys of the whole (unsharded) selection
+  nlohmann::json vectors;            // check: the vector selection; compile: null
   std::vector<std::string> targets;  // "glsl fp32", ...
   Shard shard;
   std::string device;

@@ -17,8 +17,8 @@
 #include "conformance/properties/claims.h"
 #include "conformance/reference_kernel.h"
 #include "gen/emitter.h"
-#include "model/precision.h"
 #include "model/error.h"
+#include "model/precision.h"
 #include "model/terms.h"
 
 namespace brdfgen::conformance {
@@ -170,13 +170,14 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
   if (req.stage == Stage::fragment) {
     if (req.api != Api::vulkan)
       throw UserError("the fragment stage runs on the vulkan backend only; use --backend vulkan or --stage compute");
-    s.program = backends::fragmentCheckProgram(backend, buildFragmentCheckKernel(include, req.lang, req.precision, kernelLabel));
+    s.program = backends::fragmentCheckProgram(backend,
+                                               buildFragmentCheckKernel(include, req.lang, req.precision, kernelLabel));
   } else {
-    s.program = backend.load(req.api == Api::cpu ? referenceKernel(s.req.key, req.precision, kernelLabel)
-                                                 : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel,
-                                                                    req.includeText.empty() || !req.includeOrigin
-                                                                        ? nullptr
-                                                                        : &*req.includeOrigin));
+    s.program = backend.load(
+        req.api == Api::cpu
+            ? referenceKernel(s.req.key, req.precision, kernelLabel)
+            : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel,
+                               req.includeText.empty() || !req.includeOrigin ? nullptr : &*req.includeOrigin));
   }
   s.format = ref::formatOf(req.precision);
   s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs);

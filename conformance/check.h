@@ -13,8 +13,8 @@
 
 #include "conformance/backends/backend.h"
 #include "conformance/kernel.h"
-#include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "model/syntax.h"
 #include "model/variant_key.h"
 
@@ -22,24 +22,24 @@ namespace brdfgen::conformance {
 
 struct CheckRequest {
   VariantKey key;
-  std::string label;        // preset name or "variant"
+  std::string label;  // preset name or "variant"
   Language lang = Language::glsl;
   Precision precision = Precision::fp32;
   Api api = Api::vulkan;
-  Stage stage = Stage::compute;  // fragment: the same vectors through a fragment shader (Vulkan only)
-  std::string includeText;  // when empty: emitted from the key; else the user's own include
+  Stage stage = Stage::compute;                // fragment: the same vectors through a fragment shader (Vulkan only)
+  std::string includeText;                     // when empty: emitted from the key; else the user's own include
   std::optional<IncludeOrigin> includeOrigin;  // the user's include's file and -I directories
   vectors::Selection selection = vectors::defaultSelection();
-  size_t chunk = 1 << 16;   // vectors per dispatch
-  size_t keepFailures = 8;  // first failures kept with their inputs
-  size_t keepSamples = 256; // failing and passing vectors kept for explainFailures
+  size_t chunk = 1 << 16;    // vectors per dispatch
+  size_t keepFailures = 8;   // first failures kept with their inputs
+  size_t keepSamples = 256;  // failing and passing vectors kept for explainFailures
   // Include mode (docs/tolerance.md): the key's equivalent spellings are admitted too, and
   // a warning counts as a failure when the preset's own include ran without one.
   bool equivalentSpellings = false;
   bool warnIsFail = false;
-  bool strictDomain = false;   // judge stress vectors (outside the contract) for conformance too
-  bool requireStable = false;  // in-contract device non-finite where the model is finite fails
-  bool workflowInputs = false; // f0 = mix(0.04, albedo, metalness) in every vector, and in the model
+  bool strictDomain = false;    // judge stress vectors (outside the contract) for conformance too
+  bool requireStable = false;   // in-contract device non-finite where the model is finite fails
+  bool workflowInputs = false;  // f0 = mix(0.04, albedo, metalness) in every vector, and in the model
 };
 
 // Relative half-widths of the intervals, binned by quarter octaves, for the median and the
@@ -61,13 +61,13 @@ struct CategoryTally {
   uint64_t unbounded = 0;        // vectors where the spec allows any result
   double maxRelError = 0, sumRelError = 0, maxUlpError = 0;
   double meanRelError() const { return vectors ? sumRelError / static_cast<double>(vectors) : 0; }
-  bool stress = false;           // outside the contract's domain: judged for robustness
-  uint64_t findings = 0;         // stress: non-finite / NaN / negative where the model is not
-  uint64_t unstable = 0;         // in contract: device non-finite where the model is finite
-  uint64_t warnAsFail = 0;       // include mode: warnings counted as failures
+  bool stress = false;                            // outside the contract's domain: judged for robustness
+  uint64_t findings = 0;                          // stress: non-finite / NaN / negative where the model is not
+  uint64_t unstable = 0;                          // in contract: device non-finite where the model is finite
+  uint64_t warnAsFail = 0;                        // include mode: warnings counted as failures
   std::map<std::string, uint64_t> unstableTerms;  // the term that overflows, per unstable vector
   std::map<std::string, uint64_t> spellings;      // vectors admitted only by another spelling
-  double maxMargin = 0;          // over vectors with a finite interval (<= 1: all inside)
+  double maxMargin = 0;                           // over vectors with a finite interval (<= 1: all inside)
   uint64_t marginVectors = 0;
   ResolutionHistogram resolution;
 };
@@ -96,7 +96,7 @@ struct CheckResult {
   CategoryTally stressTotal;
   bool strictDomain = false, requireStable = false, warnIsFail = false, equivalentSpellings = false;
   bool workflowInputs = false;
-  std::vector<Failure> failures;          // the first keepFailures, in order
+  std::vector<Failure> failures;                 // the first keepFailures, in order
   std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
   // Where the wall time went (`check --timing`): making and rounding the vectors, judging
@@ -137,8 +137,7 @@ class PathRun {
   CheckResult finish();
 
  private:
-  void judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> categories,
-                const float* outputs);
+  void judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<const uint8_t> categories, const float* outputs);
   struct State;
   std::unique_ptr<State> s_;
 };

@@ -18,9 +18,8 @@ std::string num(double x, const char* fmtSpec = "{:.3g}") {
 std::string row(const CategoryTally& t) {
   return fmt::format("  {:<16} {:>8} {:>8} {:>5} {:>5} {:>8} {:>7} {:>9} {:>9} {:>7} {:>9} {:>9} {:>9.3g} {:>9.1f}\n",
                      t.category, t.vectors, t.pass, t.warn, t.fail, t.unstable, t.deviceNonFinite, t.modelNonFinite,
-                     t.unbounded, t.marginVectors ? num(t.maxMargin, "{:.2f}") : "-",
-                     num(t.resolution.quantile(0.5)), num(t.resolution.quantile(0.99)), t.maxRelError,
-                     t.maxUlpError);
+                     t.unbounded, t.marginVectors ? num(t.maxMargin, "{:.2f}") : "-", num(t.resolution.quantile(0.5)),
+                     num(t.resolution.quantile(0.99)), t.maxRelError, t.maxUlpError);
 }
 
 std::string stressRow(const CategoryTally& t) {
@@ -44,11 +43,11 @@ std::string resolutionFindings(const CheckResult& r) {
       fine += fmt::format("{}{}", fine.empty() ? "" : ", ", t.category);
   }
   if (bad.empty()) return "";
-  return fmt::format("  resolution: the bounded intervals' p99 half-width exceeds {:g}% of the result in {}: the "
-                     "formulas are ill-conditioned there (e.g. GGX D's n.h^2 (a2 - 1) + 1 cancels near n.h = 1), so a "
-                     "smaller change of the result passes legitimately on those vectors{}\n",
-                     coarse * 100, bad,
-                     fine.empty() ? "" : "; the same terms are well-conditioned in " + fine);
+  return fmt::format(
+      "  resolution: the bounded intervals' p99 half-width exceeds {:g}% of the result in {}: the "
+      "formulas are ill-conditioned there (e.g. GGX D's n.h^2 (a2 - 1) + 1 cancels near n.h = 1), so a "
+      "smaller change of the result passes legitimately on those vectors{}\n",
+      coarse * 100, bad, fine.empty() ? "" : "; the same terms are well-conditioned in " + fine);
 }
 
 std::string vec(const float* f) { return fmt::format("({:a}, {:a}, {:a})", f[0], f[1], f[2]); }
@@ -83,29 +82,33 @@ std::string formatCheckTable(const CheckResult& r) {
   out += fmt::format("  wall {:.2f} s, device {:.3f} s: {}\n", r.wallSeconds, r.deviceSeconds,
                      r.passed() ? (r.total.warn ? "PASS (with warnings)" : "PASS") : "FAIL");
   if (r.total.warnAsFail)
-    out += fmt::format("  include mode: {} warnings counted as failures (the preset's own include has none on this "
-                       "device; --lenient keeps them warnings)\n",
-                       r.total.warnAsFail);
+    out += fmt::format(
+        "  include mode: {} warnings counted as failures (the preset's own include has none on this "
+        "device; --lenient keeps them warnings)\n",
+        r.total.warnAsFail);
   if (!r.total.spellings.empty())
     out += fmt::format("  equivalent spellings: vectors admitted only as another spelling of the key: {}\n",
                        counts(r.total.spellings));
   if (r.total.unstable)
-    out += fmt::format("  stability: the device returned NaN/inf on {} in-contract vectors where the model is finite "
-                       "({}){}; terms: {}\n",
-                       r.total.unstable, [&] {
-                         std::string where;
-                         for (const auto& t : r.categories)
-                           if (t.unstable) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.unstable);
-                         return where;
-                       }(),
-                       r.requireStable ? ": a failure (--require-stable)" : ": conformant, not stable (--require-stable fails it)",
-                       counts(r.total.unstableTerms));
+    out += fmt::format(
+        "  stability: the device returned NaN/inf on {} in-contract vectors where the model is finite "
+        "({}){}; terms: {}\n",
+        r.total.unstable,
+        [&] {
+          std::string where;
+          for (const auto& t : r.categories)
+            if (t.unstable) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.unstable);
+          return where;
+        }(),
+        r.requireStable ? ": a failure (--require-stable)" : ": conformant, not stable (--require-stable fails it)",
+        counts(r.total.unstableTerms));
   if (r.stressTotal.findings)
     out += fmt::format("  robustness: {} stress vectors non-finite, NaN or negative where the model is not ({})\n",
                        r.stressTotal.findings, [&] {
                          std::string where;
                          for (const auto& t : r.stressCategories)
-                           if (t.findings) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.findings);
+                           if (t.findings)
+                             where += fmt::format("{}{} {}", where.empty() ? "" : ", ", t.category, t.findings);
                          return where;
                        }());
   if (r.total.modelNonFinite) {
@@ -123,9 +126,10 @@ std::string formatFailures(const CheckResult& r) {
   std::string out;
   if (r.failures.empty()) return out;
   const ref::Format format = r.precision == "fp16" ? ref::Format::fp16 : ref::Format::fp32;
-  out += fmt::format("  first {} failing vectors (inputs as the device saw them{}; the unrounded ones are row INDEX of "
-                     "`brdfgen vectors --category CATEGORY`):\n",
-                     r.failures.size(), format == ref::Format::fp16 ? ", rounded to fp16" : "");
+  out += fmt::format(
+      "  first {} failing vectors (inputs as the device saw them{}; the unrounded ones are row INDEX of "
+      "`brdfgen vectors --category CATEGORY`):\n",
+      r.failures.size(), format == ref::Format::fp16 ? ", rounded to fp16" : "");
   for (const auto& f : r.failures) {
     const auto& j = f.judgement;
     out += fmt::format("  FAIL {}[{}]\n", f.category, f.index);
@@ -144,7 +148,8 @@ std::string formatFailures(const CheckResult& r) {
       } else {
         verdict = "ok";
       }
-      out += fmt::format("       {}: device {:<16a} allowed [{:a}, {:a}]  {}\n", "rgb"[c], d, j.lo[c], j.hi[c], verdict);
+      out +=
+          fmt::format("       {}: device {:<16a} allowed [{:a}, {:a}]  {}\n", "rgb"[c], d, j.lo[c], j.hi[c], verdict);
       out += fmt::format("          = {:<16.9g}         [{:.9g}, {:.9g}]  model {:.9g}\n", d, j.lo[c], j.hi[c],
                          j.reference[c]);
     }
@@ -155,18 +160,25 @@ std::string formatFailures(const CheckResult& r) {
 nlohmann::json toJson(const CheckResult& r) {
   auto tally = [](const CategoryTally& t) {
     auto finiteOrNull = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-    return nlohmann::json{{"category", t.category},         {"vectors", t.vectors},
+    return nlohmann::json{{"category", t.category},
+                          {"vectors", t.vectors},
                           {"domain", t.stress ? "stress" : "contract"},
-                          {"findings", t.findings},         {"unstable", t.unstable},
-                          {"unstable_terms", t.unstableTerms}, {"spellings", t.spellings},
+                          {"findings", t.findings},
+                          {"unstable", t.unstable},
+                          {"unstable_terms", t.unstableTerms},
+                          {"spellings", t.spellings},
                           {"warn_as_fail", t.warnAsFail},
                           {"max_margin", t.marginVectors ? finiteOrNull(t.maxMargin) : nlohmann::json(nullptr)},
                           {"resolution_median", finiteOrNull(t.resolution.quantile(0.5))},
                           {"resolution_p99", finiteOrNull(t.resolution.quantile(0.99))},
-                          {"pass", t.pass},                 {"warn", t.warn},
-                          {"fail", t.fail},                 {"device_non_finite", t.deviceNonFinite},
-                          {"model_non_finite", t.modelNonFinite}, {"unbounded", t.unbounded},
-                          {"max_rel_error", t.maxRelError}, {"mean_rel_error", t.meanRelError()},
+                          {"pass", t.pass},
+                          {"warn", t.warn},
+                          {"fail", t.fail},
+                          {"device_non_finite", t.deviceNonFinite},
+                          {"model_non_finite", t.modelNonFinite},
+                          {"unbounded", t.unbounded},
+                          {"max_rel_error", t.maxRelError},
+                          {"mean_rel_error", t.meanRelError()},
                           {"max_ulp_error", t.maxUlpError}};
   };
   nlohmann::json cats = nlohmann::json::array();
@@ -178,8 +190,11 @@ nlohmann::json toJson(const CheckResult& r) {
           {"variant", r.key},
           {"lang", r.lang},
           {"precision", r.precision},
-          {"device", {{"backend", r.device.backend}, {"name", r.device.name}, {"driver", r.device.driver},
-                      {"driver_info", r.device.driverInfo}}},
+          {"device",
+           {{"backend", r.device.backend},
+            {"name", r.device.name},
+            {"driver", r.device.driver},
+            {"driver_info", r.device.driverInfo}}},
           {"categories", cats},
           {"total", tally(r.total)},
           {"stress_categories", stress},
@@ -203,7 +218,8 @@ std::string formatCrossTable(const std::string& title, const CrossResult& cross,
   for (size_t p = 0; p < cross.paths.size(); ++p) out += fmt::format(" | {:^27}", fmt::format("path {}", p + 1));
   out += " | max disagreement\n";
   out += fmt::format("  {:<18}", "");
-  for (size_t p = 0; p < cross.paths.size(); ++p) out += fmt::format(" | {:>6} {:>5} {:>5} {:>8}", "pass", "warn", "fail", "dev-nan");
+  for (size_t p = 0; p < cross.paths.size(); ++p)
+    out += fmt::format(" | {:>6} {:>5} {:>5} {:>8}", "pass", "warn", "fail", "dev-nan");
   out += " | between paths (ulp)\n";
   for (size_t c = 0; c < cross.maxDisagreementUlps.size(); ++c) {
     const auto& [category, ulps] = cross.maxDisagreementUlps[c];

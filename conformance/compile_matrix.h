@@ -38,8 +38,7 @@ struct CompileSummary {
 // threads == 0: std::thread::hardware_concurrency(). `progress(done, total)` (optional) is
 // called on the calling thread a few times a second while the workers run.
 CompileSummary compileKeys(const std::vector<VariantKey>& keys, const std::vector<CompileTarget>& targets,
-                           unsigned threads = 0,
-                           const std::function<void(size_t done, size_t total)>& progress = {});
+                           unsigned threads = 0, const std::function<void(size_t done, size_t total)>& progress = {});
 
 // One include, one target: the SPIR-V of its check kernel (throws UserError on failure).
 std::vector<uint32_t> compileVariant(const VariantKey& key, CompileTarget target);

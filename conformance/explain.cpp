@@ -25,7 +25,8 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
       if (v == key[a.axis].value) continue;
-      if (auto k = withAxisValue(key, a.axis, v)) keys.emplace_back(std::string(a.name) + "=" + v, resolvedFor(*k, precision));
+      if (auto k = withAxisValue(key, a.axis, v))
+        keys.emplace_back(std::string(a.name) + "=" + v, resolvedFor(*k, precision));
     }
   e.neighbours = keys.size();
   std::vector<NeighbourScore> scores(keys.size());
@@ -61,9 +62,10 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
 
 std::string formatExplanation(const Explanation& e) {
   if (e.failures == 0 || e.ranked.empty()) return "";
-  std::string out = fmt::format("  explain: {} failing vectors re-judged against the {} one-axis neighbours of the key "
-                                "(CPU, the device's own outputs):\n",
-                                e.failures, e.neighbours);
+  std::string out = fmt::format(
+      "  explain: {} failing vectors re-judged against the {} one-axis neighbours of the key "
+      "(CPU, the device's own outputs):\n",
+      e.failures, e.neighbours);
   auto line = [](const NeighbourScore& s) {
     std::string cats;
     for (const auto& [c, n] : s.explainedPerCategory) cats += fmt::format("{}{} {}", cats.empty() ? "" : ", ", c, n);

@@ -9,9 +9,9 @@
 #include <fmt/format.h>
 
 #include "conformance/kernel.h"
-#include "model/precision.h"
 #include "conformance/parallel.h"
 #include "model/error.h"
+#include "model/precision.h"
 #include "model/presets.h"
 
 namespace brdfgen::conformance {
@@ -22,7 +22,6 @@ struct Captured {
   std::vector<float> outputs;  // 3 per vector
   std::vector<uint8_t> category;
 };
-
 
 // Judges `key` on the vectors `which` (indices into cap): how many it admits.
 KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, const std::vector<size_t>& which) {
@@ -75,8 +74,8 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
     cat.resize(n);
     for (auto& x : in) x = roundInput(x, format);
     std::vector<float> out(n * 3);
-    const double ns = program->run(std::span<const float>(&in[0].n[0], n * vectors::kInputFloats), out,
-                                   static_cast<uint32_t>(n));
+    const double ns =
+        program->run(std::span<const float>(&in[0].n[0], n * vectors::kInputFloats), out, static_cast<uint32_t>(n));
     if (ns > 0) r.deviceSeconds = ns * 1e-9;
     for (size_t i = 0; i < n; ++i) {
       if (!inContract(in[i], format)) continue;
@@ -178,9 +177,10 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
 }
 
 std::string formatIdentify(const IdentifyResult& r) {
-  std::string out = fmt::format("identify on {}: {} in-contract vectors run once on the device ({:.3f} s), {} keys "
-                                "examined on the CPU in {:.1f} s\n",
-                                r.device.name, r.vectors, r.deviceSeconds, r.keysExamined, r.searchSeconds);
+  std::string out = fmt::format(
+      "identify on {}: {} in-contract vectors run once on the device ({:.3f} s), {} keys "
+      "examined on the CPU in {:.1f} s\n",
+      r.device.name, r.vectors, r.deviceSeconds, r.keysExamined, r.searchSeconds);
   for (size_t i = 0; i < std::min<size_t>(3, r.ranked.size()); ++i) {
     const auto& s = r.ranked[i];
     std::string fails;
@@ -190,7 +190,8 @@ std::string formatIdentify(const IdentifyResult& r) {
   }
   if (!r.ranked.empty()) {
     out += fmt::format("  nearest preset: {}", r.nearestPreset);
-    if (r.differsFromPreset.empty()) out += " (the best key is the preset)\n";
+    if (r.differsFromPreset.empty())
+      out += " (the best key is the preset)\n";
     else {
       out += ", differing in:";
       for (const auto& d : r.differsFromPreset) out += " " + d;

@@ -65,7 +65,8 @@ std::string failuresOf(const CheckResult& r, std::string_view category) {
 std::string notesOf(const CategoryTally& t) {
   std::string out;
   if (t.warn) out += fmt::format("{} of {} vectors passed with a warning\n", t.warn, t.vectors);
-  if (t.modelNonFinite) out += fmt::format("the model itself is non-finite on {} vectors (a finding, not a failure)\n", t.modelNonFinite);
+  if (t.modelNonFinite)
+    out += fmt::format("the model itself is non-finite on {} vectors (a finding, not a failure)\n", t.modelNonFinite);
   if (t.unbounded) out += fmt::format("{} vectors where the precision allows any result\n", t.unbounded);
   return out;
 }
@@ -73,16 +74,17 @@ std::string notesOf(const CategoryTally& t) {
 std::string propertyResult(const PropertyRow& r) {
   if (r.isIntegral) {
     const auto& c = r.integral;
-    return fmt::format("at {}: device {:a} ({:.7g}) {} {:a} ({:.7g}): off by {:.3g}, tolerance {:.3g}; {} non-finite, "
-                       "{} nodes outside their interval",
-                       c.at, c.device, c.device, c.upperBound ? "vs bound" : "vs", c.expected, c.expected,
-                       c.deviation(), c.tolerance(), c.deviceNonFinite, c.outsideInterval);
+    return fmt::format(
+        "at {}: device {:a} ({:.7g}) {} {:a} ({:.7g}): off by {:.3g}, tolerance {:.3g}; {} non-finite, "
+        "{} nodes outside their interval",
+        c.at, c.device, c.device, c.upperBound ? "vs bound" : "vs", c.expected, c.expected, c.deviation(),
+        c.tolerance(), c.deviceNonFinite, c.outsideInterval);
   }
   const auto& c = r.count;
-  return fmt::format("at {}: {} violations of {} samples ({} more within precision), worst {:a} of the allowance; "
-                     "the model {}; {} non-finite",
-                     c.at, c.violations, c.samples, c.admitted, c.worst, c.modelHolds ? "holds" : "does not hold",
-                     c.deviceNonFinite);
+  return fmt::format(
+      "at {}: {} violations of {} samples ({} more within precision), worst {:a} of the allowance; "
+      "the model {}; {} non-finite",
+      c.at, c.violations, c.samples, c.admitted, c.worst, c.modelHolds ? "holds" : "does not hold", c.deviceNonFinite);
 }
 
 }  // namespace
@@ -108,8 +110,13 @@ std::string escape(std::string_view text, bool attribute) {
 
 void Report::addCheck(const CheckResult& r, std::string_view backend) {
   Suite s = makeSuite(suiteName(r.label, r.lang, r.precision, backend),
-                      {{"command", command_}, {"label", r.label}, {"key", r.key}, {"lang", r.lang},
-                       {"precision", r.precision}, {"backend", std::string(backend)}, {"device", r.device.name},
+                      {{"command", command_},
+                       {"label", r.label},
+                       {"key", r.key},
+                       {"lang", r.lang},
+                       {"precision", r.precision},
+                       {"backend", std::string(backend)},
+                       {"device", r.device.name},
                        {"driver", r.device.driver + " " + r.device.driverInfo}});
   s.seconds = r.wallSeconds;
   const std::string cls = classname(command_, r.label, r.lang, r.precision, backend);
@@ -132,10 +139,13 @@ void Report::addCheck(const CheckResult& r, std::string_view backend) {
 
 void Report::addSkippedCheck(std::string_view label, const VariantKey& key, Language lang, Precision precision,
                              std::string_view backend, const vectors::Selection& selection, std::string_view why) {
-  Suite s = makeSuite(suiteName(label, name(lang), name(precision), backend),
-                      {{"command", command_}, {"label", std::string(label)}, {"key", key.str()},
-                       {"lang", std::string(name(lang))}, {"precision", std::string(name(precision))},
-                       {"backend", std::string(backend)}});
+  Suite s =
+      makeSuite(suiteName(label, name(lang), name(precision), backend), {{"command", command_},
+                                                                         {"label", std::string(label)},
+                                                                         {"key", key.str()},
+                                                                         {"lang", std::string(name(lang))},
+                                                                         {"precision", std::string(name(precision))},
+                                                                         {"backend", std::string(backend)}});
   const std::string cls = classname(command_, label, name(lang), name(precision), backend);
   for (size_t i : selection.categories) {
     Case c;
@@ -153,10 +163,12 @@ void Report::addSweep(const SweepRequest& req, const SweepResult& r, std::string
   const std::string label = command_ + "-keys";
   for (const auto& target : req.targets) {
     const std::string_view lang = name(target.lang), precision = name(target.precision);
-    Suite s = makeSuite(suiteName(label, lang, precision, backend),
-                        {{"command", command_}, {"keys", std::to_string(req.keys.size())}, {"lang", std::string(lang)},
-                         {"precision", std::string(precision)}, {"backend", std::string(backend)},
-                         {"device", std::string(device)}});
+    Suite s = makeSuite(suiteName(label, lang, precision, backend), {{"command", command_},
+                                                                     {"keys", std::to_string(req.keys.size())},
+                                                                     {"lang", std::string(lang)},
+                                                                     {"precision", std::string(precision)},
+                                                                     {"backend", std::string(backend)},
+                                                                     {"device", std::string(device)}});
     // The sweep's wall time shared by its targets.
     s.seconds = req.targets.empty() ? 0 : r.seconds / static_cast<double>(req.targets.size());
     std::map<std::string, const SweepFailure*> failed;
@@ -192,10 +204,12 @@ void Report::addSweep(const SweepRequest& req, const SweepResult& r, std::string
 void Report::addSkippedSweepTarget(const SweepRequest& req, Language lang, Precision precision,
                                    std::string_view backend, std::string_view why) {
   const std::string label = command_ + "-keys";
-  Suite s = makeSuite(suiteName(label, name(lang), name(precision), backend),
-                      {{"command", command_}, {"keys", std::to_string(req.keys.size())},
-                       {"lang", std::string(name(lang))}, {"precision", std::string(name(precision))},
-                       {"backend", std::string(backend)}});
+  Suite s =
+      makeSuite(suiteName(label, name(lang), name(precision), backend), {{"command", command_},
+                                                                         {"keys", std::to_string(req.keys.size())},
+                                                                         {"lang", std::string(name(lang))},
+                                                                         {"precision", std::string(name(precision))},
+                                                                         {"backend", std::string(backend)}});
   const std::string cls = classname(command_, "keys", name(lang), name(precision), backend);
   for (const auto& key : req.keys) {
     Case c;
@@ -210,10 +224,14 @@ void Report::addSkippedSweepTarget(const SweepRequest& req, Language lang, Preci
 
 void Report::addProperties(std::string_view label, const VariantKey& key, Language lang, Precision precision,
                            std::string_view backend, std::string_view device, const std::vector<PropertyRow>& rows) {
-  Suite s = makeSuite(suiteName(label, name(lang), name(precision), backend),
-                      {{"command", command_}, {"label", std::string(label)}, {"key", key.str()},
-                       {"lang", std::string(name(lang))}, {"precision", std::string(name(precision))},
-                       {"backend", std::string(backend)}, {"device", std::string(device)}});
+  Suite s =
+      makeSuite(suiteName(label, name(lang), name(precision), backend), {{"command", command_},
+                                                                         {"label", std::string(label)},
+                                                                         {"key", key.str()},
+                                                                         {"lang", std::string(name(lang))},
+                                                                         {"precision", std::string(name(precision))},
+                                                                         {"backend", std::string(backend)},
+                                                                         {"device", std::string(device)}});
   const std::string cls = classname(command_, label, name(lang), name(precision), backend);
   for (const auto& r : rows) {
     Case c;
@@ -224,7 +242,9 @@ void Report::addProperties(std::string_view label, const VariantKey& key, Langua
       // A measurement, not a test: nothing was claimed, so nothing passed.
       c.kind = Case::Kind::skipped;
       c.message = fmt::format("not claimed ({}); measured: {}", r.claim.why,
-                              !r.conclusive() ? "inconclusive" : r.holds() ? "holds here" : "does not hold");
+                              !r.conclusive() ? "inconclusive"
+                              : r.holds()     ? "holds here"
+                                              : "does not hold");
     } else if (!r.conclusive()) {
       c.kind = Case::Kind::skipped;
       c.message = "claimed, but inconclusive: the precision allows any value at some node; " + result;
@@ -243,10 +263,13 @@ void Report::addProperties(std::string_view label, const VariantKey& key, Langua
 
 void Report::addSkippedProperties(std::string_view label, const VariantKey& key, Language lang, Precision precision,
                                   std::string_view backend, std::string_view why) {
-  Suite s = makeSuite(suiteName(label, name(lang), name(precision), backend),
-                      {{"command", command_}, {"label", std::string(label)}, {"key", key.str()},
-                       {"lang", std::string(name(lang))}, {"precision", std::string(name(precision))},
-                       {"backend", std::string(backend)}});
+  Suite s =
+      makeSuite(suiteName(label, name(lang), name(precision), backend), {{"command", command_},
+                                                                         {"label", std::string(label)},
+                                                                         {"key", key.str()},
+                                                                         {"lang", std::string(name(lang))},
+                                                                         {"precision", std::string(name(precision))},
+                                                                         {"backend", std::string(backend)}});
   Case c;
   c.classname = classname(command_, label, name(lang), name(precision), backend);
   c.name = "properties";
@@ -261,9 +284,11 @@ void Report::addCompile(const std::vector<VariantKey>& keys, const std::vector<C
   constexpr std::string_view backend = "glslang+spirv-val";
   for (const auto& target : targets) {
     const std::string_view lang = name(target.lang), precision = name(target.precision);
-    Suite s = makeSuite(suiteName("compile-keys", lang, precision, backend),
-                        {{"command", command_}, {"keys", std::to_string(keys.size())}, {"lang", std::string(lang)},
-                         {"precision", std::string(precision)}, {"backend", std::string(backend)}});
+    Suite s = makeSuite(suiteName("compile-keys", lang, precision, backend), {{"command", command_},
+                                                                              {"keys", std::to_string(keys.size())},
+                                                                              {"lang", std::string(lang)},
+                                                                              {"precision", std::string(precision)},
+                                                                              {"backend", std::string(backend)}});
     s.seconds = targets.empty() ? 0 : summary.seconds / static_cast<double>(targets.size());
     std::map<std::string, const CompileFailure*> failed;
     for (const auto& f : summary.failures)
@@ -310,16 +335,17 @@ std::string Report::xml() const {
   }
   const std::string host = escape(hostName());
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += fmt::format("<testsuites name=\"brdfgen {}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
-                     "time=\"{:.3f}\">\n",
-                     escape(command_), all.tests, all.failures, all.errors, all.skipped, seconds);
+  out += fmt::format(
+      "<testsuites name=\"brdfgen {}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
+      "time=\"{:.3f}\">\n",
+      escape(command_), all.tests, all.failures, all.errors, all.skipped, seconds);
   for (size_t i = 0; i < suites_.size(); ++i) {
     const Suite& s = suites_[i];
     const Counts n = count(s);
-    out += fmt::format("  <testsuite name=\"{}\" id=\"{}\" package=\"brdfgen.{}\" tests=\"{}\" failures=\"{}\" "
-                       "errors=\"{}\" skipped=\"{}\" time=\"{:.3f}\" timestamp=\"{}\" hostname=\"{}\">\n",
-                       escape(s.name), i, escape(command_), n.tests, n.failures, n.errors, n.skipped, s.seconds,
-                       s.timestamp, host);
+    out += fmt::format(
+        "  <testsuite name=\"{}\" id=\"{}\" package=\"brdfgen.{}\" tests=\"{}\" failures=\"{}\" "
+        "errors=\"{}\" skipped=\"{}\" time=\"{:.3f}\" timestamp=\"{}\" hostname=\"{}\">\n",
+        escape(s.name), i, escape(command_), n.tests, n.failures, n.errors, n.skipped, s.seconds, s.timestamp, host);
     out += "    <properties>\n";
     for (const auto& [k, v] : s.properties)
       out += fmt::format("      <property name=\"{}\" value=\"{}\"/>\n", escape(k), escape(v));
@@ -340,11 +366,8 @@ std::string Report::xml() const {
                              escape(c.text, false), tag);
           break;
         }
-        case Case::Kind::skipped:
-          out += fmt::format("      <skipped message=\"{}\"/>\n", escape(c.message));
-          break;
-        case Case::Kind::passed:
-          break;
+        case Case::Kind::skipped: out += fmt::format("      <skipped message=\"{}\"/>\n", escape(c.message)); break;
+        case Case::Kind::passed: break;
       }
       if (!c.systemOut.empty()) out += fmt::format("      <system-out>{}</system-out>\n", escape(c.systemOut, false));
       out += "    </testcase>\n";

@@ -8,8 +8,8 @@
 #include <mutex>
 
 #include "gen/compiler.h"
-#include "model/error.h"
 #include "gen/include_file.h"
+#include "model/error.h"
 
 namespace brdfgen::conformance {
 
@@ -21,12 +21,12 @@ std::string checkKernelSource(Language lang, Precision prec, Api api, const std:
         api == Api::vulkan
             ? "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"" + includeName + "\"\n"
             : "#version 450\n#include \"" + includeName + "\"\n";  // pasted by buildCheckKernel
-    const std::string params =
-        api == Api::vulkan ? "layout(push_constant) uniform BrdfPush { uint count; uint seed; } brdf_push;\n"
-                             "#define BRDF_COUNT brdf_push.count\n"
-                           : "layout(location = 0) uniform uint brdf_count;\n"
-                             "layout(location = 1) uniform uint brdf_seed;\n"
-                             "#define BRDF_COUNT brdf_count\n";
+    const std::string params = api == Api::vulkan
+                                   ? "layout(push_constant) uniform BrdfPush { uint count; uint seed; } brdf_push;\n"
+                                     "#define BRDF_COUNT brdf_push.count\n"
+                                   : "layout(location = 0) uniform uint brdf_count;\n"
+                                     "layout(location = 1) uniform uint brdf_seed;\n"
+                                     "#define BRDF_COUNT brdf_count\n";
     return head + fmt::format(R"(
 layout(local_size_x = {ls}) in;
 layout(std430, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
@@ -72,8 +72,7 @@ void main(uint3 id : SV_DispatchThreadID)
     brdf_out[i * 3 + 2] = c.z;
 }}
 )",
-                     fmt::arg("inc", includeName), fmt::arg("ls", kLocalSize), fmt::arg("r3", r3),
-                     fmt::arg("r", r));
+                     fmt::arg("inc", includeName), fmt::arg("ls", kLocalSize), fmt::arg("r3", r3), fmt::arg("r", r));
 }
 
 Api apiOf(const std::string& backend) {
@@ -139,16 +138,18 @@ size_t findWord(const std::string& code, const std::string& word, const std::str
 void rejectEntryPoints(const std::string& text, const std::string& shown) {
   const std::string code = withoutComments(text);
   if (const size_t at = findWord(code, "main", "("); at != std::string::npos)
-    throw UserError(fmt::format("{}:{}: the include defines main(); the check kernel (and the engine's "
-                                "shader) has its own: remove it",
-                                shown, lineAt(code, at)));
+    throw UserError(
+        fmt::format("{}:{}: the include defines main(); the check kernel (and the engine's "
+                    "shader) has its own: remove it",
+                    shown, lineAt(code, at)));
   for (const char* attr : {"numthreads", "shader"})
     if (const size_t at = findWord(code, attr, "("); at != std::string::npos && at > 0 &&
-                                                      code.find_last_not_of(" \t", at - 1) != std::string::npos &&
-                                                      code[code.find_last_not_of(" \t", at - 1)] == '[')
-      throw UserError(fmt::format("{}:{}: the include declares an entry point ([{}(...)]); an include "
-                                  "defines functions only: remove it",
-                                  shown, lineAt(code, at), attr));
+                                                     code.find_last_not_of(" \t", at - 1) != std::string::npos &&
+                                                     code[code.find_last_not_of(" \t", at - 1)] == '[')
+      throw UserError(
+          fmt::format("{}:{}: the include declares an entry point ([{}(...)]); an include "
+                      "defines functions only: remove it",
+                      shown, lineAt(code, at), attr));
 }
 
 // A stand-in include with the entry point only: what the kernel declares by itself.
@@ -200,8 +201,9 @@ void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision pre
   const ModuleInterface& mine = kernelInterface(lang, prec);
   const ModuleInterface got = moduleInterface(words);
   if (got.entryPoints.size() > mine.entryPoints.size())
-    throw UserError(shown + ": the include declares an entry point of its own; an include defines "
-                            "functions only: remove it");
+    throw UserError(shown +
+                    ": the include declares an entry point of its own; an include defines "
+                    "functions only: remove it");
   std::vector<InterfaceVariable> expected = mine.variables;
   const std::string code = withoutComments(text);
   for (const auto& v : got.variables) {
@@ -224,8 +226,9 @@ void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision pre
         auto accept = [&](size_t at) {
           if (pass == 1) return true;
           const size_t b = c.rfind('\n', at), e = c.find('\n', at);
-          const std::string line = c.substr(b == std::string::npos ? 0 : b + 1,
-                                            e == std::string::npos ? std::string::npos : e - (b == std::string::npos ? 0 : b + 1));
+          const std::string line =
+              c.substr(b == std::string::npos ? 0 : b + 1,
+                       e == std::string::npos ? std::string::npos : e - (b == std::string::npos ? 0 : b + 1));
           for (const char* kw : {"uniform", "buffer", "shared", "in", "out", "push_constant", "cbuffer", "tbuffer",
                                  "groupshared", "Buffer", "Texture", "Sampler", "sampler", "image"})
             if (line.find(kw) != std::string::npos && findWord(line, kw) != std::string::npos) return true;
@@ -250,11 +253,11 @@ void enforceAbi(const std::vector<uint32_t>& words, Language lang, Precision pre
     if (!found && (shownName.empty() || shownName[0] == '$'))
       shownName = v.memberNames.empty() ? v.name : v.memberNames.front();
     const bool hlslGlobal = lang == Language::hlsl && v.name.rfind("$Global", 0) == 0;
-    throw UserError(fmt::format(
-        "{}: the include declares {} '{}'; an include may declare no resource, push constant, input or "
-        "output (the kernel ABI: brdf_direct's arguments in, its result out){}",
-        where, hlslGlobal ? "a uniform (an HLSL global without static)" : describeStorage(v.storageClass), shownName,
-        hlslGlobal ? ": make it static const" : ": remove it"));
+    throw UserError(
+        fmt::format("{}: the include declares {} '{}'; an include may declare no resource, push constant, input or "
+                    "output (the kernel ABI: brdf_direct's arguments in, its result out){}",
+                    where, hlslGlobal ? "a uniform (an HLSL global without static)" : describeStorage(v.storageClass),
+                    shownName, hlslGlobal ? ": make it static const" : ": remove it"));
   }
 }
 
@@ -268,8 +271,8 @@ bool looksLikeHlslHalfTyping(const std::string& message) {
 }
 
 void compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
-                              const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
-                              std::vector<uint32_t>& words, std::vector<std::pair<std::string, std::string>>& nested) {
+                       const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
+                       std::vector<uint32_t>& words, std::vector<std::pair<std::string, std::string>>& nested) {
   CompileRequest req = kernelRequest(includeText, lang, prec, label, includeName);
   req.userFile = CompileRequest::UserFile{includeName, shown, origin ? origin->dirs : std::vector<std::string>{}};
   try {
@@ -282,9 +285,10 @@ void compileUserKernel(const std::string& includeText, Language lang, Precision 
       if (e.message.find("push_constant") != std::string::npos) {
         const std::string code = withoutComments(includeText);
         const size_t at = findWord(code, "push_constant");
-        throw UserError(fmt::format("{}{}: the include declares a push constant block; an include may declare no "
-                                    "resource, push constant, input or output (the kernel ABI): remove it",
-                                    shown, at == std::string::npos ? "" : ":" + std::to_string(lineAt(code, at))));
+        throw UserError(
+            fmt::format("{}{}: the include declares a push constant block; an include may declare no "
+                        "resource, push constant, input or output (the kernel ABI): remove it",
+                        shown, at == std::string::npos ? "" : ":" + std::to_string(lineAt(code, at))));
       }
       if (e.message.find("brdf_direct") != std::string::npos)
         throw UserError(shown + " defines no " + entryPointSignature(lang, prec) +
@@ -327,14 +331,13 @@ std::string expandForGl(const std::string& text, IncludeResolver& resolver, int 
       if (i != std::string::npos && ln.compare(i, 7, "include") == 0) {
         const size_t q = ln.find_first_of("\"<", i + 7);
         const size_t e = q == std::string::npos ? q : ln.find_first_of("\">", q + 1);
-        if (e == std::string::npos)
-          throw UserError(fmt::format("{}:{}: malformed #include", shown, line));
+        if (e == std::string::npos) throw UserError(fmt::format("{}:{}: malformed #include", shown, line));
         const std::string inc = ln.substr(q + 1, e - q - 1);
         auto r = resolver.resolve(inc, depth + 1);
         if (!r.error.empty()) throw UserError(fmt::format("{}:{}: {}", shown, line, r.error));
         if (names.size() >= backends::kMaxPastedFiles)
-          throw UserError(fmt::format("{}:{}: more than {} #include files in all", shown, line,
-                                      backends::kMaxPastedFiles - 2));
+          throw UserError(
+              fmt::format("{}:{}: more than {} #include files in all", shown, line, backends::kMaxPastedFiles - 2));
         const size_t child = names.size();
         names.push_back(r.path);
         out += expandForGl(r.text, resolver, depth + 1, child, names, r.path);
@@ -352,8 +355,8 @@ std::string expandForGl(const std::string& text, IncludeResolver& resolver, int 
 
 }  // namespace
 
-backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
-                                        Api api, const std::string& label, const IncludeOrigin* origin) {
+backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec, Api api,
+                                        const std::string& label, const IncludeOrigin* origin) {
   const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
   const std::string shown = origin ? origin->path : includeName;
   backends::KernelSource k;
@@ -470,12 +473,9 @@ backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText
 
 const char* name(Stage stage) {
   switch (stage) {
-    case Stage::compute:
-      return "compute";
-    case Stage::fragment:
-      return "fragment";
-    case Stage::vertex:
-      return "vertex";
+    case Stage::compute: return "compute";
+    case Stage::fragment: return "fragment";
+    case Stage::vertex: return "vertex";
   }
   return "?";
 }

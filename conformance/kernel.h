@@ -37,9 +37,8 @@ std::string entryPointSignature(Language lang, Precision prec);
 // of its own. Errors are UserErrors "FILE:LINE: ..." naming the include's lines.
 // OpenGL: the include (its nested includes expanded) is pasted between #line directives,
 // so the GL driver's errors name the include's lines too.
-backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec,
-                                        Api api, const std::string& label,
-                                        const IncludeOrigin* origin = nullptr);
+backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec, Api api,
+                                        const std::string& label, const IncludeOrigin* origin = nullptr);
 
 // The same evaluation in a fragment shader (Vulkan): vector i is the pixel
 // (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to

@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "conformance/kernel.h"
+#include "conformance/vectors/vectors.h"
 #include "model/brdf_shade.h"
 #include "model/interval.h"
-#include "conformance/vectors/vectors.h"
 #include "model/terms.h"
 
 namespace brdfgen::conformance {
@@ -63,39 +63,46 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
     // Olano 2020]) so that no input is a constant. The table is indexed by constants only:
     // lavapipe compiles a dynamically indexed constant array very slowly.
     std::string values;
-    for (size_t i = 0; i < table->size(); ++i) values += (i % 8 == 0 ? "\n    " : " ") + tableLiteral((*table)[i]) + ",";
+    for (size_t i = 0; i < table->size(); ++i)
+      values += (i % 8 == 0 ? "\n    " : " ") + tableLiteral((*table)[i]) + ",";
     values.pop_back();
     decl += glsl ? fmt::format("const float brdf_table[{}] = float[{}]({});\nuint brdf_invocation;\n", table->size(),
                                table->size(), values)
                  : fmt::format("static const float brdf_table[{}] = {{{}}};\nstatic uint brdf_invocation;\n",
                                table->size(), values);
-    decl += "uint brdf_pcg(uint v)\n{\n    uint state = v * 747796405u + 2891336453u;\n"
-            "    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;\n    return (word >> 22u) ^ word;\n}\n";
-    decl += std::string("float brdf_input(uint at) { return brdf_table[at] * (1.0 + ") +
-            (glsl ? "float" : "(float)") + "(brdf_pcg(brdf_invocation * 131u + at) & 1023u) * 9.765625e-6); }\n";
+    decl +=
+        "uint brdf_pcg(uint v)\n{\n    uint state = v * 747796405u + 2891336453u;\n"
+        "    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;\n    return (word >> 22u) ^ word;\n}\n";
+    decl += std::string("float brdf_input(uint at) { return brdf_table[at] * (1.0 + ") + (glsl ? "float" : "(float)") +
+            "(brdf_pcg(brdf_invocation * 131u + at) & 1023u) * 9.765625e-6); }\n";
   } else {
     decl += "float brdf_input(uint at) { return brdf_in[at]; }\n";
   }
   const std::string v3 = glsl ? "vec3" : "float3", v4 = glsl ? "vec4" : "float4";
-  decl += fmt::format("{0} brdf_input3(uint at) {{ return {0}(brdf_input(at), brdf_input(at + 1u), brdf_input(at + 2u)); }}\n", v3);
+  decl += fmt::format(
+      "{0} brdf_input3(uint at) {{ return {0}(brdf_input(at), brdf_input(at + 1u), brdf_input(at + 2u)); }}\n", v3);
   decl += fmt::format(
       "{0} brdf_input4(uint at) {{ return {0}(brdf_input(at), brdf_input(at + 1u), brdf_input(at + 2u), brdf_input(at + 3u)); }}\n",
       v4);
   const bool takesLights = inc.shade.generic || inc.shade.arrays[0] + inc.shade.arrays[1] + inc.shade.arrays[2] > 0;
   if (takesLights)
-    decl += "brdf_Light brdf_loadLight(uint at)\n{\n    brdf_Light L;\n"
-            "    L.positionOrDirection_type = brdf_input4(at);\n    L.color_intensity = brdf_input4(at + 4u);\n"
-            "    L.direction_range = brdf_input4(at + 8u);\n    L.cone = brdf_input4(at + 12u);\n    return L;\n}\n";
+    decl +=
+        "brdf_Light brdf_loadLight(uint at)\n{\n    brdf_Light L;\n"
+        "    L.positionOrDirection_type = brdf_input4(at);\n    L.color_intensity = brdf_input4(at + 4u);\n"
+        "    L.direction_range = brdf_input4(at + 8u);\n    L.cone = brdf_input4(at + 12u);\n    return L;\n}\n";
 
   std::string body;
   body += table ? "    brdf_invocation = i;\n    uint b = 0u;\n" : fmt::format("    uint b = i * {}u;\n", S);
-  auto lightAt = [&](size_t index) { return fmt::format("brdf_loadLight(b + {}u)", kSurfaceFloats + kLightFloats * index); };
+  auto lightAt = [&](size_t index) {
+    return fmt::format("brdf_loadLight(b + {}u)", kSurfaceFloats + kLightFloats * index);
+  };
   std::string args;
   if (inc.shade.generic) {
     body += "    brdf_Light lights[BRDF_MAX_LIGHTS];\n";
     for (size_t j = 0; j < lights.size(); ++j) body += fmt::format("    lights[{}] = {};\n", j, lightAt(j));
-    body += "    uint nd = brdf_push.seed & 255u;\n    uint np = (brdf_push.seed >> 8) & 255u;\n"
-            "    uint ns = (brdf_push.seed >> 16) & 255u;\n";
+    body +=
+        "    uint nd = brdf_push.seed & 255u;\n    uint np = (brdf_push.seed >> 8) & 255u;\n"
+        "    uint ns = (brdf_push.seed >> 16) & 255u;\n";
     args = ", lights, nd, np, ns";
   } else {
     for (LightType t : {LightType::directional, LightType::point, LightType::spot}) {
@@ -110,7 +117,9 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
       args += ", " + array;
     }
   }
-  auto cvt = [&](const std::string& type, const std::string& x) { return glsl ? type + "(" + x + ")" : "(" + type + ")" + x; };
+  auto cvt = [&](const std::string& type, const std::string& x) {
+    return glsl ? type + "(" + x + ")" : "(" + type + ")" + x;
+  };
   const std::string call = "brdf_shade(" + cvt(r3, "brdf_input3(b)") + ", " + cvt(r3, "brdf_input3(b + 3u)") +
                            ", brdf_input3(b + 6u), " + cvt(r3, "brdf_input3(b + 9u)") + ", " +
                            cvt(r, "brdf_input(b + 12u)") + ", " + cvt(r, "brdf_input(b + 13u)") + ", " +
@@ -118,9 +127,11 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
   body += "    " + v3 + " c = " + cvt(v3, call) + ";\n";
   body += "    brdf_out[i * 3u] = c.x;\n    brdf_out[i * 3u + 1u] = c.y;\n    brdf_out[i * 3u + 2u] = c.z;\n";
   if (glsl)
-    return head + decl + "\nvoid main()\n{\n    uint i = gl_GlobalInvocationID.x;\n    if (i >= brdf_push.count) return;\n" +
-           body + "}\n";
-  return head + decl + fmt::format("\n[numthreads({}, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{{\n", kLocalSize) +
+    return head + decl +
+           "\nvoid main()\n{\n    uint i = gl_GlobalInvocationID.x;\n    if (i >= brdf_push.count) return;\n" + body +
+           "}\n";
+  return head + decl +
+         fmt::format("\n[numthreads({}, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{{\n", kLocalSize) +
          "    uint i = id.x;\n    if (i >= brdf_push.count) return;\n" + body + "}\n";
 }
 
@@ -249,7 +260,8 @@ std::vector<float> sceneRecords(const Scene& scene, Precision precision, uint64_
             L.cosOuter = uniformIn(0.5, 0.98);
             L.cosInner = uniformIn(L.cosOuter, 1.0);
             // Aimed near the shading point: inside, across and outside the cone.
-            L.direction = around(unit(scale(offset, -1)), uniformIn(L.cosOuter - 0.2, 1.0), uniformIn(0, 2 * std::numbers::pi));
+            L.direction =
+                around(unit(scale(offset, -1)), uniformIn(L.cosOuter - 0.2, 1.0), uniformIn(0, 2 * std::numbers::pi));
           }
         }
       }
@@ -345,9 +357,11 @@ std::string formatSceneComparison(const SceneComparison& c) {
   auto row = [&](const std::string& what, const std::string& g, const std::string& s) {
     out += fmt::format("{:<34} {:>16} {:>16}\n", what, g, s);
   };
-  row("SPIR-V instructions (spirv-opt -O)", std::to_string(c.genericCost.total), std::to_string(c.specializedCost.total));
+  row("SPIR-V instructions (spirv-opt -O)", std::to_string(c.genericCost.total),
+      std::to_string(c.specializedCost.total));
   row("  arithmetic", std::to_string(c.genericCost.arithmetic), std::to_string(c.specializedCost.arithmetic));
-  row("  transcendental", std::to_string(c.genericCost.transcendental), std::to_string(c.specializedCost.transcendental));
+  row("  transcendental", std::to_string(c.genericCost.transcendental),
+      std::to_string(c.specializedCost.transcendental));
   row("  branch", std::to_string(c.genericCost.branch), std::to_string(c.specializedCost.branch));
   row(fmt::format("check, {} vectors: fail / warn", c.vectors), fmt::format("{} / {}", c.genericFail, c.genericWarn),
       fmt::format("{} / {}", c.specializedFail, c.specializedWarn));

@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
-#include "model/format.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
+#include "model/format.h"
 
 namespace brdfgen::conformance {
 
@@ -66,8 +66,7 @@ struct SceneTiming {
   double genericMedian = 0, specializedMedian = 0;
 };
 SceneTiming timeScene(backends::Backend& backend, const Scene& scene, const SceneInclude& generic,
-                      const SceneInclude& specialized, uint32_t invocations = 1 << 16, int rounds = 5,
-                      int repeats = 5);
+                      const SceneInclude& specialized, uint32_t invocations = 1 << 16, int rounds = 5, int repeats = 5);
 
 // `compare --scene`: the unspecialized and the specialized include side by side — static cost,
 // agreement with the model and with each other on `vectors` records of the scene's domain,

@@ -25,7 +25,7 @@ struct SweepRequest {
   // (Mesa 22.3) JITs on its one queue thread; with 2 at once, one run in three or four
   // spent ~10x more time in LLVM (measured, cause not found: docs/compile-rate.md), so 1.
   unsigned jobs = 1;
-  size_t keepFailures = 20; // failing checks kept with their results
+  size_t keepFailures = 20;  // failing checks kept with their results
 };
 
 struct SweepFailure {

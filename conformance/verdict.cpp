@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "model/brdf_direct.h"
-#include "model/interval.h"
 #include "model/equivalence.h"
+#include "model/interval.h"
 
 namespace brdfgen::conformance {
 namespace {
@@ -181,9 +181,9 @@ std::vector<std::pair<const char*, std::array<T, 3>>> localsOf(const ref::Locals
   out.push_back({"NdotL", s(L.NdotL)});
   out.push_back({"VdotH", s(L.VdotH)});
   const std::pair<Slot, std::array<T, 3>> slots[] = {
-      {Slot::NdotV, s(L.NdotV)}, {Slot::r, s(L.r)},   {Slot::alpha, s(L.alpha)}, {Slot::a2, s(L.a2)},
-      {Slot::D, s(L.D)},         {Slot::f90, s(L.f90)}, {Slot::F, v(L.F)},       {Slot::G, s(L.G)},
-      {Slot::V, s(L.V)},         {Slot::spec, v(L.spec)}, {Slot::Fd, s(L.Fd)},   {Slot::diffuse, v(L.diffuse)}};
+      {Slot::NdotV, s(L.NdotV)}, {Slot::r, s(L.r)},       {Slot::alpha, s(L.alpha)}, {Slot::a2, s(L.a2)},
+      {Slot::D, s(L.D)},         {Slot::f90, s(L.f90)},   {Slot::F, v(L.F)},         {Slot::G, s(L.G)},
+      {Slot::V, s(L.V)},         {Slot::spec, v(L.spec)}, {Slot::Fd, s(L.Fd)},       {Slot::diffuse, v(L.diffuse)}};
   for (const auto& [slot, value] : slots)
     if (plan.has(slot)) out.push_back({name(slot).data(), value});
   return out;
@@ -204,14 +204,14 @@ std::string unstableTermIn(const JudgeSetup& s, const vectors::BrdfInput& in) {
 
 }  // namespace
 
-Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
-                const vectors::BrdfInput& input, const float device[3]) {
+Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
+                const float device[3]) {
   return format == ref::Format::fp32 ? judgeFormat<ref::Format::fp32>(Output::direct, plan, key, input, device)
                                      : judgeFormat<ref::Format::fp16>(Output::direct, plan, key, input, device);
 }
 
-Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format,
-                     const vectors::BrdfInput& input, const float device[3]) {
+Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
+                     const float device[3]) {
   return format == ref::Format::fp32 ? judgeFormat<ref::Format::fp32>(Output::terms, plan, key, input, device)
                                      : judgeFormat<ref::Format::fp16>(Output::terms, plan, key, input, device);
 }
@@ -253,8 +253,7 @@ bool inContract(const vectors::BrdfInput& in, ref::Format format) {
   return true;
 }
 
-std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,
-                                     const vectors::BrdfInput& input) {
+std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& input) {
   const auto v = evaluate<double>(Output::direct, plan, key, input);
   return {v.x, v.y, v.z};
 }
@@ -263,8 +262,7 @@ vectors::BrdfInput roundInput(const vectors::BrdfInput& in, ref::Format format) 
   vectors::BrdfInput out = in;
   if (format == ref::Format::fp32) return out;
   float* f = &out.n[0];
-  for (uint32_t k = 0; k < vectors::kInputFloats; ++k)
-    f[k] = static_cast<float>(ref::roundNearest(f[k], format));
+  for (uint32_t k = 0; k < vectors::kInputFloats; ++k) f[k] = static_cast<float>(ref::roundNearest(f[k], format));
   return out;
 }
 

@@ -2,16 +2,16 @@
 // interval a conforming device may return (Interval<F>), tiered pass / warn / fail.
 #pragma once
 #include <array>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "conformance/vectors/vectors.h"
 #include "model/format.h"
 #include "model/precision.h"
 #include "model/terms.h"
 #include "model/variant_key.h"
-#include "conformance/vectors/vectors.h"
 
 namespace brdfgen::conformance {
 
@@ -77,16 +77,15 @@ bool inContract(const vectors::BrdfInput& input, ref::Format format);
 std::string unstableTerm(const JudgeSetup& setup, const vectors::BrdfInput& input);
 
 // Evaluates the reference for one input (already rounded to the format) and judges `device`.
-Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
-                const vectors::BrdfInput& input, const float device[3]);
+Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
+                const float device[3]);
 
 // The same for the term probe's output (D, G|V, F.x): see conformance/properties/term_probe.h.
-Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format,
-                     const vectors::BrdfInput& input, const float device[3]);
+Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
+                     const float device[3]);
 
 // The model's value alone.
-std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key,
-                                     const vectors::BrdfInput& input);
+std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& input);
 
 // Rounds every field of the record to the format, as the host does before upload.
 vectors::BrdfInput roundInput(const vectors::BrdfInput& in, ref::Format format);

@@ -50,8 +50,7 @@ void compile(const std::string& text) {
   try {
     const auto kernel = conformance::buildCheckKernel(text, lang, prec, conformance::Api::vulkan, "fuzz");
     if (kernel.spirv.empty()) __builtin_trap();
-  } catch (const UserError&) {
-  }
+  } catch (const UserError&) {}
 }
 
 bool startsWith(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
@@ -59,10 +58,9 @@ bool startsWith(const char* s, const char* prefix) { return std::strncmp(s, pref
 // Frames that say nothing about whose code crashed: libc, the C++ runtime, the sanitizers'
 // runtime, this handler.
 bool neutral(const char* module, const char* fn) {
-  if (std::strstr(module, "libc.so") || std::strstr(module, "libstdc++") || std::strstr(module, "libgcc"))
-    return true;
-  for (const char* p : {"__sanitizer", "__asan", "__ubsan", "__interceptor", "__lsan", "std::", "__gnu_cxx::",
-                        "__cxa", "__cxx", "operator new", "operator delete", "abort", "raise", "__restore_rt",
+  if (std::strstr(module, "libc.so") || std::strstr(module, "libstdc++") || std::strstr(module, "libgcc")) return true;
+  for (const char* p : {"__sanitizer", "__asan", "__ubsan", "__interceptor", "__lsan", "std::", "__gnu_cxx::", "__cxa",
+                        "__cxx", "operator new", "operator delete", "abort", "raise", "__restore_rt",
                         "(anonymous namespace)::onCrash", "backtrace", "_Unwind"})
     if (startsWith(fn, p)) return true;
   return std::strcmp(fn, "??") == 0 || fn[0] == '\0';
@@ -70,8 +68,9 @@ bool neutral(const char* module, const char* fn) {
 
 // glslang's and SPIRV-Tools' code (Debian's static libraries, linked into this binary).
 bool glslangFrame(const char* fn) {
-  for (const char* p : {"glslang::", "spv::", "spvtools::", "spv", "Sh", "TPpContext", "(anonymous namespace)::TGlslangToSpv",
-                        "(anonymous namespace)::TNoContractionPropagator", "yyparse", "yylex", "yy"})
+  for (const char* p :
+       {"glslang::", "spv::", "spvtools::", "spv", "Sh", "TPpContext", "(anonymous namespace)::TGlslangToSpv",
+        "(anonymous namespace)::TNoContractionPropagator", "yyparse", "yylex", "yy"})
     if (startsWith(fn, p)) return true;
   return false;
 }
@@ -83,7 +82,7 @@ void onCrash(int sig, siginfo_t*, void* ucontext) {
   int n = backtrace(frames, 128);
   std::vector<void*> pcs;
 #if defined(__x86_64__)
-  pcs.push_back(reinterpret_cast<void*>(static_cast<ucontext_t*>(ucontext)->uc_mcontext.gregs[REG_RIP]) );
+  pcs.push_back(reinterpret_cast<void*>(static_cast<ucontext_t*>(ucontext)->uc_mcontext.gregs[REG_RIP]));
 #endif
   pcs.insert(pcs.end(), frames, frames + n);
   bool first = true;
@@ -197,8 +196,7 @@ bool compiledInChild(const std::string& text, bool* glslang) {
   close(child.to);
   close(child.from);
   int status = 0;
-  while (waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {}
   child = {};
   *glslang = WIFEXITED(status) && WEXITSTATUS(status) == kGlslangCrash;
   return false;

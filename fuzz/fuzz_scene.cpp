@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "model/error.h"
 #include "gen/scene.h"
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const brdfgen::Scene scene = brdfgen::parseScene(text, "fuzz.toml");
     (void)brdfgen::describe(scene);
     if (scene.totalLights() < 1 || scene.totalLights() > 64) __builtin_trap();  // parseScene's promise
-  } catch (const brdfgen::UserError&) {
-  }
+  } catch (const brdfgen::UserError&) {}
   return 0;
 }

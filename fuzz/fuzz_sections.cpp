@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "model/error.h"
 #include "gen/sections.h"
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -17,7 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         [](std::string_view name) { return std::string(name.rbegin(), name.rend()); },
         [](std::string_view expanded, std::string_view) { return std::string(expanded); });
     if (out.size() > 2 * size + 16) __builtin_trap();  // values are no longer than their tags
-  } catch (const brdfgen::UserError&) {
-  }
+  } catch (const brdfgen::UserError&) {}
   return 0;
 }

@@ -14,7 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     brdfgen::requireValid(key);
     // A key that parsed spells itself back to a key that parses to the same spelling.
     if (brdfgen::VariantKey::parse(spelled).str() != spelled) __builtin_trap();
-  } catch (const brdfgen::UserError&) {
-  }
+  } catch (const brdfgen::UserError&) {}
   return 0;
 }

@@ -11,19 +11,17 @@
 #include <cctype>
 #include <chrono>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 
-#include "model/error.h"
 #include "gen/include_file.h"
+#include "model/error.h"
 
 namespace brdfgen {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // glslang keeps process-wide tables; initialize once and never finalize (threads may
 // still be compiling while statics are destroyed otherwise).
@@ -60,7 +58,7 @@ class KernelIncluder : public glslang::TShader::Includer {
     if (r) delete static_cast<std::string*>(r->userData);
     delete r;
   }
-  std::string lastError;  // the reason of the last include that failed
+  std::string lastError;                                    // the reason of the last include that failed
   std::vector<std::pair<std::string, std::string>> nested;  // (shown path, text) read
 
  private:
@@ -69,11 +67,14 @@ class KernelIncluder : public glslang::TShader::Includer {
       auto it = req_.includes.find(name);
       if (it != req_.includes.end()) {
         const bool user = req_.userFile && req_.userFile->name == it->first;
-        return new IncludeResult(user ? req_.userFile->path : it->first, it->second.data(), it->second.size(),
-                                 nullptr);
+        return new IncludeResult(user ? req_.userFile->path : it->first, it->second.data(), it->second.size(), nullptr);
       }
     }
-    if (!resolver_ || depth <= 1) return fail("#include "" + std::string(name) + "": no such file");
+    if (!resolver_ || depth <= 1)
+      return fail(
+          "#include "
+          " + std::string(name) + "
+          ": no such file");
     auto r = resolver_->resolve(name, static_cast<int>(depth) - 1);
     if (!r.error.empty()) return fail(r.error);
     nested.emplace_back(r.path, r.text);
@@ -127,8 +128,7 @@ SpirvModule compile(const CompileRequest& req) {
   const char* name = req.label.c_str();
   shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
   const bool hlsl = req.lang == Language::hlsl;
-  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, stage,
-                     glslang::EShClientVulkan, 100);
+  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   shader.setEntryPoint("main");
@@ -160,25 +160,21 @@ SpirvModule compile(const CompileRequest& req) {
 void validate(const std::vector<uint32_t>& words, const std::string& label) {
   spvtools::SpirvTools tools(kTargetEnv);
   std::string first;
-  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
-                               const char* message) {
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
     if (first.empty()) first = message;
   });
-  if (!tools.Validate(words))
-    throw UserError(label + ": SPIRV-Tools validation failed: " + oneLine(first));
+  if (!tools.Validate(words)) throw UserError(label + ": SPIRV-Tools validation failed: " + oneLine(first));
 }
 
 std::vector<uint32_t> optimize(const std::vector<uint32_t>& words, const std::string& label) {
   spvtools::Optimizer opt(kTargetEnv);
   std::string first;
-  opt.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&,
-                             const char* message) {
+  opt.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* message) {
     if (level <= SPV_MSG_ERROR && first.empty()) first = message;
   });
   opt.RegisterPerformancePasses();
   std::vector<uint32_t> out;
-  if (!opt.Run(words.data(), words.size(), &out))
-    throw UserError(label + ": spirv-opt failed: " + oneLine(first));
+  if (!opt.Run(words.data(), words.size(), &out)) throw UserError(label + ": spirv-opt failed: " + oneLine(first));
   validate(out, label + " (optimized)");
   return out;
 }
@@ -207,7 +203,7 @@ const char* storageClassName(spv::StorageClass c) {
 struct InterfaceState {
   std::map<uint32_t, std::string> names;
   std::map<uint32_t, std::vector<std::string>> members;
-  std::map<uint32_t, uint32_t> pointee;  // pointer type -> pointed-to type
+  std::map<uint32_t, uint32_t> pointee;                           // pointer type -> pointed-to type
   std::vector<std::pair<uint32_t, spv::StorageClass>> variables;  // (variable id, pointer type id) order kept
   std::vector<uint32_t> variableTypes;
   ModuleInterface out;
@@ -221,9 +217,7 @@ std::string literalString(const spv_parsed_instruction_t* inst, uint16_t operand
 spv_result_t interfaceOne(void* user, const spv_parsed_instruction_t* inst) {
   auto* st = static_cast<InterfaceState*>(user);
   switch (static_cast<spv::Op>(inst->opcode)) {
-    case spv::OpName:
-      st->names[inst->words[1]] = literalString(inst, 1);
-      break;
+    case spv::OpName: st->names[inst->words[1]] = literalString(inst, 1); break;
     case spv::OpMemberName: {
       auto& m = st->members[inst->words[1]];
       const uint32_t index = inst->words[2];
@@ -231,18 +225,10 @@ spv_result_t interfaceOne(void* user, const spv_parsed_instruction_t* inst) {
       m[index] = literalString(inst, 2);
       break;
     }
-    case spv::OpEntryPoint:
-      st->out.entryPoints.push_back(literalString(inst, 2));
-      break;
-    case spv::OpTypePointer:
-      st->pointee[inst->result_id] = inst->words[3];
-      break;
-    case spv::OpFunction:
-      st->inFunction = true;
-      break;
-    case spv::OpFunctionEnd:
-      st->inFunction = false;
-      break;
+    case spv::OpEntryPoint: st->out.entryPoints.push_back(literalString(inst, 2)); break;
+    case spv::OpTypePointer: st->pointee[inst->result_id] = inst->words[3]; break;
+    case spv::OpFunction: st->inFunction = true; break;
+    case spv::OpFunctionEnd: st->inFunction = false; break;
     case spv::OpVariable: {
       const auto sc = static_cast<spv::StorageClass>(inst->words[3]);
       if (st->inFunction || sc == spv::StorageClassFunction || sc == spv::StorageClassPrivate) break;
@@ -250,8 +236,7 @@ spv_result_t interfaceOne(void* user, const spv_parsed_instruction_t* inst) {
       st->variableTypes.push_back(inst->type_id);
       break;
     }
-    default:
-      break;
+    default: break;
   }
   return SPV_SUCCESS;
 }
@@ -279,8 +264,7 @@ ModuleInterface moduleInterface(const std::vector<uint32_t>& words) {
 std::string disassemble(const std::vector<uint32_t>& words) {
   spvtools::SpirvTools tools(kTargetEnv);
   std::string text;
-  tools.Disassemble(words, &text,
-                    SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT);
+  tools.Disassemble(words, &text, SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT);
   return text;
 }
 
@@ -290,14 +274,23 @@ namespace {
 // polynomial); every other extended instruction is cheap.
 bool isTranscendental(uint32_t glslInst) {
   switch (static_cast<GLSLstd450>(glslInst)) {
-    case GLSLstd450Sin: case GLSLstd450Cos: case GLSLstd450Tan:
-    case GLSLstd450Asin: case GLSLstd450Acos: case GLSLstd450Atan: case GLSLstd450Atan2:
-    case GLSLstd450Pow: case GLSLstd450Exp: case GLSLstd450Log: case GLSLstd450Exp2: case GLSLstd450Log2:
-    case GLSLstd450Sqrt: case GLSLstd450InverseSqrt:
-    case GLSLstd450Length: case GLSLstd450Normalize:
-      return true;
-    default:
-      return false;
+    case GLSLstd450Sin:
+    case GLSLstd450Cos:
+    case GLSLstd450Tan:
+    case GLSLstd450Asin:
+    case GLSLstd450Acos:
+    case GLSLstd450Atan:
+    case GLSLstd450Atan2:
+    case GLSLstd450Pow:
+    case GLSLstd450Exp:
+    case GLSLstd450Log:
+    case GLSLstd450Exp2:
+    case GLSLstd450Log2:
+    case GLSLstd450Sqrt:
+    case GLSLstd450InverseSqrt:
+    case GLSLstd450Length:
+    case GLSLstd450Normalize: return true;
+    default: return false;
   }
 }
 
@@ -323,11 +316,10 @@ spv_result_t countOne(void* user, const spv_parsed_instruction_t* inst) {
   ++c.total;
   if (op == spv::OpExtInst && inst->words[3] == st->glslSet) {
     (isTranscendental(inst->words[4]) ? c.transcendental : c.arithmetic)++;
-  } else if (op == spv::OpBranch || op == spv::OpBranchConditional || op == spv::OpSwitch ||
-             op == spv::OpSelect || op == spv::OpPhi) {
+  } else if (op == spv::OpBranch || op == spv::OpBranchConditional || op == spv::OpSwitch || op == spv::OpSelect ||
+             op == spv::OpPhi) {
     ++c.branch;
-  } else if ((op >= spv::OpConvertFToU && op <= spv::OpBitcast) ||
-             (op >= spv::OpSNegate && op <= spv::OpFMod) ||
+  } else if ((op >= spv::OpConvertFToU && op <= spv::OpBitcast) || (op >= spv::OpSNegate && op <= spv::OpFMod) ||
              (op >= spv::OpVectorTimesScalar && op <= spv::OpDot) ||
              (op >= spv::OpAny && op <= spv::OpFUnordGreaterThanEqual)) {
     ++c.arithmetic;

@@ -49,7 +49,7 @@ class CompileError : public UserError {
 
 struct SpirvModule {
   std::vector<uint32_t> words;
-  double compileMs = 0;   // front end + SPIR-V generation
+  double compileMs = 0;  // front end + SPIR-V generation
   double validateMs = 0;
   // The user's nested includes that were read (shown path, text), in order.
   std::vector<std::pair<std::string, std::string>> nestedFiles;
@@ -70,8 +70,8 @@ std::vector<uint32_t> optimize(const std::vector<uint32_t>& words, const std::st
 // Function and Private: buffers, uniforms, samplers, images, push constants, inputs,
 // outputs, workgroup memory), read from the SPIR-V.
 struct InterfaceVariable {
-  std::string name;          // OpName of the variable; for a nameless block, its type's
-  std::string storageClass;  // "Uniform", "PushConstant", "Input", ...
+  std::string name;                      // OpName of the variable; for a nameless block, its type's
+  std::string storageClass;              // "Uniform", "PushConstant", "Input", ...
   std::vector<std::string> memberNames;  // of a block, for locating `$Global` members
   bool operator==(const InterfaceVariable& o) const { return name == o.name && storageClass == o.storageClass; }
 };

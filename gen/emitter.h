@@ -24,8 +24,8 @@ struct Specialization {
   std::array<std::optional<std::string>, kSlotCount> expressions;
   std::array<bool, kSlotCount> dropped{};
   std::map<std::string, std::string> templates;  // template path -> neutral text used instead
-  std::string tail;                       // target text (already spelled) after brdf_direct
-  std::vector<std::string> tailTemplates; // the template files the tail was made from
+  std::string tail;                              // target text (already spelled) after brdf_direct
+  std::vector<std::string> tailTemplates;        // the template files the tail was made from
 };
 
 struct EmitOptions {
@@ -36,8 +36,8 @@ struct EmitOptions {
 };
 
 struct Emitted {
-  std::string text;                      // the include
-  std::vector<std::string> templates;    // template files used, in emission order
+  std::string text;                    // the include
+  std::vector<std::string> templates;  // template files used, in emission order
 };
 
 // The key must be valid (requireValid).

@@ -118,7 +118,8 @@ std::string diffExcerpt(std::string_view expected, std::string_view actual, std:
   for (size_t k = from; k < prefix; ++k) out += " " + std::string(a[k]) + "\n";
   auto changed = [&](const std::vector<std::string_view>& v, size_t end, char sign) {
     for (size_t k = prefix; k < end && k < prefix + maxLines; ++k) out += sign + std::string(v[k]) + "\n";
-    if (end - prefix > maxLines) out += sign + std::string("... ") + std::to_string(end - prefix - maxLines) + " more\n";
+    if (end - prefix > maxLines)
+      out += sign + std::string("... ") + std::to_string(end - prefix - maxLines) + " more\n";
   };
   changed(a, aEnd, '-');
   changed(b, bEnd, '+');

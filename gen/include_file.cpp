@@ -59,7 +59,8 @@ std::string readIncludeFile(const std::string& path) {
   }
   ::close(fd);
   if (got > kMaxIncludeBytes)
-    throw UserError("include " + path + " is larger than 1 MiB; an include of a BRDF is a few KiB: is it the right file?");
+    throw UserError("include " + path +
+                    " is larger than 1 MiB; an include of a BRDF is a few KiB: is it the right file?");
   text.resize(got);
   if (std::all_of(text.begin(), text.end(), isBlank))
     throw UserError(path + " is empty" + (text.empty() ? std::string() : std::string(" (whitespace only)")) +
@@ -145,7 +146,8 @@ IncludeResolver::Resolved IncludeResolver::resolve(const std::string& name, int 
     // Inside the directory (after .. and symlinks): the candidate's path starts with base's.
     const auto mismatch = std::mismatch(base.begin(), base.end(), candidate.begin(), candidate.end());
     if (mismatch.first != base.end()) {
-      r.error = "#include \"" + name + "\" resolves outside -I " + dir + "; only files inside the -I directories are read";
+      r.error =
+          "#include \"" + name + "\" resolves outside -I " + dir + "; only files inside the -I directories are read";
       return r;
     }
     chain_.resize(static_cast<size_t>(depth));  // chain_[0..depth-1]: the files that include this one

@@ -11,13 +11,13 @@
 namespace brdfgen {
 
 constexpr size_t kMaxIncludeBytes = size_t{1} << 20;  // 1 MiB per file
-constexpr int kMaxIncludeDepth = 16;                   // nested #include levels below the user's file
+constexpr int kMaxIncludeDepth = 16;                  // nested #include levels below the user's file
 
 struct UserInclude {
-  std::string path;               // as given (messages name it so)
-  std::string text;               // the file, with a #version line blanked
-  std::vector<std::string> dirs;  // -I, in order
-  std::vector<std::string> notes; // "FILE:LINE: note: ..." for stderr
+  std::string path;                // as given (messages name it so)
+  std::string text;                // the file, with a #version line blanked
+  std::vector<std::string> dirs;   // -I, in order
+  std::vector<std::string> notes;  // "FILE:LINE: note: ..." for stderr
 };
 
 // Reads one include file: UserError "FILE is empty", "FILE is not a regular file", "FILE

@@ -59,7 +59,8 @@ fs::path resolveOutput(const std::string& path) {
     const fs::path real = fs::canonical(target, ec);
     struct stat rst {};
     if (ec || ::stat(real.c_str(), &rst) != 0)
-      throw UserError("cannot write " + path + ": it is a symbolic link to a file that does not exist; remove the "
+      throw UserError("cannot write " + path +
+                      ": it is a symbolic link to a file that does not exist; remove the "
                       "link or give the file itself");
     if (!S_ISREG(rst.st_mode))
       throw UserError("cannot write " + path + ": it is a symbolic link to " + real.string() + ", " + kindOf(rst) +
@@ -205,9 +206,7 @@ void requireOutputDirectory(const std::string& dir) {
     throw UserError("cannot write to " + dir + ": " + p.string() + " is not writable; choose another directory");
 }
 
-void OutputSet::add(const std::string& path, std::string contents) {
-  files_.push_back({path, std::move(contents)});
-}
+void OutputSet::add(const std::string& path, std::string contents) { files_.push_back({path, std::move(contents)}); }
 
 void OutputSet::commit(const std::function<void(size_t)>& beforeRename) {
   Stage stage;
@@ -245,8 +244,8 @@ void ensureDirectory(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec || !std::filesystem::is_directory(path))
-    throw UserError("cannot create directory " + path + ": " + (ec ? ec.message() : "it exists and is not a directory") +
-                    "; choose a writable location");
+    throw UserError("cannot create directory " + path + ": " +
+                    (ec ? ec.message() : "it exists and is not a directory") + "; choose a writable location");
 }
 
 void installOutputCleanupOnSignals() {

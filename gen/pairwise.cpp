@@ -41,9 +41,9 @@ class PairFlags {
 
 // The valid keys as value indices, found once.
 struct KeySpace {
-  std::vector<size_t> sizes;                          // values per axis, in axes() order
+  std::vector<size_t> sizes;                              // values per axis, in axes() order
   std::array<std::vector<AxisValue>, kAxisCount> values;  // with their default parameter
-  std::vector<ValueCode> valid;                       // allValidKeys() order
+  std::vector<ValueCode> valid;                           // allValidKeys() order
 
   VariantKey key(const ValueCode& code) const {
     VariantKey k;

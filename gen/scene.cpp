@@ -3,13 +3,13 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
-#include "model/error.h"
 #include "gen/io.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen {
@@ -82,9 +82,12 @@ class Reader {
 
   double number(const toml::node& n, const std::string& field) const {
     double v = 0;
-    if (auto i = n.as_integer()) v = static_cast<double>(i->get());
-    else if (auto f = n.as_floating_point()) v = f->get();
-    else fail(lineOf(n), field, "expected a number, got " + typeName(n));
+    if (auto i = n.as_integer())
+      v = static_cast<double>(i->get());
+    else if (auto f = n.as_floating_point())
+      v = f->get();
+    else
+      fail(lineOf(n), field, "expected a number, got " + typeName(n));
     if (!std::isfinite(v)) fail(lineOf(n), field, "must be a finite number");
     // Every value ends up in a 32-bit float (a brdf_Light field, a literal in the include).
     if (std::fabs(v) > std::numeric_limits<float>::max())
@@ -93,8 +96,7 @@ class Reader {
   }
   double numberIn(const toml::node& n, const std::string& field, double lo, double hi) const {
     const double v = number(n, field);
-    if (v < lo || v > hi)
-      fail(lineOf(n), field, fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
+    if (v < lo || v > hi) fail(lineOf(n), field, fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
     return v;
   }
   std::string string(const toml::node& n, const std::string& field) const {
@@ -108,8 +110,7 @@ class Reader {
   std::array<double, 3> vec3(const toml::node& n, const std::string& field) const {
     const toml::array* a = n.as_array();
     if (!a) fail(lineOf(n), field, "expected an array of 3 numbers, got " + typeName(n));
-    if (a->size() != 3)
-      fail(lineOf(n), field, "expected an array of 3 numbers, got " + std::to_string(a->size()));
+    if (a->size() != 3) fail(lineOf(n), field, "expected an array of 3 numbers, got " + std::to_string(a->size()));
     std::array<double, 3> v{};
     for (size_t i = 0; i < 3; ++i) v[i] = number(*a->get(i), field + "[" + std::to_string(i) + "]");
     return v;
@@ -282,8 +283,8 @@ SceneLight readLight(const Reader& r, const toml::table& t, size_t index) {
     light.cosOuter = f32(r.numberIn(*t.get("cos_outer"), at + ".cos_outer", -1, 1));
     if (light.cosInner < light.cosOuter)
       r.fail(Reader::lineOf(*t.get("cos_inner")), at + ".cos_inner",
-             "the inner cone is wider than the outer cone (cos_inner " + Reader::fmt(light.cosInner) +
-                 " < cos_outer " + Reader::fmt(light.cosOuter) + "); cos_inner must be >= cos_outer");
+             "the inner cone is wider than the outer cone (cos_inner " + Reader::fmt(light.cosInner) + " < cos_outer " +
+                 Reader::fmt(light.cosOuter) + "); cos_inner must be >= cos_outer");
   }
   return light;
 }
@@ -326,8 +327,9 @@ void checkDepth(std::string_view t, const Reader& r) {
       }
     } else {
       if (c == '.' && ++dots > kMaxDots)
-        r.fail(line, "syntax", "more than " + std::to_string(kMaxDots) + " dots on one line; a dotted key has at most " +
-                                   std::to_string(kMaxDots) + " parts");
+        r.fail(line, "syntax",
+               "more than " + std::to_string(kMaxDots) + " dots on one line; a dotted key has at most " +
+                   std::to_string(kMaxDots) + " parts");
       if ((c == '[' || c == '{') && ++nesting > kMaxNesting)
         r.fail(line, "syntax", "arrays and tables nested more than " + std::to_string(kMaxNesting) + " deep");
       if ((c == ']' || c == '}') && nesting > 0) --nesting;
@@ -354,8 +356,7 @@ Scene parseScene(std::string_view text, const std::string& path) {
 
   const toml::node* preset = doc.get("preset");
   const toml::node* variant = doc.get("variant");
-  if (preset && variant)
-    r.fail(Reader::lineOf(*variant), "variant", "give preset or variant, not both");
+  if (preset && variant) r.fail(Reader::lineOf(*variant), "variant", "give preset or variant, not both");
   if (!preset && !variant)
     r.fail(1, "preset", "the scene names no BRDF; add preset = \"lecture\" or variant = \"<key>\" (see brdfgen list)");
   try {
@@ -376,7 +377,8 @@ Scene parseScene(std::string_view text, const std::string& path) {
   if (const toml::node* n = doc.get("lang")) {
     scene.langLine = Reader::lineOf(*n);
     const std::string s = r.string(*n, "lang");
-    if (s != "glsl" && s != "hlsl") r.fail(scene.langLine, "lang", "unknown language '" + s + "'; use one of: glsl, hlsl");
+    if (s != "glsl" && s != "hlsl")
+      r.fail(scene.langLine, "lang", "unknown language '" + s + "'; use one of: glsl, hlsl");
     scene.lang = parseLanguage(s);
   }
   if (const toml::node* n = doc.get("precision")) {
@@ -403,9 +405,7 @@ Scene parseScene(std::string_view text, const std::string& path) {
   return scene;
 }
 
-Scene loadScene(const std::string& path) {
-  return parseScene(readTextFile(path, "scene file"), path);
-}
+Scene loadScene(const std::string& path) { return parseScene(readTextFile(path, "scene file"), path); }
 
 std::string describe(const Scene& s) {
   std::string out;
@@ -413,17 +413,17 @@ std::string describe(const Scene& s) {
     const int fixed = s.count(t) - s.runtimeCount(t), runtime = s.runtimeCount(t);
     auto add = [&](int n, const char* how) {
       if (n == 0) return;
-      out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + std::string(name(t)) + (n == 1 ? " light" : " lights") +
-             " (" + how + ")";
+      out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + std::string(name(t)) +
+             (n == 1 ? " light" : " lights") + " (" + how + ")";
     };
     add(fixed, "fixed");
     add(runtime, "run time");
   }
   const MaterialFacts& m = s.material;
   out += "; metalness " + (m.metalness ? formatNumber(*m.metalness) : std::string("varies"));
-  out += ", roughness " + (m.roughness.constant() ? formatNumber(m.roughness.min)
-                                                 : "in [" + formatNumber(m.roughness.min) + ", " +
-                                                       formatNumber(m.roughness.max) + "]");
+  out += ", roughness " + (m.roughness.constant()
+                               ? formatNumber(m.roughness.min)
+                               : "in [" + formatNumber(m.roughness.min) + ", " + formatNumber(m.roughness.max) + "]");
   out += ", f0 " + (m.f0 ? "(" + formatNumber((*m.f0)[0]) + ", " + formatNumber((*m.f0)[1]) + ", " +
                                formatNumber((*m.f0)[2]) + ")"
                          : std::string("varies"));

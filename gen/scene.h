@@ -28,12 +28,12 @@ struct Range {
 struct MaterialFacts {
   std::optional<double> metalness;  // fixed value, or nullopt: varies over [0, 1]
   int metalnessLine = 0;
-  Range roughness;                  // perceptual roughness; default [0, 1]
+  Range roughness;  // perceptual roughness; default [0, 1]
   int roughnessLine = 0;
   bool roughnessGiven = false;
   std::optional<std::array<double, 3>> f0;  // fixed, or nullopt: varies over [0, 1]^3
   int f0Line = 0;
-  bool diffuse = true;              // false: every albedo is black (no diffuse lobe)
+  bool diffuse = true;  // false: every albedo is black (no diffuse lobe)
   int diffuseLine = 0;
 };
 
@@ -41,15 +41,15 @@ struct MaterialFacts {
 // the scene (count 1) or passed at run time through brdf_Light.
 struct SceneLight {
   LightType type = LightType::directional;
-  int line = 0;          // of the table's `type` key
+  int line = 0;  // of the table's `type` key
   int count = 1;
-  bool fixed = false;    // every parameter given: folded into the include as literals
+  bool fixed = false;  // every parameter given: folded into the include as literals
   // Fixed parameters, as the 32-bit floats the engine would store (see brdf_Light).
   std::array<double, 3> direction{0, 0, -1};  // unit (normalized on load): directional, spot
   std::array<double, 3> position{0, 0, 0};    // point, spot
   std::array<double, 3> color{1, 1, 1};
   double intensity = 1;
-  double range = 1;        // point, spot
+  double range = 1;                   // point, spot
   double cosInner = 1, cosOuter = 0;  // spot
 };
 

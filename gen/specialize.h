@@ -53,10 +53,10 @@ struct SceneInclude {
   bool specialized = false;
   Language lang = Language::glsl;
   Precision precision = Precision::fp32;
-  VariantKey key;                 // resolved for the precision
-  std::vector<Removal> removed;   // empty when not specialized
+  VariantKey key;                // resolved for the precision
+  std::vector<Removal> removed;  // empty when not specialized
   ShadeInterface shade;
-  bool exact() const;             // every removal exact
+  bool exact() const;  // every removal exact
 };
 
 // The include for a scene in one language and precision; specialize = false gives the

@@ -1,7 +1,7 @@
 #include "gen/spirv_facts.h"
 
-#include <glslang/SPIRV/spirv.hpp>
 #include <spirv-tools/libspirv.h>
+#include <glslang/SPIRV/spirv.hpp>
 
 #include <fmt/format.h>
 
@@ -45,17 +45,14 @@ spv_result_t scanOne(void* user, const spv_parsed_instruction_t* inst) {
     case spv::OpSpecConstantComposite:
       if (n >= 4) s->firstElement[w[2]] = w[3];
       break;
-    case spv::OpTypeStruct:
-      s->structMembers[w[1]] = n - 2u;
-      break;
+    case spv::OpTypeStruct: s->structMembers[w[1]] = n - 2u; break;
     case spv::OpTypePointer:
       if (n >= 4 && w[2] == spv::StorageClassPushConstant) s->pushPointee[w[1]] = w[3];
       break;
     case spv::OpVariable:
       if (n >= 4 && w[3] == spv::StorageClassPushConstant) s->pushVariableTypes.push_back(w[1]);
       break;
-    default:
-      break;
+    default: break;
   }
   return SPV_SUCCESS;
 }
@@ -88,8 +85,7 @@ ComputeKernelFacts computeKernelFacts(const std::vector<uint32_t>& words, const 
   }
   for (uint32_t type : s.pushVariableTypes)
     if (auto p = s.pushPointee.find(type); p != s.pushPointee.end())
-      if (auto m = s.structMembers.find(p->second); m != s.structMembers.end() && m->second >= 3)
-        facts.pushBase = true;
+      if (auto m = s.structMembers.find(p->second); m != s.structMembers.end() && m->second >= 3) facts.pushBase = true;
   return facts;
 }
 

@@ -144,7 +144,7 @@ namespace {
 // The plan clamp=auto probes: the key's own NDF and remap, r fed directly, no dclamp.
 TermPlan probePlan(const VariantKey& key, VariantKey& probe) {
   probe = key;
-  probe[Axis::clamp] = {"auto", 0.0};  // a placeholder: the probe feeds r itself
+  probe[Axis::clamp] = {"auto", 0.0};            // a placeholder: the probe feeds r itself
   probe[Axis::dclamp] = {"none", std::nullopt};  // the bound is the NDF's own (memoized per ndf, remap)
   return planFor(probe);
 }
@@ -195,8 +195,10 @@ std::vector<std::string> derivationNotes(const VariantKey& resolved, Precision p
     notes.push_back(fmt::format("  no roughness keeps {} finite in {}; the clamp is r >= 1.", d, p));
     return notes;
   }
-  notes.push_back(fmt::format("  the smallest perceptual roughness for which {} stays finite at every n.h and nonzero at", d));
-  notes.push_back(fmt::format("  its peak when every operation rounds to nearest {} and subnormals flush to zero (bisected", p));
+  notes.push_back(
+      fmt::format("  the smallest perceptual roughness for which {} stays finite at every n.h and nonzero at", d));
+  notes.push_back(
+      fmt::format("  its peak when every operation rounds to nearest {} and subnormals flush to zero (bisected", p));
   notes.push_back("  on r over the reference's own D: model/auto_clamp.cpp). Below it the highlight turns inf or NaN.");
   return notes;
 }

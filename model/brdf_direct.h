@@ -67,8 +67,7 @@ struct Terms {
     break;
 #include "model/terms.def"
 #undef BRDF_TERM
-      default:
-        break;
+      default: break;
     }
   }
 

@@ -21,8 +21,14 @@ struct LightRecord {
 };
 
 // The 32-bit type a T computes its light vectors in, and the conversion at use.
-template <class T> struct Wide { using type = T; };  // double: the model; Interval<fp32>: itself
-template <> struct Wide<Interval16> { using type = Interval32; };
+template <class T>
+struct Wide {
+  using type = T;
+};  // double: the model; Interval<fp32>: itself
+template <>
+struct Wide<Interval16> {
+  using type = Interval32;
+};
 template <class T>
 T narrow(const typename Wide<T>::type& w) {
   if constexpr (std::is_same_v<T, typename Wide<T>::type>) {

@@ -14,8 +14,8 @@ namespace brdfgen::ref {
 enum class Format { fp32, fp16 };
 
 struct FormatTraits {
-  int digits;         // significand bits, including the implicit one
-  int minExponent;    // of the smallest normal, 2^minExponent
+  int digits;       // significand bits, including the implicit one
+  int minExponent;  // of the smallest normal, 2^minExponent
   double maxFinite;
   double minNormalValue, minSubnormalValue;  // 2^minExponent, 2^(minExponent - digits + 1)
   constexpr double minNormal() const { return minNormalValue; }
@@ -51,7 +51,8 @@ BRDFGEN_INLINE int quantumExponent(double ax, Format f) {
 // frexp/ldexp/floor library calls.
 BRDFGEN_INLINE double quantum(double x, Format f) {
   const double ax = std::fabs(x);
-  if (!(ax <= std::numeric_limits<double>::max())) [[unlikely]] return kInf;  // inf, NaN: no spacing
+  if (!(ax <= std::numeric_limits<double>::max())) [[unlikely]]
+    return kInf;  // inf, NaN: no spacing
   return pow2(quantumExponent(ax, f));
 }
 

@@ -59,9 +59,7 @@ BRDFGEN_INLINE int sign(double x) { return (x > 0) - (x < 0); }
 
 // At most 26 significant bits (the low 27 of the significand field are zero): a format
 // value (fp32: 24, fp16: 11) is, and so is a bound widened by the warn tier's few ULPs.
-BRDFGEN_INLINE bool shortSignificand(double x) {
-  return (std::bit_cast<uint64_t>(x) & ((uint64_t{1} << 27) - 1)) == 0;
-}
+BRDFGEN_INLINE bool shortSignificand(double x) { return (std::bit_cast<uint64_t>(x) & ((uint64_t{1} << 27) - 1)) == 0; }
 
 // sign(x * y - p) exactly, p = x * y rounded. Two short significands multiply exactly in
 // double (26 + 26 <= 53 bits) unless the product left the normal range, so the error is
@@ -139,8 +137,7 @@ struct Interval {
   // [a, b] rounded outward into the format, then widened for flush-to-zero. A bound that
   // the double computation may have rounded (inexact) is first nudged one double ULP
   // outward, so double rounding can never pull it inward.
-  BRDFGEN_INLINE static Interval rounded(double a, double b, bool maybeNan, bool aExact = false,
-                                         bool bExact = false) {
+  BRDFGEN_INLINE static Interval rounded(double a, double b, bool maybeNan, bool aExact = false, bool bExact = false) {
     return roundedSigned(a, aExact ? 0 : -1, b, bExact ? 0 : 1, maybeNan);
   }
   // The same where the direction of each bound's double rounding is known: aErr and bErr
@@ -151,8 +148,14 @@ struct Interval {
     Interval r;
     const bool aNan = std::isnan(a), bNan = std::isnan(b);
     r.nan = maybeNan || aNan || bNan;
-    if (aNan) [[unlikely]] { a = -kInf; aErr = 0; }
-    if (bNan) [[unlikely]] { b = kInf; bErr = 0; }
+    if (aNan) [[unlikely]] {
+      a = -kInf;
+      aErr = 0;
+    }
+    if (bNan) [[unlikely]] {
+      b = kInf;
+      bErr = 0;
+    }
     r.lo = roundDown(aErr < 0 ? nextDown(a) : a, F);
     r.hi = roundUp(bErr > 0 ? nextUp(b) : b, F);
     if (const double k = tLooseness; k > 0) [[unlikely]] {
@@ -174,8 +177,14 @@ struct Interval {
     Interval r;
     const bool aNan = std::isnan(a), bNan = std::isnan(b);
     r.nan = maybeNan || aNan || bNan;
-    if (aNan) [[unlikely]] { a = -kInf; aErr = 0; }
-    if (bNan) [[unlikely]] { b = kInf; bErr = 0; }
+    if (aNan) [[unlikely]] {
+      a = -kInf;
+      aErr = 0;
+    }
+    if (bNan) [[unlikely]] {
+      b = kInf;
+      bErr = 0;
+    }
     const double L = tLooseness;
     const double kk = k * (1.0 + L) + L;
     r.lo = lowerWithin(a, aErr < 0, kk);
@@ -188,8 +197,10 @@ struct Interval {
   BRDFGEN_INLINE static double lowerWithin(double x, bool nudge, double k) {
     const double mx = traits(F).maxFinite;
     double y = nudge ? interval_detail::nextDownTimes(x, 4) : x;
-    if (std::isinf(y)) [[unlikely]] return y;
-    if (y > mx) [[unlikely]] return mx;
+    if (std::isinf(y)) [[unlikely]]
+      return y;
+    if (y > mx) [[unlikely]]
+      return mx;
     y -= k * quantum(x, F);
     return y < -mx ? -kInf : roundUp(y, F);
   }
@@ -197,8 +208,10 @@ struct Interval {
   BRDFGEN_INLINE static double upperWithin(double x, bool nudge, double k) {
     const double mx = traits(F).maxFinite;
     double y = nudge ? interval_detail::nextUpTimes(x, 4) : x;
-    if (std::isinf(y)) [[unlikely]] return y;
-    if (y < -mx) [[unlikely]] return -mx;
+    if (std::isinf(y)) [[unlikely]]
+      return y;
+    if (y < -mx) [[unlikely]]
+      return -mx;
     y += k * quantum(x, F);
     return y > mx ? kInf : roundDown(y, F);
   }
@@ -231,11 +244,21 @@ struct Bounds {
       nan = true;
       return;
     }
-    if (p < lo || (p == lo && err < loErr)) { lo = p; loErr = err; }
-    if (p > hi || (p == hi && err > hiErr)) { hi = p; hiErr = err; }
+    if (p < lo || (p == lo && err < loErr)) {
+      lo = p;
+      loErr = err;
+    }
+    if (p > hi || (p == hi && err > hiErr)) {
+      hi = p;
+      hiErr = err;
+    }
   }
   BRDFGEN_INLINE void finish() {
-    if (lo > hi) { lo = -kInf; hi = kInf; loErr = hiErr = 0; }
+    if (lo > hi) {
+      lo = -kInf;
+      hi = kInf;
+      loErr = hiErr = 0;
+    }
   }
 };
 BRDFGEN_INLINE Bounds productCorners(double a, double b, double c, double d) {
@@ -262,7 +285,8 @@ BRDFGEN_INLINE Bounds productCorners(double a, double b, double c, double d) {
 }
 // The sign of the double sum's rounding error, (a + b) - s exactly (Knuth's TwoSum).
 BRDFGEN_INLINE int sumError(double a, double b, double s) {
-  if (!std::isfinite(s)) [[unlikely]] return 0;
+  if (!std::isfinite(s)) [[unlikely]]
+    return 0;
   const double bb = s - a;
   return sign((a - (s - bb)) + (b - bb));
 }
@@ -304,7 +328,10 @@ BRDFGEN_INLINE void corners(double a, double b, double c, double d, Fn f, double
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   }
-  if (lo > hi) { lo = -kInf; hi = kInf; }
+  if (lo > hi) {
+    lo = -kInf;
+    hi = kInf;
+  }
 }
 // Widen [lo, hi] by k ULPs of the format at each bound.
 BRDFGEN_INLINE void widenUlps(double& lo, double& hi, double k, Format f) {
@@ -320,19 +347,29 @@ BRDFGEN_INLINE Interval<F> withinUlpsAt(double ft, double k) {
 }
 }  // namespace interval_detail
 
-template <Format F> BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a) { return Interval<F>::exact(-a.hi, -a.lo, a.nan); }
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a) {
+  return Interval<F>::exact(-a.hi, -a.lo, a.nan);
+}
 
-template <Format F> BRDFGEN_INLINE Interval<F> operator+(const Interval<F>& a, const Interval<F>& b) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator+(const Interval<F>& a, const Interval<F>& b) {
   const bool nan = a.nan || b.nan || (a.hi == kInf && b.lo == -kInf) || (a.lo == -kInf && b.hi == kInf);
   double lo = a.lo + b.lo, hi = a.hi + b.hi;
-  if (std::isnan(lo)) [[unlikely]] lo = -kInf;
-  if (std::isnan(hi)) [[unlikely]] hi = kInf;
+  if (std::isnan(lo)) [[unlikely]]
+    lo = -kInf;
+  if (std::isnan(hi)) [[unlikely]]
+    hi = kInf;
   return Interval<F>::roundedSigned(lo, interval_detail::sumError(a.lo, b.lo, lo), hi,
                                     interval_detail::sumError(a.hi, b.hi, hi), nan);
 }
-template <Format F> BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a, const Interval<F>& b) { return a + (-b); }
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a, const Interval<F>& b) {
+  return a + (-b);
+}
 
-template <Format F> BRDFGEN_INLINE Interval<F> operator*(const Interval<F>& a, const Interval<F>& b) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator*(const Interval<F>& a, const Interval<F>& b) {
   const interval_detail::Bounds p = interval_detail::productCorners(a.lo, a.hi, b.lo, b.hi);
   bool nan = a.nan || b.nan || p.nan;
   // 0 * inf inside the operands (not only at corners)
@@ -342,7 +379,8 @@ template <Format F> BRDFGEN_INLINE Interval<F> operator*(const Interval<F>& a, c
   return Interval<F>::roundedSigned(p.lo, p.loErr, p.hi, p.hiErr, nan);
 }
 
-template <Format F> BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, const Interval<F>& b) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, const Interval<F>& b) {
   bool nan = a.nan || b.nan;
   if (b.lo <= 0 && b.hi >= 0) [[unlikely]] {
     // The divisor may be zero (or flushed to it): outside the divisor range below, so the
@@ -353,7 +391,10 @@ template <Format F> BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, c
     if (b.lo == 0 && b.hi > 0 && a.hi <= 0) hi = 0;
     if (b.hi == 0 && b.lo < 0 && a.lo >= 0) hi = 0;
     if (b.hi == 0 && b.lo < 0 && a.hi <= 0) lo = 0;
-    if (b.lo == 0 && b.hi == 0) { lo = -kInf; hi = kInf; }  // the sign of the zero is not tracked
+    if (b.lo == 0 && b.hi == 0) {
+      lo = -kInf;
+      hi = kInf;
+    }  // the sign of the zero is not tracked
     return Interval<F>::exact(lo, hi, nan);
   }
   const interval_detail::Bounds q = interval_detail::quotientCorners(a.lo, a.hi, b.lo, b.hi);
@@ -362,43 +403,83 @@ template <Format F> BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, c
   constexpr Allowance p = precision(Op::division, F);
   constexpr double range = p.divisorMax();
   const double bmin = std::min(std::fabs(b.lo), std::fabs(b.hi)), bmax = std::max(std::fabs(b.lo), std::fabs(b.hi));
-  if (bmin < 1.0 / range || bmax > range) [[unlikely]] return Interval<F>::unbounded(nan);
+  if (bmin < 1.0 / range || bmax > range) [[unlikely]]
+    return Interval<F>::unbounded(nan);
   return Interval<F>::withinUlps(q.lo, q.loErr, q.hi, q.hiErr, p.ulps, nan);
 }
 
 // Mixed with literals: the literal is rounded to the format first, as the compiler does.
-template <Format F> BRDFGEN_INLINE Interval<F> operator+(const Interval<F>& a, double b) { return a + Interval<F>(b); }
-template <Format F> BRDFGEN_INLINE Interval<F> operator+(double a, const Interval<F>& b) { return Interval<F>(a) + b; }
-template <Format F> BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a, double b) { return a - Interval<F>(b); }
-template <Format F> BRDFGEN_INLINE Interval<F> operator-(double a, const Interval<F>& b) { return Interval<F>(a) - b; }
-template <Format F> BRDFGEN_INLINE Interval<F> operator*(const Interval<F>& a, double b) { return a * Interval<F>(b); }
-template <Format F> BRDFGEN_INLINE Interval<F> operator*(double a, const Interval<F>& b) { return Interval<F>(a) * b; }
-template <Format F> BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, double b) { return a / Interval<F>(b); }
-template <Format F> BRDFGEN_INLINE Interval<F> operator/(double a, const Interval<F>& b) { return Interval<F>(a) / b; }
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator+(const Interval<F>& a, double b) {
+  return a + Interval<F>(b);
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator+(double a, const Interval<F>& b) {
+  return Interval<F>(a) + b;
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator-(const Interval<F>& a, double b) {
+  return a - Interval<F>(b);
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator-(double a, const Interval<F>& b) {
+  return Interval<F>(a) - b;
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator*(const Interval<F>& a, double b) {
+  return a * Interval<F>(b);
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator*(double a, const Interval<F>& b) {
+  return Interval<F>(a) * b;
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator/(const Interval<F>& a, double b) {
+  return a / Interval<F>(b);
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> operator/(double a, const Interval<F>& b) {
+  return Interval<F>(a) / b;
+}
 
 // ---- exact functions ----------------------------------------------------------------
 // FMax/FMin of a NaN is undefined (GLSL.std.450): any value, or NaN.
-template <Format F> BRDFGEN_INLINE Interval<F> max(const Interval<F>& a, const Interval<F>& b) {
-  if (a.nan || b.nan) [[unlikely]] return Interval<F>::unbounded(true);
+template <Format F>
+BRDFGEN_INLINE Interval<F> max(const Interval<F>& a, const Interval<F>& b) {
+  if (a.nan || b.nan) [[unlikely]]
+    return Interval<F>::unbounded(true);
   return Interval<F>::exact(std::max(a.lo, b.lo), std::max(a.hi, b.hi));
 }
-template <Format F> BRDFGEN_INLINE Interval<F> min(const Interval<F>& a, const Interval<F>& b) {
-  if (a.nan || b.nan) [[unlikely]] return Interval<F>::unbounded(true);
+template <Format F>
+BRDFGEN_INLINE Interval<F> min(const Interval<F>& a, const Interval<F>& b) {
+  if (a.nan || b.nan) [[unlikely]]
+    return Interval<F>::unbounded(true);
   return Interval<F>::exact(std::min(a.lo, b.lo), std::min(a.hi, b.hi));
 }
-template <Format F> BRDFGEN_INLINE Interval<F> max(const Interval<F>& a, double b) { return max(a, Interval<F>(b)); }
-template <Format F> BRDFGEN_INLINE Interval<F> min(const Interval<F>& a, double b) { return min(a, Interval<F>(b)); }
+template <Format F>
+BRDFGEN_INLINE Interval<F> max(const Interval<F>& a, double b) {
+  return max(a, Interval<F>(b));
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> min(const Interval<F>& a, double b) {
+  return min(a, Interval<F>(b));
+}
 template <Format F>
 BRDFGEN_INLINE Interval<F> clamp(const Interval<F>& x, const Interval<F>& lo, const Interval<F>& hi) {
   return min(max(x, lo), hi);
 }
 // clamp of a NaN is undefined; a device may return anything in [0, 1] or NaN — keep the flag.
-template <Format F> BRDFGEN_INLINE Interval<F> saturate(const Interval<F>& x) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> saturate(const Interval<F>& x) {
   Interval<F> r = Interval<F>::exact(std::clamp(x.lo, 0.0, 1.0), std::clamp(x.hi, 0.0, 1.0), x.nan);
-  if (x.nan) { r.lo = 0; r.hi = 1; }
+  if (x.nan) {
+    r.lo = 0;
+    r.hi = 1;
+  }
   return r;
 }
-template <Format F> BRDFGEN_INLINE Interval<F> abs(const Interval<F>& x) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> abs(const Interval<F>& x) {
   if (x.lo >= 0) return x;
   if (x.hi <= 0) return -x;
   return Interval<F>::exact(0, std::max(-x.lo, x.hi), x.nan);
@@ -406,8 +487,10 @@ template <Format F> BRDFGEN_INLINE Interval<F> abs(const Interval<F>& x) {
 
 // ---- transcendental functions ----------------------------------------------------------
 // inversesqrt: 2 ULP; IEEE at the ends: inversesqrt(0) = +inf, inversesqrt(+inf) = 0.
-template <Format F> BRDFGEN_INLINE Interval<F> inversesqrtSpec(const Interval<F>& x) {
-  if (x.hi < 0) [[unlikely]] return Interval<F>::unbounded(true);
+template <Format F>
+BRDFGEN_INLINE Interval<F> inversesqrtSpec(const Interval<F>& x) {
+  if (x.hi < 0) [[unlikely]]
+    return Interval<F>::unbounded(true);
   const bool nan = x.nan || x.lo < 0;
   auto at = [](double t, int& err) {
     err = (t <= 0 || std::isinf(t)) ? 0 : 1;  // 1: two double roundings, direction unknown
@@ -419,8 +502,12 @@ template <Format F> BRDFGEN_INLINE Interval<F> inversesqrtSpec(const Interval<F>
   r.lo = std::max(r.lo, 0.0);
   return r;
 }
-template <Format F> BRDFGEN_INLINE Interval<F> rsqrt(const Interval<F>& x) { return inversesqrtSpec(x); }
-template <Format F> BRDFGEN_INLINE Interval<F> sqrt(const Interval<F>& x) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> rsqrt(const Interval<F>& x) {
+  return inversesqrtSpec(x);
+}
+template <Format F>
+BRDFGEN_INLINE Interval<F> sqrt(const Interval<F>& x) {
   Interval<F> r = Interval<F>(1.0) / inversesqrtSpec(x);
   // sqrt(0) = 0 exactly under 1/inversesqrt(0) = 1/inf = 0
   if (x.contains(0)) r.lo = std::min(r.lo, 0.0);
@@ -459,10 +546,12 @@ BRDFGEN_INLINE Interval<F> expSpec(const Interval<F>& x, Exp f) {
 }
 }  // namespace interval_detail
 
-template <Format F> BRDFGEN_INLINE Interval<F> exp2(const Interval<F>& x) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> exp2(const Interval<F>& x) {
   return interval_detail::expSpec(x, [](double t) { return std::exp2(t); });
 }
-template <Format F> BRDFGEN_INLINE Interval<F> exp(const Interval<F>& x) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> exp(const Interval<F>& x) {
   return interval_detail::expSpec(x, [](double t) { return std::exp(t); });
 }
 
@@ -474,7 +563,8 @@ namespace interval_detail {
 // values at x.hi and at 2. IEEE at the ends: log(0) = -inf, log(+inf) = +inf exactly.
 template <Format F, class Log>
 BRDFGEN_INLINE Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
-  if (x.hi < 0) [[unlikely]] return Interval<F>::unbounded(true);
+  if (x.hi < 0) [[unlikely]]
+    return Interval<F>::unbounded(true);
   constexpr Allowance p = precision(Op::log, F);
   const bool nan = x.nan || x.lo < 0;
   const double L = tLooseness;
@@ -511,22 +601,31 @@ BRDFGEN_INLINE Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
 }
 }  // namespace interval_detail
 
-template <Format F> BRDFGEN_INLINE Interval<F> log2(const Interval<F>& x) {
-  return interval_detail::logSpec(x, [](double v) { return std::log2(v); }, 1.0);
+template <Format F>
+BRDFGEN_INLINE Interval<F> log2(const Interval<F>& x) {
+  return interval_detail::logSpec(
+      x, [](double v) { return std::log2(v); }, 1.0);
 }
-template <Format F> BRDFGEN_INLINE Interval<F> log(const Interval<F>& x) {
-  return interval_detail::logSpec(x, [](double v) { return std::log(v); }, 1.0);
+template <Format F>
+BRDFGEN_INLINE Interval<F> log(const Interval<F>& x) {
+  return interval_detail::logSpec(
+      x, [](double v) { return std::log(v); }, 1.0);
 }
 // pow: inherited from exp2(y * log2(x)); undefined for x < 0, and for x = 0 with y <= 0.
-template <Format F> BRDFGEN_INLINE Interval<F> pow(const Interval<F>& x, const Interval<F>& y) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> pow(const Interval<F>& x, const Interval<F>& y) {
   return exp2(y * log2(x));
 }
-template <Format F> BRDFGEN_INLINE Interval<F> pow(const Interval<F>& x, double y) { return pow(x, Interval<F>(y)); }
+template <Format F>
+BRDFGEN_INLINE Interval<F> pow(const Interval<F>& x, double y) {
+  return pow(x, Interval<F>(y));
+}
 
 // ---- alternatives ----------------------------------------------------------------------
 // Where implementations lower a builtin in more than one way, the allowed set is the hull of
 // the alternatives' intervals (VK-GL-CTS's `alternatives(...)` node). hull() is that node.
-template <Format F> BRDFGEN_INLINE Interval<F> hull(const Interval<F>& a, const Interval<F>& b) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> hull(const Interval<F>& a, const Interval<F>& b) {
   return Interval<F>::exact(std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nan || b.nan);
 }
 template <Format F>
@@ -548,7 +647,8 @@ BRDFGEN_INLINE Interval<F> mix(const Interval<F>& a, const Interval<F>& b, const
 // distance have one definition each (sqrt(dot(x, x)), length(x - y)); reflect is
 // i - 2 dot(n, i) n in either association (the CTS's alternatives) but no template calls it;
 // smoothstep is not in the template vocabulary (docs/tolerance.md, "Alternatives").
-template <Format F> BRDFGEN_INLINE Vec3<Interval<F>> normalize(const Vec3<Interval<F>>& x) {
+template <Format F>
+BRDFGEN_INLINE Vec3<Interval<F>> normalize(const Vec3<Interval<F>>& x) {
   return hull(x / length(x), x * rsqrt(dot(x, x)));
 }
 
@@ -558,23 +658,24 @@ template <Format F> BRDFGEN_INLINE Vec3<Interval<F>> normalize(const Vec3<Interv
 // magnitude (at most the smallest normal) of each product and of the one partial sum
 // (of some two products) whose range reaches the subnormal range, and a subnormal spacing
 // for each of the five roundings (where the relative bound does not hold).
-template <Format F> BRDFGEN_INLINE Interval<F> dot(const Vec3<Interval<F>>& a, const Vec3<Interval<F>>& b) {
+template <Format F>
+BRDFGEN_INLINE Interval<F> dot(const Vec3<Interval<F>>& a, const Vec3<Interval<F>>& b) {
   const Interval<F>* ax[3] = {&a.x, &a.y, &a.z};
   const Interval<F>* bx[3] = {&b.x, &b.y, &b.z};
   double lo = 0, hi = 0, mag = 0, plo[3], phi[3];
   bool nan = false;
   for (int i = 0; i < 3; ++i) {
-    bool pn = ax[i]->nan || bx[i]->nan ||
-              (ax[i]->contains(0) && (std::isinf(bx[i]->lo) || std::isinf(bx[i]->hi))) ||
+    bool pn = ax[i]->nan || bx[i]->nan || (ax[i]->contains(0) && (std::isinf(bx[i]->lo) || std::isinf(bx[i]->hi))) ||
               (bx[i]->contains(0) && (std::isinf(ax[i]->lo) || std::isinf(ax[i]->hi)));
-    interval_detail::corners(ax[i]->lo, ax[i]->hi, bx[i]->lo, bx[i]->hi,
-                             [](double x, double y) { return x * y; }, plo[i], phi[i], pn);
+    interval_detail::corners(
+        ax[i]->lo, ax[i]->hi, bx[i]->lo, bx[i]->hi, [](double x, double y) { return x * y; }, plo[i], phi[i], pn);
     nan = nan || pn;
     lo += plo[i];
     hi += phi[i];
     mag += std::max(std::fabs(plo[i]), std::fabs(phi[i]));
   }
-  if (std::isnan(lo) || std::isnan(hi)) [[unlikely]] return Interval<F>::unbounded(true);
+  if (std::isnan(lo) || std::isnan(hi)) [[unlikely]]
+    return Interval<F>::unbounded(true);
   // a value in [l, h] that may be flushed loses at most min(mn, its magnitude)
   const double mn = traits(F).minNormal();
   auto flushLoss = [mn](double l, double h) {

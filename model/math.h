@@ -34,33 +34,86 @@ using std::pow;
 using std::sqrt;
 
 // ---- vectors, for any scalar ----------------------------------------------------------
-template <class T> Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> Vec3<T> operator*(const Vec3<T>& a, const Vec3<T>& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-template <class T> Vec3<T> operator/(const Vec3<T>& a, const Vec3<T>& b) { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
-template <class T> Vec3<T> operator-(const Vec3<T>& a) { return {-a.x, -a.y, -a.z}; }
+template <class T>
+Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+Vec3<T> operator*(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+template <class T>
+Vec3<T> operator/(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a.x / b.x, a.y / b.y, a.z / b.z};
+}
+template <class T>
+Vec3<T> operator-(const Vec3<T>& a) {
+  return {-a.x, -a.y, -a.z};
+}
 // vector-scalar, scalar-vector (the scalar may be a literal)
-template <class T, class S> Vec3<T> operator*(const Vec3<T>& a, const S& s) { return {a.x * s, a.y * s, a.z * s}; }
-template <class T, class S> Vec3<T> operator*(const S& s, const Vec3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class T, class S> Vec3<T> operator/(const Vec3<T>& a, const S& s) { return {a.x / s, a.y / s, a.z / s}; }
-template <class T, class S> Vec3<T> operator+(const Vec3<T>& a, const S& s) { return {a.x + s, a.y + s, a.z + s}; }
-template <class T, class S> Vec3<T> operator+(const S& s, const Vec3<T>& a) { return {s + a.x, s + a.y, s + a.z}; }
-template <class T, class S> Vec3<T> operator-(const Vec3<T>& a, const S& s) { return {a.x - s, a.y - s, a.z - s}; }
-template <class T, class S> Vec3<T> operator-(const S& s, const Vec3<T>& a) { return {s - a.x, s - a.y, s - a.z}; }
+template <class T, class S>
+Vec3<T> operator*(const Vec3<T>& a, const S& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+template <class T, class S>
+Vec3<T> operator*(const S& s, const Vec3<T>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T, class S>
+Vec3<T> operator/(const Vec3<T>& a, const S& s) {
+  return {a.x / s, a.y / s, a.z / s};
+}
+template <class T, class S>
+Vec3<T> operator+(const Vec3<T>& a, const S& s) {
+  return {a.x + s, a.y + s, a.z + s};
+}
+template <class T, class S>
+Vec3<T> operator+(const S& s, const Vec3<T>& a) {
+  return {s + a.x, s + a.y, s + a.z};
+}
+template <class T, class S>
+Vec3<T> operator-(const Vec3<T>& a, const S& s) {
+  return {a.x - s, a.y - s, a.z - s};
+}
+template <class T, class S>
+Vec3<T> operator-(const S& s, const Vec3<T>& a) {
+  return {s - a.x, s - a.y, s - a.z};
+}
 
-template <class T> Vec3<T> saturate(const Vec3<T>& a) { return {saturate(a.x), saturate(a.y), saturate(a.z)}; }
-template <class T> Vec3<T> abs(const Vec3<T>& a) { return {abs(a.x), abs(a.y), abs(a.z)}; }
-template <class T, class S> Vec3<T> mix(const Vec3<T>& a, const Vec3<T>& b, const S& t) {
+template <class T>
+Vec3<T> saturate(const Vec3<T>& a) {
+  return {saturate(a.x), saturate(a.y), saturate(a.z)};
+}
+template <class T>
+Vec3<T> abs(const Vec3<T>& a) {
+  return {abs(a.x), abs(a.y), abs(a.z)};
+}
+template <class T, class S>
+Vec3<T> mix(const Vec3<T>& a, const Vec3<T>& b, const S& t) {
   return {mix(a.x, b.x, t), mix(a.y, b.y, t), mix(a.z, b.z, t)};
 }
 // dot: "inherited from multiply and add"
 inline double dot(const Vec3<double>& a, const Vec3<double>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+template <class T>
+Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 // length: "inherited from sqrt(dot(x, x))"; normalize: "inherited from x / length(x)"
-template <class T> T length(const Vec3<T>& a) { return sqrt(dot(a, a)); }
-template <class T> Vec3<T> normalize(const Vec3<T>& a) { return a / length(a); }
-template <class T> Vec3<T> reflect(const Vec3<T>& i, const Vec3<T>& n) { return i - 2.0 * dot(n, i) * n; }
+template <class T>
+T length(const Vec3<T>& a) {
+  return sqrt(dot(a, a));
+}
+template <class T>
+Vec3<T> normalize(const Vec3<T>& a) {
+  return a / length(a);
+}
+template <class T>
+Vec3<T> reflect(const Vec3<T>& i, const Vec3<T>& n) {
+  return i - 2.0 * dot(n, i) * n;
+}
 
 }  // namespace brdfgen::ref

@@ -138,11 +138,13 @@ constexpr const Allowance& precision(Op op, Format f) {
   const PrecisionRow& row = kPrecisionTable[static_cast<size_t>(op)];
   return f == Format::fp16 ? row.fp16 : row.fp32;
 }
-static_assert([] {
-  for (size_t i = 0; i < kOpCount; ++i)
-    if (static_cast<size_t>(kPrecisionTable[i].op) != i) return false;
-  return true;
-}(), "kPrecisionTable is indexed by Op");
+static_assert(
+    [] {
+      for (size_t i = 0; i < kOpCount; ++i)
+        if (static_cast<size_t>(kPrecisionTable[i].op) != i) return false;
+      return true;
+    }(),
+    "kPrecisionTable is indexed by Op");
 
 // The cell of docs/tolerance.md's table for an allowance, e.g. "2.5 ULP for \|y\| in
 // [2^-126, 2^126]; else unbounded" (a '|' inside a Markdown table cell is written "\|").
@@ -153,16 +155,13 @@ inline std::string describe(const Allowance& a) {
     return std::string(buf);
   };
   switch (a.kind) {
-    case Allowance::Kind::correctlyRounded:
-      return "correctly rounded";
-    case Allowance::Kind::exact:
-      return "exact";
-    case Allowance::Kind::inherited:
-      return "inherited from " + std::string(a.inheritedFrom);
-    case Allowance::Kind::ulps:
-      break;
+    case Allowance::Kind::correctlyRounded: return "correctly rounded";
+    case Allowance::Kind::exact: return "exact";
+    case Allowance::Kind::inherited: return "inherited from " + std::string(a.inheritedFrom);
+    case Allowance::Kind::ulps: break;
   }
-  std::string s = a.ulpsPerAbsX ? "(" + num(a.ulps) + " + " + num(a.ulpsPerAbsX) + "\\|x\\|) ULP" : num(a.ulps) + " ULP";
+  std::string s =
+      a.ulpsPerAbsX ? "(" + num(a.ulps) + " + " + num(a.ulpsPerAbsX) + "\\|x\\|) ULP" : num(a.ulps) + " ULP";
   if (a.divisorLog2)
     s += " for \\|y\\| in [2^-" + std::to_string(a.divisorLog2) + ", 2^" + std::to_string(a.divisorLog2) +
          "]; else unbounded";

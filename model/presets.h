@@ -12,9 +12,9 @@ namespace brdfgen {
 
 struct Preset {
   std::string_view name;
-  std::string_view key;          // canonical variant key
+  std::string_view key;  // canonical variant key
   std::string_view description;
-  std::string_view source;       // the public document it reproduces
+  std::string_view source;  // the public document it reproduces
   // The precision the engine ships it in, when it has one (filament-mobile: fp16). A hint
   // for front ends; every preset is still emitted and checked in every precision.
   std::optional<Precision> preferredPrecision = std::nullopt;

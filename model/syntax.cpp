@@ -40,8 +40,7 @@ std::string Syntax::floatLiteral(std::string_view literal) const {
   return out;
 }
 
-std::string Syntax::constant(std::string_view type, std::string_view nm,
-                             std::string_view value) const {
+std::string Syntax::constant(std::string_view type, std::string_view nm, std::string_view value) const {
   std::string out = lang_ == Language::glsl ? "const " : "static const ";
   out += identifier(type);
   out += ' ';

@@ -29,8 +29,7 @@ class Syntax {
   // precision: "1.0hf" for GLSL fp16, "1.0h" for HLSL fp16.
   std::string floatLiteral(std::string_view literal) const;
   // A global constant declaration: "const float brdf_PI = 3.14...;" / "static const ...".
-  std::string constant(std::string_view type, std::string_view name,
-                       std::string_view value) const;
+  std::string constant(std::string_view type, std::string_view name, std::string_view value) const;
   // Lines the include needs before anything else (extensions).
   std::string prelude() const;
 

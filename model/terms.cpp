@@ -6,8 +6,8 @@
 namespace brdfgen {
 
 std::string_view name(Slot s) {
-  static constexpr std::array<std::string_view, kSlotCount> names = {
-      "NdotV", "r", "alpha", "a2", "D", "f90", "F", "G", "V", "spec", "Fd", "diffuse"};
+  static constexpr std::array<std::string_view, kSlotCount> names = {"NdotV", "r", "alpha", "a2",   "D",  "f90",
+                                                                     "F",     "G", "V",     "spec", "Fd", "diffuse"};
   return names[static_cast<size_t>(s)];
 }
 
@@ -21,7 +21,8 @@ const std::vector<TermRow>& termRows() {
   TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr},
 #define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false},
 #define BRDF_TERM_WHEN(axis, value, when_axis, when_value, tmpl, slot, expr) \
-  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr, true, true, Axis::when_axis, when_value},
+  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot,    \
+          #expr,    true,       true,  Axis::when_axis,       when_value},
 #include "model/terms.def"
 #undef BRDF_TERM_WHEN
 #undef BRDF_VALUE
@@ -31,8 +32,7 @@ const std::vector<TermRow>& termRows() {
 }
 
 TermPlan planFor(const VariantKey& key) {
-  if (!isResolved(key))
-    throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
+  if (!isResolved(key)) throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
   TermPlan plan;
   // Unconditional rows first, then the conditional ones that apply, which replace them.
   for (const bool conditional : {false, true})

@@ -13,13 +13,13 @@ constexpr size_t kSlotCount = 12;
 std::string_view name(Slot);
 
 struct TermRow {
-  int id;                      // line in terms.def
+  int id;  // line in terms.def
   Axis axis;
   std::string_view value;
   std::string_view templateName;  // "" for an inline expression
   Slot slot;
-  std::string_view expression;    // shader text, neutral vocabulary
-  bool computes = true;           // false for BRDF_VALUE rows: the value computes no local
+  std::string_view expression;  // shader text, neutral vocabulary
+  bool computes = true;         // false for BRDF_VALUE rows: the value computes no local
   // BRDF_TERM_WHEN rows: the row applies only when whenAxis has whenValue, and then it
   // replaces the unconditional row for the slot.
   bool conditional = false;

@@ -41,8 +41,7 @@ const std::vector<std::string>& axisValues(Axis axis) {
     std::array<std::vector<std::string>, kAxisCount> values;
     for (const TermRow& row : termRows()) {
       auto& list = values[static_cast<size_t>(row.axis)];
-      if (std::find(list.begin(), list.end(), row.value) == list.end())
-        list.emplace_back(row.value);
+      if (std::find(list.begin(), list.end(), row.value) == list.end()) list.emplace_back(row.value);
     }
     return values;
   }();
@@ -108,13 +107,10 @@ VariantKey VariantKey::parse(std::string_view text) {
     pos = comma == std::string_view::npos ? text.size() + 1 : comma + 1;
     size_t eq = item.find('=');
     if (eq == std::string_view::npos)
-      throw UserError("variant key item '" + std::string(item) +
-                      "' is not axis=value; axes are: " + axisNames());
+      throw UserError("variant key item '" + std::string(item) + "' is not axis=value; axes are: " + axisNames());
     std::string_view axisName = item.substr(0, eq), valueText = item.substr(eq + 1);
     auto axis = parseAxis(axisName);
-    if (!axis)
-      throw UserError("unknown axis '" + std::string(axisName) + "' in variant key; axes are: " +
-                      axisNames());
+    if (!axis) throw UserError("unknown axis '" + std::string(axisName) + "' in variant key; axes are: " + axisNames());
     const size_t i = static_cast<size_t>(*axis);
     if (seen[i]) throw UserError("axis '" + std::string(axisName) + "' appears twice in the variant key");
     seen[i] = true;
@@ -122,40 +118,35 @@ VariantKey VariantKey::parse(std::string_view text) {
     std::string_view value = valueText.substr(0, colon);
     const auto& accepted = axisValues(*axis);
     if (std::find(accepted.begin(), accepted.end(), value) == accepted.end())
-      throw UserError("unknown value '" + std::string(value) + "' for axis " +
-                      std::string(axisName) + "; accepted: " + joined(accepted));
+      throw UserError("unknown value '" + std::string(value) + "' for axis " + std::string(axisName) +
+                      "; accepted: " + joined(accepted));
     AxisValue& av = key.values_[i];
     av.value = std::string(value);
     const ParamSpec* spec = paramSpec(*axis, value);
     if (spec && spec->derived) {
       if (colon != std::string_view::npos)
-        throw UserError(std::string(axisName) + "=" + std::string(value) +
-                        " takes no parameter: brdfgen derives it (" + std::string(spec->meaning) +
-                        "); to fix the number yourself use clamp=perceptual:<value>");
+        throw UserError(std::string(axisName) + "=" + std::string(value) + " takes no parameter: brdfgen derives it (" +
+                        std::string(spec->meaning) + "); to fix the number yourself use clamp=perceptual:<value>");
     } else if (colon != std::string_view::npos) {
-      if (!spec)
-        throw UserError(std::string(axisName) + "=" + std::string(value) + " takes no parameter");
+      if (!spec) throw UserError(std::string(axisName) + "=" + std::string(value) + " takes no parameter");
       std::string_view num = valueText.substr(colon + 1);
       double d = 0;
       auto r = std::from_chars(num.data(), num.data() + num.size(), d);
       if (r.ec != std::errc() || r.ptr != num.data() + num.size() || !std::isfinite(d) || d < 0)
-        throw UserError("bad parameter '" + std::string(num) + "' for " + std::string(axisName) +
-                        "=" + std::string(value) + "; expected a non-negative number (" +
-                        std::string(spec->meaning) + ")");
+        throw UserError("bad parameter '" + std::string(num) + "' for " + std::string(axisName) + "=" +
+                        std::string(value) + "; expected a non-negative number (" + std::string(spec->meaning) + ")");
       av.param = d;
     } else if (spec) {
       if (!spec->defaultParam)
         throw UserError(std::string(axisName) + "=" + std::string(value) + " needs a parameter: " +
-                        std::string(axisName) + "=" + std::string(value) + ":<" +
-                        std::string(spec->meaning) + ">");
+                        std::string(axisName) + "=" + std::string(value) + ":<" + std::string(spec->meaning) + ">");
       av.param = spec->defaultParam;
     }
   }
   for (const auto& a : axes()) {
     if (seen[static_cast<size_t>(a.axis)]) continue;
     if (a.omittedValue.empty())
-      throw UserError("variant key lacks axis '" + std::string(a.name) + "'; accepted: " +
-                      joined(axisValues(a.axis)));
+      throw UserError("variant key lacks axis '" + std::string(a.name) + "'; accepted: " + joined(axisValues(a.axis)));
     key.values_[static_cast<size_t>(a.axis)].value = std::string(a.omittedValue);
   }
   return key;
@@ -204,10 +195,9 @@ std::optional<std::string> invalidReason(const VariantKey& k) {
   //   IOR (finite up to f0 = 1); a choice, documented, not a meaningless key.
   const bool noDiffuse = k.is(Axis::diffuse, "none");
   if (noDiffuse != k.is(Axis::split, "none"))
-    return std::string(noDiffuse
-                           ? "diffuse=none has no diffuse lobe to balance; use split=none"
-                           : "split=none leaves the diffuse lobe unbalanced only when diffuse=none; "
-                             "use split=lecture, split=gltf or split=metalness");
+    return std::string(noDiffuse ? "diffuse=none has no diffuse lobe to balance; use split=none"
+                                 : "split=none leaves the diffuse lobe unbalanced only when diffuse=none; "
+                                   "use split=lecture, split=gltf or split=metalness");
   if (k.is(Axis::fresnel, "dielectric-exact") && !k.is(Axis::f90, "one"))
     return std::string("fresnel=dielectric-exact derives grazing reflectance from the IOR; use f90=one");
   // The clamps on D and V (issue 11). A clamp that has nothing to act on would be a second
@@ -274,7 +264,8 @@ std::optional<VariantKey> withAxisValue(const VariantKey& key, Axis axis, const 
   for (const auto& a : axes()) {
     const std::string v = a.axis == axis ? value : key[a.axis].value;
     std::string item = std::string(a.name) + "=" + v;
-    if (a.axis != axis && key[a.axis].param && !hasDerivedParam(a.axis, v)) item += ":" + formatNumber(*key[a.axis].param);
+    if (a.axis != axis && key[a.axis].param && !hasDerivedParam(a.axis, v))
+      item += ":" + formatNumber(*key[a.axis].param);
     text += (text.empty() ? "" : ",") + item;
   }
   try {

@@ -21,9 +21,9 @@ constexpr size_t kAxisCount = 12;
 
 struct AxisInfo {
   Axis axis;
-  std::string_view name;    // as in keys: "ndf"
-  std::string_view family;  // template folder: "ndf", "geometry", ...
-  std::string_view title;   // for `list`
+  std::string_view name;               // as in keys: "ndf"
+  std::string_view family;             // template folder: "ndf", "geometry", ...
+  std::string_view title;              // for `list`
   std::string_view omittedValue = {};  // the value an absent axis takes ("" = the axis is required)
 };
 const std::array<AxisInfo, kAxisCount>& axes();

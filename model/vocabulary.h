@@ -14,7 +14,7 @@ enum class WordKind { type, constant, function, clamp };
 struct VocabularyWord {
   WordKind kind;
   std::string_view word;
-  std::string_view signature;  // "real(real, real)"; a constant's type; "NONE" for a type
+  std::string_view signature;                // "real(real, real)"; a constant's type; "NONE" for a type
   std::array<std::string_view, 4> spelling;  // glsl fp32, glsl fp16, hlsl fp32, hlsl fp16
   std::string_view reason;
   // A function spelled brdf_... in a target calls the helper of that name

@@ -21,12 +21,12 @@ struct Signature {};
 #define BRDF_WORD(kind, word, signature, ...) BRDF_VOCABULARY_CHECK_##kind(word)
 #define BRDF_VOCABULARY_CHECK_type(word)
 #define BRDF_VOCABULARY_CHECK_constant(word)
-#define BRDF_VOCABULARY_CHECK_function(word)                                  \
-  template <class R, class... A>                                              \
-  constexpr bool defines_##word(Signature<R(A...)>) {                          \
-    return requires(A... a) {                                                 \
-      { word(a...) } -> std::same_as<R>;                                      \
-    };                                                                        \
+#define BRDF_VOCABULARY_CHECK_function(word)          \
+  template <class R, class... A>                      \
+  constexpr bool defines_##word(Signature<R(A...)>) { \
+    return requires(A... a) {                         \
+      { word(a...) } -> std::same_as<R>;              \
+    };                                                \
   }
 #define BRDF_VOCABULARY_CHECK_clamp BRDF_VOCABULARY_CHECK_function
 #include "model/vocabulary.def"
@@ -45,10 +45,10 @@ constexpr bool definesVocabulary() {
   using real3 = Vec3<T>;
 #define BRDF_WORD(kind, word, signature, ...) BRDF_VOCABULARY_ASSERT_##kind(word, signature)
 #define BRDF_VOCABULARY_ASSERT_type(word, signature)
-#define BRDF_VOCABULARY_ASSERT_constant(word, signature)                              \
-  static_assert(requires { signature(word); },                                        \
-                "vocabulary.def: the scalar type has no constant " #word);
-#define BRDF_VOCABULARY_ASSERT_function(word, signature)                              \
+#define BRDF_VOCABULARY_ASSERT_constant(word, signature) \
+  static_assert(                                         \
+      requires { signature(word); }, "vocabulary.def: the scalar type has no constant " #word);
+#define BRDF_VOCABULARY_ASSERT_function(word, signature)                                    \
   static_assert(vocabulary_check::defines_##word(vocabulary_check::Signature<signature>{}), \
                 "vocabulary.def: the scalar type does not define " #word " as " #signature);
 #define BRDF_VOCABULARY_ASSERT_clamp BRDF_VOCABULARY_ASSERT_function

@@ -40,13 +40,13 @@ class DeviceFailure : public std::runtime_error {
 };
 
 struct DeviceInfo {
-  std::string backend;      // "vulkan", "opengl", "cpu"
-  uint32_t index = 0;       // position in that backend's device list
-  std::string name;         // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string type;         // "cpu", "integrated-gpu", "discrete-gpu", "virtual-gpu", "other"
-  std::string driver;       // e.g. "llvmpipe"
-  std::string driverInfo;   // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
-  std::string apiVersion;   // e.g. "1.3.230" or "4.5 (Core Profile) Mesa 22.3.6"
+  std::string backend;         // "vulkan", "opengl", "cpu"
+  uint32_t index = 0;          // position in that backend's device list
+  std::string name;            // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string type;            // "cpu", "integrated-gpu", "discrete-gpu", "virtual-gpu", "other"
+  std::string driver;          // e.g. "llvmpipe"
+  std::string driverInfo;      // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+  std::string apiVersion;      // e.g. "1.3.230" or "4.5 (Core Profile) Mesa 22.3.6"
   bool shaderFloat16 = false;  // can run the fp16 variants
 };
 
@@ -57,8 +57,8 @@ struct KernelSource {
   std::vector<uint32_t> spirv;  // Vulkan: a validated compute module, entry point "main"
   std::string glsl;             // OpenGL: a complete "#version 450" compute shader
   uint32_t localSizeX = 64;
-  bool usesFloat16 = false;     // needs shaderFloat16 (Vulkan) — the GL backend refuses
-  std::string label;            // for error messages and the pipeline cache
+  bool usesFloat16 = false;  // needs shaderFloat16 (Vulkan) — the GL backend refuses
+  std::string label;         // for error messages and the pipeline cache
   // OpenGL: the files pasted into `glsl` (0: the kernel itself). File k's line L is
   // numbered k * kPastedLineBase + L by a #line directive (Mesa reports the line of a
   // #line but not its source-string number), so the driver's "0:LINE(COL): error" names
@@ -75,13 +75,11 @@ class Program {
   // business; both must stay alive for the call). Reuses device buffers between calls,
   // growing them when needed. Returns the device time of the dispatch in nanoseconds
   // (timestamp queries), or a negative value when the device cannot time.
-  virtual double run(std::span<const float> input, std::span<float> output, uint32_t count,
-                     uint32_t seed = 0) = 0;
+  virtual double run(std::span<const float> input, std::span<float> output, uint32_t count, uint32_t seed = 0) = 0;
   // Dispatches `count` invocations `repeats` times with no host transfer between them
   // (output buffer of `outputFloats` floats, input buffer left empty) and returns one
   // device time in nanoseconds per dispatch. For compute-bound timing kernels.
-  virtual std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
-                                   uint32_t seed = 0) = 0;
+  virtual std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats, uint32_t seed = 0) = 0;
 
   // The zero-copy form of run(): write the inputs into the span mapInput returns (valid
   // until the next call on this program), then runMapped, which returns the outputs where
@@ -92,8 +90,7 @@ class Program {
     hostIn_.resize(floats);
     return hostIn_;
   }
-  virtual std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs,
-                                           uint32_t seed = 0) {
+  virtual std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs, uint32_t seed = 0) {
     hostOut_.resize(outputFloats);
     deviceNs = run(hostIn_, hostOut_, count, seed);
     return hostOut_;

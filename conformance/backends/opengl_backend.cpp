@@ -24,44 +24,44 @@ constexpr const char* kInstallHint =
     "install libegl1 libegl-mesa0 libgl1-mesa-dri (Mesa, incl. llvmpipe) or your GPU's GL driver";
 
 // Every GL function the backend calls. Core 4.5 only, so any conformant driver has them.
-#define BRDFGEN_GL_FUNCTIONS(X)                                  \
-  X(PFNGLGETSTRINGPROC, GetString)                               \
-  X(PFNGLGETERRORPROC, GetError)                                 \
-  X(PFNGLGETINTEGERVPROC, GetIntegerv)                           \
-  X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)                       \
-  X(PFNGLGETINTEGER64VPROC, GetInteger64v)                       \
-  X(PFNGLCREATESHADERPROC, CreateShader)                         \
-  X(PFNGLSHADERSOURCEPROC, ShaderSource)                         \
-  X(PFNGLCOMPILESHADERPROC, CompileShader)                       \
-  X(PFNGLGETSHADERIVPROC, GetShaderiv)                           \
-  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)                 \
-  X(PFNGLDELETESHADERPROC, DeleteShader)                         \
-  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                       \
-  X(PFNGLATTACHSHADERPROC, AttachShader)                         \
-  X(PFNGLLINKPROGRAMPROC, LinkProgram)                           \
-  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                         \
-  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)               \
-  X(PFNGLGETPROGRAMINTERFACEIVPROC, GetProgramInterfaceiv)       \
-  X(PFNGLGETPROGRAMRESOURCEIVPROC, GetProgramResourceiv)         \
-  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                       \
-  X(PFNGLUSEPROGRAMPROC, UseProgram)                             \
-  X(PFNGLPROGRAMUNIFORM1UIPROC, ProgramUniform1ui)               \
-  X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                       \
-  X(PFNGLNAMEDBUFFERDATAPROC, NamedBufferData)                   \
-  X(PFNGLNAMEDBUFFERSUBDATAPROC, NamedBufferSubData)             \
-  X(PFNGLCLEARNAMEDBUFFERSUBDATAPROC, ClearNamedBufferSubData)   \
-  X(PFNGLGETNAMEDBUFFERSUBDATAPROC, GetNamedBufferSubData)       \
-  X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)                   \
-  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                       \
-  X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                   \
-  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                       \
-  X(PFNGLCREATEQUERIESPROC, CreateQueries)                       \
-  X(PFNGLDELETEQUERIESPROC, DeleteQueries)                       \
-  X(PFNGLQUERYCOUNTERPROC, QueryCounter)                         \
-  X(PFNGLGETQUERYIVPROC, GetQueryiv)                             \
-  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)          \
-  X(PFNGLFENCESYNCPROC, FenceSync)                               \
-  X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                     \
+#define BRDFGEN_GL_FUNCTIONS(X)                                \
+  X(PFNGLGETSTRINGPROC, GetString)                             \
+  X(PFNGLGETERRORPROC, GetError)                               \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
+  X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)                     \
+  X(PFNGLGETINTEGER64VPROC, GetInteger64v)                     \
+  X(PFNGLCREATESHADERPROC, CreateShader)                       \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)                       \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)                     \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv)                         \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)               \
+  X(PFNGLDELETESHADERPROC, DeleteShader)                       \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                     \
+  X(PFNGLATTACHSHADERPROC, AttachShader)                       \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram)                         \
+  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                       \
+  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)             \
+  X(PFNGLGETPROGRAMINTERFACEIVPROC, GetProgramInterfaceiv)     \
+  X(PFNGLGETPROGRAMRESOURCEIVPROC, GetProgramResourceiv)       \
+  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                     \
+  X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
+  X(PFNGLPROGRAMUNIFORM1UIPROC, ProgramUniform1ui)             \
+  X(PFNGLCREATEBUFFERSPROC, CreateBuffers)                     \
+  X(PFNGLNAMEDBUFFERDATAPROC, NamedBufferData)                 \
+  X(PFNGLNAMEDBUFFERSUBDATAPROC, NamedBufferSubData)           \
+  X(PFNGLCLEARNAMEDBUFFERSUBDATAPROC, ClearNamedBufferSubData) \
+  X(PFNGLGETNAMEDBUFFERSUBDATAPROC, GetNamedBufferSubData)     \
+  X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)                 \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                     \
+  X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                 \
+  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                     \
+  X(PFNGLCREATEQUERIESPROC, CreateQueries)                     \
+  X(PFNGLDELETEQUERIESPROC, DeleteQueries)                     \
+  X(PFNGLQUERYCOUNTERPROC, QueryCounter)                       \
+  X(PFNGLGETQUERYIVPROC, GetQueryiv)                           \
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)         \
+  X(PFNGLFENCESYNCPROC, FenceSync)                             \
+  X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                   \
   X(PFNGLDELETESYNCPROC, DeleteSync)
 
 struct Gl {
@@ -72,8 +72,8 @@ struct Gl {
   // Returns the first missing function's name, or "" when all resolved. GL function
   // pointers are only meaningful once a context is current.
   std::string load() {
-#define BRDFGEN_GL_LOAD(type, name)                                          \
-  name = reinterpret_cast<type>(eglGetProcAddress("gl" #name));              \
+#define BRDFGEN_GL_LOAD(type, name)                             \
+  name = reinterpret_cast<type>(eglGetProcAddress("gl" #name)); \
   if (!name) return "gl" #name;
     BRDFGEN_GL_FUNCTIONS(BRDFGEN_GL_LOAD)
 #undef BRDFGEN_GL_LOAD
@@ -145,7 +145,8 @@ std::string condenseLog(std::string_view log) {
     out += line;
     ++lines;
   }
-  for (char& c : out) if (c == '\r' || c == '\t') c = ' ';
+  for (char& c : out)
+    if (c == '\r' || c == '\t') c = ' ';
   if (out.size() > 400) out = out.substr(0, 397) + "...";
   return out.empty() ? "(empty info log)" : out;
 }
@@ -203,8 +204,8 @@ struct Context {
   EGLContext context = EGL_NO_CONTEXT;
   Gl gl;
   DeviceInfo info;
-  int timerBits = 0;        // GL_QUERY_COUNTER_BITS of GL_TIMESTAMP; 0 = cannot time
-  GLint maxGroupsX = 0;     // GL_MAX_COMPUTE_WORK_GROUP_COUNT[0]
+  int timerBits = 0;         // GL_QUERY_COUNTER_BITS of GL_TIMESTAMP; 0 = cannot time
+  GLint maxGroupsX = 0;      // GL_MAX_COMPUTE_WORK_GROUP_COUNT[0]
   GLint64 maxSsboBytes = 0;  // GL_MAX_SHADER_STORAGE_BLOCK_SIZE
 
   Context() = default;
@@ -230,10 +231,10 @@ class Current {
     previousDraw_ = eglGetCurrentSurface(EGL_DRAW);
     previousRead_ = eglGetCurrentSurface(EGL_READ);
     if (!eglMakeCurrent(ctx.display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx.context))
-      throw UserError(fmt::format(
-          "cannot make the OpenGL context of '{}' current (EGL error {:#x}); use each opengl "
-          "backend from one thread at a time",
-          ctx.info.name, eglGetError()));
+      throw UserError(
+          fmt::format("cannot make the OpenGL context of '{}' current (EGL error {:#x}); use each opengl "
+                      "backend from one thread at a time",
+                      ctx.info.name, eglGetError()));
     display_ = ctx.display;
   }
   ~Current() {
@@ -247,7 +248,7 @@ class Current {
   Current& operator=(const Current&) = delete;
 
  private:
-  ApiBinding api_;  // first member: bound before the constructor body, restored last
+  ApiBinding api_;                       // first member: bound before the constructor body, restored last
   EGLDisplay display_ = EGL_NO_DISPLAY;  // set once we switched
   EGLContext previousContext_ = EGL_NO_CONTEXT;
   EGLDisplay previousDisplay_ = EGL_NO_DISPLAY;
@@ -295,11 +296,9 @@ std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, 
         return nullptr;
       }
     }
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                 EGL_CONTEXT_MINOR_VERSION, 5,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                 EGL_NONE};
+    const EGLint attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     ctx->context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
     if (ctx->context == EGL_NO_CONTEXT) {
       why = fmt::format("eglCreateContext(OpenGL 4.5 core) failed, EGL error {:#x}", eglGetError());
@@ -332,8 +331,8 @@ std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, 
   info.apiVersion = info.driverInfo;
   // GL cannot tell integrated from discrete; it can tell a software rasterizer.
   const std::string renderer = lower(info.name);
-  const bool software = softwareDevice || renderer.starts_with("llvmpipe") ||
-                        renderer.starts_with("softpipe") || renderer.starts_with("swr");
+  const bool software = softwareDevice || renderer.starts_with("llvmpipe") || renderer.starts_with("softpipe") ||
+                        renderer.starts_with("swr");
   info.type = software ? "cpu" : "other";
   info.shaderFloat16 = false;
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
@@ -357,19 +356,16 @@ std::vector<Candidate> deviceDisplays(const char* clientExtensions,
   if (!hasExtension(clientExtensions, "EGL_EXT_device_enumeration") ||
       !hasExtension(clientExtensions, "EGL_EXT_platform_device"))
     return out;
-  auto queryDevices =
-      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto queryDeviceString =
+      reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
   EGLint count = 0;
-  if (!queryDevices || !queryDeviceString || !queryDevices(0, nullptr, &count) || count <= 0)
-    return out;
+  if (!queryDevices || !queryDeviceString || !queryDevices(0, nullptr, &count) || count <= 0) return out;
   std::vector<EGLDeviceEXT> devices(count);
   if (!queryDevices(count, devices.data(), &count)) return out;
   devices.resize(count);
   for (EGLDeviceEXT device : devices) {
-    const bool software =
-        hasExtension(queryDeviceString(device, EGL_EXTENSIONS), "EGL_MESA_device_software");
+    const bool software = hasExtension(queryDeviceString(device, EGL_EXTENSIONS), "EGL_MESA_device_software");
     EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
     if (display != EGL_NO_DISPLAY) out.push_back({display, software, "EGL device"});
   }
@@ -382,8 +378,8 @@ std::vector<Candidate> deviceDisplays(const char* clientExtensions,
 std::vector<std::shared_ptr<Context>> openAll(std::string& why) {
   std::vector<std::shared_ptr<Context>> contexts;
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!clientExtensions || !getPlatformDisplay) {
     why = "the EGL library has no client extensions (EGL_EXT_platform_base)";
     return contexts;
@@ -398,13 +394,12 @@ std::vector<std::shared_ptr<Context>> openAll(std::string& why) {
     } catch (const UserError& e) {  // the context would not become current
       reason = e.what();
     }
-    if (why.empty())
-      why = fmt::format("{}: {}", candidate.what, reason);
+    if (why.empty()) why = fmt::format("{}: {}", candidate.what, reason);
   };
   for (const Candidate& c : deviceDisplays(clientExtensions, getPlatformDisplay)) tryOpen(c);
   if (contexts.empty() && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-    tryOpen({getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-             false, "surfaceless display"});
+    tryOpen({getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), false,
+             "surfaceless display"});
   }
   if (contexts.empty() && why.empty())
     why = "EGL offers neither EGL_EXT_platform_device nor EGL_MESA_platform_surfaceless";
@@ -414,10 +409,13 @@ std::vector<std::shared_ptr<Context>> openAll(std::string& why) {
 
 class GlProgram final : public Program {
  public:
-  GlProgram(std::shared_ptr<Context> ctx, GLuint program, const KernelSource& kernel,
-            bool hasCount, bool hasSeed)
-      : ctx_(std::move(ctx)), program_(program), label_(kernel.label),
-        localSizeX_(kernel.localSizeX), hasCount_(hasCount), hasSeed_(hasSeed) {}
+  GlProgram(std::shared_ptr<Context> ctx, GLuint program, const KernelSource& kernel, bool hasCount, bool hasSeed)
+      : ctx_(std::move(ctx)),
+        program_(program),
+        label_(kernel.label),
+        localSizeX_(kernel.localSizeX),
+        hasCount_(hasCount),
+        hasSeed_(hasSeed) {}
 
   ~GlProgram() override {
     if (ctx_->abandoned) return;
@@ -426,16 +424,14 @@ class GlProgram final : public Program {
       const Gl& gl = ctx_->gl;
       for (Buffer* b : {&input_, &output_})
         if (b->id) gl.DeleteBuffers(1, &b->id);
-      if (!queries_.empty())
-        gl.DeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
+      if (!queries_.empty()) gl.DeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
       gl.DeleteProgram(program_);
     } catch (...) {
       // The context could not be made current; destroying it frees these anyway.
     }
   }
 
-  double run(std::span<const float> input, std::span<float> output, uint32_t count,
-             uint32_t seed) override {
+  double run(std::span<const float> input, std::span<float> output, uint32_t count, uint32_t seed) override {
     Current current(*ctx_);
     const Gl& gl = ctx_->gl;
     const GLuint groups = groupsFor(count);
@@ -447,8 +443,7 @@ class GlProgram final : public Program {
     // Elements the kernel leaves unwritten read back as NaN, never as an earlier call's.
     const GLuint nanBits = 0xffffffffu;
     if (outBytes)
-      gl.ClearNamedBufferSubData(output_.id, GL_R32UI, 0, outBytes, GL_RED_INTEGER,
-                                 GL_UNSIGNED_INT, &nanBits);
+      gl.ClearNamedBufferSubData(output_.id, GL_R32UI, 0, outBytes, GL_RED_INTEGER, GL_UNSIGNED_INT, &nanBits);
     bind(inBytes, outBytes, count, seed);
 
     const bool timed = ctx_->timerBits > 0;
@@ -464,8 +459,7 @@ class GlProgram final : public Program {
     return ns;
   }
 
-  std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
-                           uint32_t seed) override {
+  std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats, uint32_t seed) override {
     if (repeats <= 0) return {};
     Current current(*ctx_);
     const Gl& gl = ctx_->gl;
@@ -502,20 +496,20 @@ class GlProgram final : public Program {
   GLuint groupsFor(uint32_t count) const {
     const uint64_t groups = (uint64_t{count} + localSizeX_ - 1) / localSizeX_;
     if (groups > static_cast<uint64_t>(ctx_->maxGroupsX))
-      throw UserError(fmt::format(
-          "kernel '{}': {} invocations need {} workgroups of {}, over the {} this OpenGL device "
-          "allows (GL_MAX_COMPUTE_WORK_GROUP_COUNT); run fewer invocations per call",
-          label_, count, groups, localSizeX_, ctx_->maxGroupsX));
+      throw UserError(
+          fmt::format("kernel '{}': {} invocations need {} workgroups of {}, over the {} this OpenGL device "
+                      "allows (GL_MAX_COMPUTE_WORK_GROUP_COUNT); run fewer invocations per call",
+                      label_, count, groups, localSizeX_, ctx_->maxGroupsX));
     return static_cast<GLuint>(groups);
   }
 
   GLsizeiptr bytes(size_t floats, const char* what) const {
     const uint64_t n = uint64_t{floats} * sizeof(float);
     if (n > static_cast<uint64_t>(ctx_->maxSsboBytes))
-      throw UserError(fmt::format(
-          "kernel '{}': the {} buffer of {} bytes is over the {} this OpenGL device allows "
-          "(GL_MAX_SHADER_STORAGE_BLOCK_SIZE); run fewer invocations per call",
-          label_, what, n, ctx_->maxSsboBytes));
+      throw UserError(
+          fmt::format("kernel '{}': the {} buffer of {} bytes is over the {} this OpenGL device allows "
+                      "(GL_MAX_SHADER_STORAGE_BLOCK_SIZE); run fewer invocations per call",
+                      label_, what, n, ctx_->maxSsboBytes));
     return static_cast<GLsizeiptr>(n);
   }
 
@@ -526,14 +520,13 @@ class GlProgram final : public Program {
     need = std::max(need, kMinBinding);
     if (!buffer.id) gl.CreateBuffers(1, &buffer.id);
     if (need <= buffer.capacity) return;
-    const GLsizeiptr grown =
-        std::max(need, std::min<GLsizeiptr>(2 * buffer.capacity, ctx_->maxSsboBytes));
+    const GLsizeiptr grown = std::max(need, std::min<GLsizeiptr>(2 * buffer.capacity, ctx_->maxSsboBytes));
     gl.NamedBufferData(buffer.id, grown, nullptr, GL_DYNAMIC_COPY);
     if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
-      throw UserError(fmt::format(
-          "kernel '{}': cannot allocate a {}-byte OpenGL buffer ({}); run fewer invocations per "
-          "call",
-          label_, grown, glErrorName(e)));
+      throw UserError(
+          fmt::format("kernel '{}': cannot allocate a {}-byte OpenGL buffer ({}); run fewer invocations per "
+                      "call",
+                      label_, grown, glErrorName(e)));
     buffer.capacity = grown;
   }
 
@@ -571,17 +564,20 @@ class GlProgram final : public Program {
   void waitForDevice() {
     const Gl& gl = ctx_->gl;
     if (ctx_->abandoned)
-      throw DeviceFailure(fmt::format("OpenGL '{}' did not finish an earlier kernel in time; the run of kernel '{}' "
-                                      "failed", ctx_->info.name, label_));
+      throw DeviceFailure(
+          fmt::format("OpenGL '{}' did not finish an earlier kernel in time; the run of kernel '{}' "
+                      "failed",
+                      ctx_->info.name, label_));
     GLsync sync = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     if (!sync) return;  // no fence: the read below waits, as before
     const double seconds = deviceTimeout();
     const GLenum r = gl.ClientWaitSync(sync, GL_SYNC_FLUSH_COMMANDS_BIT, static_cast<GLuint64>(seconds * 1e9));
     if (r == GL_TIMEOUT_EXPIRED) {
       ctx_->abandoned = true;
-      throw DeviceFailure(fmt::format("device did not finish in {:g} s running kernel '{}' on OpenGL '{}'; the run "
-                                      "failed (a kernel that does not end? raise --timeout for a slow device)",
-                                      seconds, label_, ctx_->info.name));
+      throw DeviceFailure(
+          fmt::format("device did not finish in {:g} s running kernel '{}' on OpenGL '{}'; the run "
+                      "failed (a kernel that does not end? raise --timeout for a slow device)",
+                      seconds, label_, ctx_->info.name));
     }
     gl.DeleteSync(sync);
     if (r == GL_WAIT_FAILED) check("waiting for");
@@ -590,13 +586,11 @@ class GlProgram final : public Program {
   void check(const char* doing) const {
     const GLenum e = ctx_->gl.GetError();
     if (e == GL_NO_ERROR) return;
-    while (ctx_->gl.GetError() != GL_NO_ERROR) {
-    }
-    throw UserError(fmt::format(
-        "{} ({:#06x}) while {} kernel '{}' on OpenGL '{}'; {}", glErrorName(e), e, doing, label_,
-        ctx_->info.name,
-        e == GL_OUT_OF_MEMORY ? "run fewer invocations per call"
-                              : "this is a backend or driver bug, please report it"));
+    while (ctx_->gl.GetError() != GL_NO_ERROR) {}
+    throw UserError(fmt::format("{} ({:#06x}) while {} kernel '{}' on OpenGL '{}'; {}", glErrorName(e), e, doing,
+                                label_, ctx_->info.name,
+                                e == GL_OUT_OF_MEMORY ? "run fewer invocations per call"
+                                                      : "this is a backend or driver bug, please report it"));
   }
 
   std::shared_ptr<Context> ctx_;
@@ -615,17 +609,15 @@ class GlBackend final : public Backend {
 
   std::unique_ptr<Program> load(const KernelSource& kernel) override {
     if (kernel.usesFloat16)
-      throw UserError(fmt::format(
-          "kernel '{}': the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic; "
-          "run the fp16 variants on the vulkan backend",
-          kernel.label));
+      throw UserError(
+          fmt::format("kernel '{}': the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic; "
+                      "run the fp16 variants on the vulkan backend",
+                      kernel.label));
     if (kernel.glsl.empty())
-      throw UserError(fmt::format(
-          "kernel '{}' has no GLSL source; the opengl backend needs KernelSource::glsl",
-          kernel.label));
+      throw UserError(
+          fmt::format("kernel '{}' has no GLSL source; the opengl backend needs KernelSource::glsl", kernel.label));
     if (kernel.localSizeX == 0)
-      throw UserError(fmt::format(
-          "kernel '{}' has localSizeX 0; set it to the shader's local_size_x", kernel.label));
+      throw UserError(fmt::format("kernel '{}' has localSizeX 0; set it to the shader's local_size_x", kernel.label));
 
     Current current(*ctx_);
     const Gl& gl = ctx_->gl;
@@ -634,10 +626,10 @@ class GlBackend final : public Backend {
       GLint size[3] = {0, 0, 0};
       gl.GetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, size);
       if (static_cast<uint32_t>(size[0]) != kernel.localSizeX || size[1] != 1 || size[2] != 1)
-        throw UserError(fmt::format(
-            "kernel '{}' declares local_size ({}, {}, {}) but KernelSource::localSizeX is {} "
-            "(the ABI wants ({}, 1, 1)); make them agree",
-            kernel.label, size[0], size[1], size[2], kernel.localSizeX, kernel.localSizeX));
+        throw UserError(
+            fmt::format("kernel '{}' declares local_size ({}, {}, {}) but KernelSource::localSizeX is {} "
+                        "(the ABI wants ({}, 1, 1)); make them agree",
+                        kernel.label, size[0], size[1], size[2], kernel.localSizeX, kernel.localSizeX));
       auto [hasCount, hasSeed] = abiUniforms(program, kernel.label);
       return std::make_unique<GlProgram>(ctx_, program, kernel, hasCount, hasSeed);
     } catch (...) {
@@ -661,8 +653,8 @@ class GlBackend final : public Backend {
       gl.DeleteShader(shader);
       if (std::string located = locatedError(log, kernel.sourceNames); !located.empty())
         throw UserError(located + " (OpenGL '" + ctx_->info.name + "')");
-      throw UserError(fmt::format("kernel '{}' does not compile on OpenGL '{}': {}", kernel.label,
-                                  ctx_->info.name, condenseLog(log)));
+      throw UserError(fmt::format("kernel '{}' does not compile on OpenGL '{}': {}", kernel.label, ctx_->info.name,
+                                  condenseLog(log)));
     }
     const GLuint program = gl.CreateProgram();
     gl.AttachShader(program, shader);
@@ -672,8 +664,8 @@ class GlBackend final : public Backend {
     if (!ok) {
       std::string log = infoLog(program, gl.GetProgramiv, gl.GetProgramInfoLog);
       gl.DeleteProgram(program);
-      throw UserError(fmt::format("kernel '{}' does not link on OpenGL '{}': {}", kernel.label,
-                                  ctx_->info.name, condenseLog(log)));
+      throw UserError(
+          fmt::format("kernel '{}' does not link on OpenGL '{}': {}", kernel.label, ctx_->info.name, condenseLog(log)));
     }
     return program;
   }
@@ -699,13 +691,11 @@ class GlBackend final : public Backend {
     for (GLint i = 0; i < uniforms; ++i) {
       const GLenum props[2] = {GL_LOCATION, GL_TYPE};
       GLint values[2] = {-1, 0};
-      gl.GetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 2, props, 2, nullptr,
-                              values);
+      gl.GetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 2, props, 2, nullptr, values);
       if (values[0] != 0 && values[0] != 1) continue;
       if (values[1] != GL_UNSIGNED_INT)
-        throw UserError(fmt::format(
-            "kernel '{}': the uniform at location {} must be 'uint {}' (the GL kernel ABI)", label,
-            values[0], values[0] == 0 ? "count" : "seed"));
+        throw UserError(fmt::format("kernel '{}': the uniform at location {} must be 'uint {}' (the GL kernel ABI)",
+                                    label, values[0], values[0] == 0 ? "count" : "seed"));
       live[values[0]] = true;
     }
     return {live[0], live[1]};
@@ -726,12 +716,10 @@ std::vector<DeviceInfo> listOpenGLDevices() {
 std::unique_ptr<Backend> openOpenGL(const std::string& selector) {
   std::string why;
   std::vector<std::shared_ptr<Context>> contexts = openAll(why);
-  if (contexts.empty())
-    throw UserError(fmt::format("no OpenGL 4.5 context via EGL ({}); {}", why, kInstallHint));
+  if (contexts.empty()) throw UserError(fmt::format("no OpenGL 4.5 context via EGL ({}); {}", why, kInstallHint));
   if (selector.empty()) return std::make_unique<GlBackend>(contexts.front());
 
-  const bool isIndex = std::all_of(selector.begin(), selector.end(),
-                                   [](unsigned char c) { return std::isdigit(c); });
+  const bool isIndex = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
   for (const auto& ctx : contexts) {
     const bool match = isIndex ? selector == std::to_string(ctx->info.index)
                                : lower(ctx->info.name).find(lower(selector)) != std::string::npos;
@@ -739,10 +727,8 @@ std::unique_ptr<Backend> openOpenGL(const std::string& selector) {
   }
   std::string available;
   for (const auto& ctx : contexts)
-    available += fmt::format("{}{} = {}", available.empty() ? "" : ", ", ctx->info.index,
-                             ctx->info.name);
-  throw UserError(fmt::format("no OpenGL device matches '{}'; pick one by index or name: {}",
-                              selector, available));
+    available += fmt::format("{}{} = {}", available.empty() ? "" : ", ", ctx->info.index, ctx->info.name);
+  throw UserError(fmt::format("no OpenGL device matches '{}'; pick one by index or name: {}", selector, available));
 }
 
 }  // namespace brdfgen::backends

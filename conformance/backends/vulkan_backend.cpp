@@ -40,20 +40,17 @@ using namespace vk;
 class VulkanProgram final : public Program {
  public:
   VulkanProgram(std::shared_ptr<Context> ctx, const KernelSource& kernel, bool pushBase)
-      : ctx_(std::move(ctx)),
-        label_(kernel.label),
-        localSizeX_(kernel.localSizeX),
-        pushBase_(pushBase) {
+      : ctx_(std::move(ctx)), label_(kernel.label), localSizeX_(kernel.localSizeX), pushBase_(pushBase) {
     VkDevice dev = ctx_->device.get();
     VkShaderModule module = VK_NULL_HANDLE;
     const VkShaderModuleCreateInfo moduleInfo{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
                                               .codeSize = kernel.spirv.size() * sizeof(uint32_t),
                                               .pCode = kernel.spirv.data()};
     if (VkResult r = vkCreateShaderModule(dev, &moduleInfo, nullptr, &module); r != VK_SUCCESS)
-      throw UserError(fmt::format(
-          "kernel '{}' was rejected by vkCreateShaderModule ({}); regenerate it and check it "
-          "with spirv-val",
-          label_, resultString(r)));
+      throw UserError(
+          fmt::format("kernel '{}' was rejected by vkCreateShaderModule ({}); regenerate it and check it "
+                      "with spirv-val",
+                      label_, resultString(r)));
     const UniqueShaderModule moduleOwner(dev, module);  // the pipeline no longer needs it
     const VkComputePipelineCreateInfo pipelineInfo{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
@@ -64,13 +61,12 @@ class VulkanProgram final : public Program {
         .layout = ctx_->layout.get(),
         .basePipelineIndex = -1};
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r =
-            vkCreateComputePipelines(dev, ctx_->cache.get(), 1, &pipelineInfo, nullptr, &pipeline);
+    if (VkResult r = vkCreateComputePipelines(dev, ctx_->cache.get(), 1, &pipelineInfo, nullptr, &pipeline);
         r != VK_SUCCESS)
-      throw UserError(fmt::format(
-          "device '{}' could not build kernel '{}' (vkCreateComputePipelines: {}); check the "
-          "features it needs against `brdfgen devices`",
-          ctx_->probe.info.name, label_, resultString(r)));
+      throw UserError(
+          fmt::format("device '{}' could not build kernel '{}' (vkCreateComputePipelines: {}); check the "
+                      "features it needs against `brdfgen devices`",
+                      ctx_->probe.info.name, label_, resultString(r)));
     pipeline_ = UniquePipeline(dev, pipeline);
     ctx_->cacheDirty = true;
 
@@ -78,40 +74,35 @@ class VulkanProgram final : public Program {
     // switching between them never rewrites a descriptor.
     constexpr uint32_t kSets = kSlots + 1;
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kSets};
-    descriptorPool_ = make<UniqueDescriptorPool>(
-        dev, vkCreateDescriptorPool,
-        VkDescriptorPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                   .maxSets = kSets,
-                                   .poolSizeCount = 1,
-                                   .pPoolSizes = &poolSize},
-        "vkCreateDescriptorPool");
+    descriptorPool_ =
+        make<UniqueDescriptorPool>(dev, vkCreateDescriptorPool,
+                                   VkDescriptorPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                                              .maxSets = kSets,
+                                                              .poolSizeCount = 1,
+                                                              .pPoolSizes = &poolSize},
+                                   "vkCreateDescriptorPool");
     VkDescriptorSetLayout layouts[kSets];
     for (auto& l : layouts) l = ctx_->setLayout.get();
     VkDescriptorSet sets[kSets];
-    const VkDescriptorSetAllocateInfo setInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-        .descriptorPool = descriptorPool_.get(),
-        .descriptorSetCount = kSets,
-        .pSetLayouts = layouts};
+    const VkDescriptorSetAllocateInfo setInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                              .descriptorPool = descriptorPool_.get(),
+                                              .descriptorSetCount = kSets,
+                                              .pSetLayouts = layouts};
     check(vkAllocateDescriptorSets(dev, &setInfo, sets), "vkAllocateDescriptorSets", label_);
     for (unsigned k = 0; k < kSlots; ++k) slots_[k].set = sets[k];
     timeSet_ = sets[kSlots];
 
-    commandPool_ = make<UniqueCommandPool>(
-        dev, vkCreateCommandPool,
-        VkCommandPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                .queueFamilyIndex = ctx_->queueFamily},
-        "vkCreateCommandPool");
-    const VkCommandBufferAllocateInfo commandInfo{
-        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-        .commandPool = commandPool_.get(),
-        .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-        .commandBufferCount = 1};
-    check(vkAllocateCommandBuffers(dev, &commandInfo, &commands_), "vkAllocateCommandBuffers",
-          label_);
-    fence_ = make<UniqueFence>(dev, vkCreateFence,
-                               VkFenceCreateInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO},
+    commandPool_ = make<UniqueCommandPool>(dev, vkCreateCommandPool,
+                                           VkCommandPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                                                   .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
+                                                                   .queueFamilyIndex = ctx_->queueFamily},
+                                           "vkCreateCommandPool");
+    const VkCommandBufferAllocateInfo commandInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                                  .commandPool = commandPool_.get(),
+                                                  .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                                  .commandBufferCount = 1};
+    check(vkAllocateCommandBuffers(dev, &commandInfo, &commands_), "vkAllocateCommandBuffers", label_);
+    fence_ = make<UniqueFence>(dev, vkCreateFence, VkFenceCreateInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO},
                                "vkCreateFence");
     if (timed()) reserveQueries(2);
 
@@ -122,8 +113,7 @@ class VulkanProgram final : public Program {
     writeSet(slots_[0].set, slots_[0].input.get(), slots_[0].output.get());
   }
 
-  double run(std::span<const float> input, std::span<float> output, uint32_t count,
-             uint32_t seed) override {
+  double run(std::span<const float> input, std::span<float> output, uint32_t count, uint32_t seed) override {
     if (!input.empty()) std::memcpy(mapInput(input.size()).data(), input.data(), input.size_bytes());
     double ns = 0;
     const auto out = runMapped(count, output.size(), ns, seed);
@@ -133,8 +123,7 @@ class VulkanProgram final : public Program {
 
   std::span<float> mapInput(size_t floats) override { return mapInputSlot(0, floats); }
 
-  std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs,
-                                   uint32_t seed) override {
+  std::span<const float> runMapped(uint32_t count, size_t outputFloats, double& deviceNs, uint32_t seed) override {
     return runSlot(0, count, outputFloats, deviceNs, seed);
   }
 
@@ -146,13 +135,11 @@ class VulkanProgram final : public Program {
     return {static_cast<float*>(s.input.data()), floats};
   }
 
-  std::span<const float> runMappedSlot(unsigned slot, uint32_t count, size_t outputFloats,
-                                       double& deviceNs) override {
+  std::span<const float> runMappedSlot(unsigned slot, uint32_t count, size_t outputFloats, double& deviceNs) override {
     return runSlot(slot, count, outputFloats, deviceNs, 0);
   }
 
-  std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats,
-                           uint32_t seed) override {
+  std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats, uint32_t seed) override {
     if (repeats <= 0) return {};
     checkCount(count);
     if (scratch_.reserve(*ctx_, VkDeviceSize(outputFloats) * sizeof(float), label_))
@@ -163,9 +150,7 @@ class VulkanProgram final : public Program {
     begin(timeSet_, timed() ? 2 * n : 0);
     for (uint32_t k = 0; k < n; ++k) {
       // Serialise the dispatches so each timestamp pair brackets exactly one of them.
-      if (k > 0)
-        barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+      if (k > 0) barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
       timestamp(2 * k);
       dispatch(count, seed);
       timestamp(2 * k + 1);
@@ -185,8 +170,7 @@ class VulkanProgram final : public Program {
     VkDescriptorSet set = VK_NULL_HANDLE;
   };
 
-  std::span<const float> runSlot(unsigned slot, uint32_t count, size_t outputFloats, double& deviceNs,
-                                 uint32_t seed) {
+  std::span<const float> runSlot(unsigned slot, uint32_t count, size_t outputFloats, double& deviceNs, uint32_t seed) {
     Slot& s = slots_.at(slot);
     checkCount(count);
     if (s.output.reserve(*ctx_, outputFloats * sizeof(float), label_) || s.inputMoved)
@@ -205,17 +189,15 @@ class VulkanProgram final : public Program {
 
   bool timed() const { return ctx_->timestampBits > 0; }
 
-  uint64_t groupsFor(uint32_t count) const {
-    return (uint64_t(count) + localSizeX_ - 1) / localSizeX_;
-  }
+  uint64_t groupsFor(uint32_t count) const { return (uint64_t(count) + localSizeX_ - 1) / localSizeX_; }
 
   void checkCount(uint32_t count) const {
     const uint32_t maxGroups = ctx_->limits().maxComputeWorkGroupCount[0];
     if (!pushBase_ && groupsFor(count) > maxGroups)
-      throw UserError(fmt::format(
-          "kernel '{}' cannot run {} invocations on device '{}' in one dispatch (at most {}); "
-          "add `uint base` as the third push constant (see backend.h) or run fewer",
-          label_, count, ctx_->probe.info.name, uint64_t(maxGroups) * localSizeX_));
+      throw UserError(
+          fmt::format("kernel '{}' cannot run {} invocations on device '{}' in one dispatch (at most {}); "
+                      "add `uint base` as the third push constant (see backend.h) or run fewer",
+                      label_, count, ctx_->probe.info.name, uint64_t(maxGroups) * localSizeX_));
   }
 
   void writeSet(VkDescriptorSet set, VkBuffer in, VkBuffer out) {
@@ -235,9 +217,8 @@ class VulkanProgram final : public Program {
     if (n <= queryCapacity_) return;
     queries_ = make<UniqueQueryPool>(
         ctx_->device.get(), vkCreateQueryPool,
-        VkQueryPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
-                              .queryType = VK_QUERY_TYPE_TIMESTAMP,
-                              .queryCount = n},
+        VkQueryPoolCreateInfo{
+            .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO, .queryType = VK_QUERY_TYPE_TIMESTAMP, .queryCount = n},
         "vkCreateQueryPool");
     queryCapacity_ = n;
   }
@@ -245,22 +226,19 @@ class VulkanProgram final : public Program {
   // Re-recording is a handful of commands, far cheaper than the dispatch, and keeps one
   // code path for every count and seed.
   void begin(VkDescriptorSet set, uint32_t queries) {
-    check(vkResetCommandPool(ctx_->device.get(), commandPool_.get(), 0), "vkResetCommandPool",
-          label_);
+    check(vkResetCommandPool(ctx_->device.get(), commandPool_.get(), 0), "vkResetCommandPool", label_);
     const VkCommandBufferBeginInfo info{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                         .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
     check(vkBeginCommandBuffer(commands_, &info), "vkBeginCommandBuffer", label_);
     if (queries > 0) vkCmdResetQueryPool(commands_, queries_.get(), 0, queries);
     vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-    vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, ctx_->layout.get(), 0, 1,
-                            &set, 0, nullptr);
+    vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, ctx_->layout.get(), 0, 1, &set, 0, nullptr);
   }
 
   // At the compute stage on both ends: the start waits for earlier dispatches to finish,
   // the end for this one.
   void timestamp(uint32_t query) {
-    if (timed())
-      vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_.get(), query);
+    if (timed()) vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_.get(), query);
   }
 
   // One logical dispatch; split when it needs more groups than the device takes at once.
@@ -270,10 +248,8 @@ class VulkanProgram final : public Program {
     const uint32_t maxGroups = ctx_->limits().maxComputeWorkGroupCount[0];
     for (uint64_t first = 0; first < groups; first += maxGroups) {
       const PushConstants push{count, seed, static_cast<uint32_t>(first * localSizeX_)};
-      vkCmdPushConstants(commands_, ctx_->layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push,
-                         &push);
-      vkCmdDispatch(commands_, static_cast<uint32_t>(std::min<uint64_t>(maxGroups, groups - first)),
-                    1, 1);
+      vkCmdPushConstants(commands_, ctx_->layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+      vkCmdDispatch(commands_, static_cast<uint32_t>(std::min<uint64_t>(maxGroups, groups - first)), 1, 1);
     }
   }
 
@@ -281,21 +257,21 @@ class VulkanProgram final : public Program {
     const VkMemoryBarrier b{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
                             .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT,
                             .dstAccessMask = dstAccess};
-    vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, dstStage, 0, 1, &b, 0,
-                         nullptr, 0, nullptr);
+    vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, dstStage, 0, 1, &b, 0, nullptr, 0, nullptr);
   }
 
   void submitAndWait() {
     if (abandoned())
-      throw DeviceFailure(fmt::format("device '{}' did not finish an earlier kernel in time or was lost; the run of "
-                                      "kernel '{}' failed", ctx_->probe.info.name, label_));
+      throw DeviceFailure(
+          fmt::format("device '{}' did not finish an earlier kernel in time or was lost; the run of "
+                      "kernel '{}' failed",
+                      ctx_->probe.info.name, label_));
     check(vkEndCommandBuffer(commands_), "vkEndCommandBuffer", label_);
     VkDevice dev = ctx_->device.get();
     const VkFence fence = fence_.get();
     check(vkResetFences(dev, 1, &fence), "vkResetFences", label_);
-    const VkSubmitInfo submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
-                              .commandBufferCount = 1,
-                              .pCommandBuffers = &commands_};
+    const VkSubmitInfo submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &commands_};
     {
       std::lock_guard lock(ctx_->queueMutex);
       check(vkQueueSubmit(ctx_->queue, 1, &submit, fence), "vkQueueSubmit", label_);
@@ -307,25 +283,24 @@ class VulkanProgram final : public Program {
     const VkResult r = vkWaitForFences(dev, 1, &fence, VK_TRUE, static_cast<uint64_t>(seconds * 1e9));
     if (r == VK_TIMEOUT) {
       abandon();
-      throw DeviceFailure(fmt::format("device did not finish in {:g} s running kernel '{}' on '{}'; the run failed "
-                                      "(a kernel that does not end? raise --timeout for a slow device)",
-                                      seconds, label_, ctx_->probe.info.name));
+      throw DeviceFailure(
+          fmt::format("device did not finish in {:g} s running kernel '{}' on '{}'; the run failed "
+                      "(a kernel that does not end? raise --timeout for a slow device)",
+                      seconds, label_, ctx_->probe.info.name));
     }
     check(r, "vkWaitForFences", label_);
   }
 
   std::vector<double> readTimes(uint32_t pairs) {
     ticks_.resize(2 * size_t(pairs));
-    check(vkGetQueryPoolResults(ctx_->device.get(), queries_.get(), 0, 2 * pairs,
-                                ticks_.size() * sizeof(uint64_t), ticks_.data(), sizeof(uint64_t),
-                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+    check(vkGetQueryPoolResults(ctx_->device.get(), queries_.get(), 0, 2 * pairs, ticks_.size() * sizeof(uint64_t),
+                                ticks_.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
           "vkGetQueryPoolResults", label_);
     const uint32_t bits = ctx_->timestampBits;
     const uint64_t mask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;  // wraps
     const double period = ctx_->limits().timestampPeriod;
     std::vector<double> ns(pairs);
-    for (uint32_t k = 0; k < pairs; ++k)
-      ns[k] = double((ticks_[2 * k + 1] - ticks_[2 * k]) & mask) * period;
+    for (uint32_t k = 0; k < pairs; ++k) ns[k] = double((ticks_[2 * k + 1] - ticks_[2 * k]) & mask) * period;
     return ns;
   }
 
@@ -359,13 +334,12 @@ class VulkanBackend final : public Backend {
   std::unique_ptr<Program> load(const KernelSource& kernel) override {
     const DeviceInfo& info = ctx_->probe.info;
     if (kernel.usesFloat16 && !info.shaderFloat16)
-      throw UserError(fmt::format(
-          "device '{}' has no shaderFloat16; fp16 variants need it (pick another device or "
-          "drop the fp16 variants)",
-          info.name));
+      throw UserError(
+          fmt::format("device '{}' has no shaderFloat16; fp16 variants need it (pick another device or "
+                      "drop the fp16 variants)",
+                      info.name));
     const VkPhysicalDeviceLimits& limits = ctx_->limits();
-    const uint32_t maxLocal =
-        std::min(limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations);
+    const uint32_t maxLocal = std::min(limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations);
     if (kernel.localSizeX == 0 || kernel.localSizeX > maxLocal)
       throw UserError(
           fmt::format("kernel '{}' has local size {} but device '{}' allows 1..{}; "
@@ -373,9 +347,8 @@ class VulkanBackend final : public Backend {
                       kernel.label, kernel.localSizeX, info.name, maxLocal));
     const ComputeKernelFacts facts = computeKernelFacts(kernel.spirv, kernel.label);
     if (facts.localSizeX && *facts.localSizeX != kernel.localSizeX)
-      throw UserError(fmt::format(
-          "kernel '{}' declares local_size_x = {} but its KernelSource says {}; regenerate it",
-          kernel.label, *facts.localSizeX, kernel.localSizeX));
+      throw UserError(fmt::format("kernel '{}' declares local_size_x = {} but its KernelSource says {}; regenerate it",
+                                  kernel.label, *facts.localSizeX, kernel.localSizeX));
     return std::make_unique<VulkanProgram>(ctx_, kernel, facts.pushBase);
   }
 

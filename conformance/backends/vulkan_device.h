@@ -26,8 +26,7 @@ struct VulkanDeviceView {
   const VkPhysicalDeviceProperties* props = nullptr;
   const DeviceInfo* info = nullptr;
   // A memory type among `allowed` with every `need` flag, preferring `prefer` too.
-  std::function<uint32_t(uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer)>
-      findMemoryType;
+  std::function<uint32_t(uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer)> findMemoryType;
   std::shared_ptr<const void> keepAlive;  // keeps the device alive while a program uses it
 };
 

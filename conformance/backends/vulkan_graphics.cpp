@@ -78,18 +78,20 @@ Unique make(VkDevice device, Create create, const Info& info, const char* call, 
 VulkanDeviceView viewOf(Backend& backend) {
   auto view = vulkanDeviceOf(backend);
   if (!view)
-    throw UserError(fmt::format("the fragment stage and `render` run on Vulkan only, not on the {} backend; "
-                                "use --backend vulkan",
-                                backend.device().backend));
+    throw UserError(
+        fmt::format("the fragment stage and `render` run on Vulkan only, not on the {} backend; "
+                    "use --backend vulkan",
+                    backend.device().backend));
   return *view;
 }
 
 // Why this device cannot run the graphics path, or "".
 std::string whyNoGraphics(const VulkanDeviceView& v) {
   if (!(v.queueFlags & VK_QUEUE_GRAPHICS_BIT))
-    return fmt::format("device '{}' was opened on a queue without graphics; pick a device with a graphics queue "
-                       "(`brdfgen devices`)",
-                       v.info->name);
+    return fmt::format(
+        "device '{}' was opened on a queue without graphics; pick a device with a graphics queue "
+        "(`brdfgen devices`)",
+        v.info->name);
   VkFormatProperties fp;
   vkGetPhysicalDeviceFormatProperties(v.physical, kFormat, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT))
@@ -121,11 +123,11 @@ class MappedBuffer {
     vkGetBufferMemoryRequirements(v.device, buffer_.get(), &req);
     const uint32_t type = v.findMemoryType(
         req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, prefer_);
-    memory_ = make<UMemory>(v.device, vkAllocateMemory,
-                            VkMemoryAllocateInfo{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                                                 .allocationSize = req.size,
-                                                 .memoryTypeIndex = type},
-                            "vkAllocateMemory", label);
+    memory_ = make<UMemory>(
+        v.device, vkAllocateMemory,
+        VkMemoryAllocateInfo{
+            .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type},
+        "vkAllocateMemory", label);
     check(vkBindBufferMemory(v.device, buffer_.get(), memory_.get(), 0), "vkBindBufferMemory", label);
     check(vkMapMemory(v.device, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory", label);
     size_ = size;
@@ -159,12 +161,11 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
                                                .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                                .descriptorCount = 1,
                                                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
-    setLayout_ = make<USetLayout>(dev, vkCreateDescriptorSetLayout,
-                                  VkDescriptorSetLayoutCreateInfo{
-                                      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                      .bindingCount = 1,
-                                      .pBindings = &binding},
-                                  "vkCreateDescriptorSetLayout", label_);
+    setLayout_ = make<USetLayout>(
+        dev, vkCreateDescriptorSetLayout,
+        VkDescriptorSetLayoutCreateInfo{
+            .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding},
+        "vkCreateDescriptorSetLayout", label_);
     const VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT, .size = pushBytes_};
     const VkDescriptorSetLayout set = setLayout_.get();
     layout_ = make<ULayout>(dev, vkCreatePipelineLayout,
@@ -247,11 +248,10 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
     return {static_cast<float*>(input_.data()), floats};
   }
 
-  std::vector<std::span<const float>> draw(uint32_t width, uint32_t height,
-                                           std::span<const std::byte> push) override {
+  std::vector<std::span<const float>> draw(uint32_t width, uint32_t height, std::span<const std::byte> push) override {
     if (push.size() != pushBytes_)
-      throw std::logic_error(fmt::format("'{}': push block of {} bytes, the program declares {}", label_,
-                                         push.size(), pushBytes_));
+      throw std::logic_error(
+          fmt::format("'{}': push block of {} bytes, the program declares {}", label_, push.size(), pushBytes_));
     const VkPhysicalDeviceLimits& lim = v_.props->limits;
     const uint32_t maxW = std::min(lim.maxFramebufferWidth, lim.maxImageDimension2D);
     const uint32_t maxH = std::min(lim.maxFramebufferHeight, lim.maxImageDimension2D);
@@ -315,28 +315,26 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
                                           .codeSize = words.size() * sizeof(uint32_t),
                                           .pCode = words.data()};
       if (words.empty() || vkCreateShaderModule(dev, &info, nullptr, &m) != VK_SUCCESS)
-        throw UserError(fmt::format("the {} shader of '{}' was rejected by vkCreateShaderModule; regenerate it",
-                                    stage, label_));
+        throw UserError(
+            fmt::format("the {} shader of '{}' was rejected by vkCreateShaderModule; regenerate it", stage, label_));
       return UShader(dev, m);
     };
     const UShader vs = module(src.vertexSpirv, "vertex"), fs = module(src.fragmentSpirv, "fragment");
-    const VkPipelineShaderStageCreateInfo stages[2] = {
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-         .stage = VK_SHADER_STAGE_VERTEX_BIT,
-         .module = vs.get(),
-         .pName = "main"},
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-         .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-         .module = fs.get(),
-         .pName = "main"}};
+    const VkPipelineShaderStageCreateInfo stages[2] = {{.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                        .stage = VK_SHADER_STAGE_VERTEX_BIT,
+                                                        .module = vs.get(),
+                                                        .pName = "main"},
+                                                       {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                        .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+                                                        .module = fs.get(),
+                                                        .pName = "main"}};
     const VkPipelineVertexInputStateCreateInfo vertexInput{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     const VkPipelineInputAssemblyStateCreateInfo assembly{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
         .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-    const VkPipelineViewportStateCreateInfo viewport{.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
-                                                     .viewportCount = 1,
-                                                     .scissorCount = 1};
+    const VkPipelineViewportStateCreateInfo viewport{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
     const VkPipelineRasterizationStateCreateInfo raster{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
         .polygonMode = VK_POLYGON_MODE_FILL,
@@ -347,10 +345,10 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
         .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
     const std::vector<VkPipelineColorBlendAttachmentState> blend(
-        targets_, VkPipelineColorBlendAttachmentState{
-                      .blendEnable = VK_FALSE,
-                      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT});
+        targets_,
+        VkPipelineColorBlendAttachmentState{.blendEnable = VK_FALSE,
+                                            .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                              VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT});
     const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                                      .attachmentCount = targets_,
                                                      .pAttachments = blend.data()};
@@ -374,9 +372,10 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
                                             .basePipelineIndex = -1};
     VkPipeline pipeline = VK_NULL_HANDLE;
     if (VkResult r = vkCreateGraphicsPipelines(dev, v_.cache, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
-      throw UserError(fmt::format("device '{}' could not build the graphics pipeline of '{}' "
-                                  "(vkCreateGraphicsPipelines: VkResult {}); check its features with `brdfgen devices`",
-                                  v_.info->name, label_, static_cast<int>(r)));
+      throw UserError(
+          fmt::format("device '{}' could not build the graphics pipeline of '{}' "
+                      "(vkCreateGraphicsPipelines: VkResult {}); check its features with `brdfgen devices`",
+                      v_.info->name, label_, static_cast<int>(r)));
     pipeline_ = UPipeline(dev, pipeline);
     if (v_.cacheDirty) *v_.cacheDirty = true;
   }
@@ -400,28 +399,28 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
     imageMemory_.clear();
     std::vector<VkImageView> views;
     for (uint32_t t = 0; t < targets_; ++t) {
-      images_.push_back(make<UImage>(
-          dev, vkCreateImage,
-          VkImageCreateInfo{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
-                            .imageType = VK_IMAGE_TYPE_2D,
-                            .format = kFormat,
-                            .extent = {width, height, 1},
-                            .mipLevels = 1,
-                            .arrayLayers = 1,
-                            .samples = VK_SAMPLE_COUNT_1_BIT,
-                            .tiling = VK_IMAGE_TILING_OPTIMAL,
-                            .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                            .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
-                            .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED},
-          "vkCreateImage", label_));
+      images_.push_back(
+          make<UImage>(dev, vkCreateImage,
+                       VkImageCreateInfo{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                                         .imageType = VK_IMAGE_TYPE_2D,
+                                         .format = kFormat,
+                                         .extent = {width, height, 1},
+                                         .mipLevels = 1,
+                                         .arrayLayers = 1,
+                                         .samples = VK_SAMPLE_COUNT_1_BIT,
+                                         .tiling = VK_IMAGE_TILING_OPTIMAL,
+                                         .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                         .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+                                         .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED},
+                       "vkCreateImage", label_));
       VkMemoryRequirements req;
       vkGetImageMemoryRequirements(dev, images_.back().get(), &req);
       imageMemory_.push_back(make<UMemory>(
           dev, vkAllocateMemory,
-          VkMemoryAllocateInfo{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                               .allocationSize = req.size,
-                               .memoryTypeIndex = v_.findMemoryType(req.memoryTypeBits, 0,
-                                                                    VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)},
+          VkMemoryAllocateInfo{
+              .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+              .allocationSize = req.size,
+              .memoryTypeIndex = v_.findMemoryType(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)},
           "vkAllocateMemory", label_));
       check(vkBindImageMemory(dev, images_.back().get(), imageMemory_.back().get(), 0), "vkBindImageMemory", label_);
       views_.push_back(make<UView>(dev, vkCreateImageView,
@@ -450,9 +449,8 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
   void submitAndWait() {
     fenceHandle_ = fence_.get();
     check(vkResetFences(v_.device, 1, &fenceHandle_), "vkResetFences", label_);
-    const VkSubmitInfo submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
-                              .commandBufferCount = 1,
-                              .pCommandBuffers = &commands_};
+    const VkSubmitInfo submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &commands_};
     {
       std::lock_guard lock(*v_.queueMutex);
       check(vkQueueSubmit(v_.queue, 1, &submit, fenceHandle_), "vkQueueSubmit", label_);
@@ -531,9 +529,10 @@ std::unique_ptr<GraphicsProgram> loadGraphics(Backend& backend, const GraphicsSo
   VulkanDeviceView view = viewOf(backend);
   if (const std::string why = whyNoGraphics(view); !why.empty()) throw UserError(why);
   if (source.usesFloat16 && !view.info->shaderFloat16)
-    throw UserError(fmt::format("device '{}' has no shaderFloat16; fp16 variants need it (pick another device or "
-                                "drop the fp16 variants)",
-                                view.info->name));
+    throw UserError(
+        fmt::format("device '{}' has no shaderFloat16; fp16 variants need it (pick another device or "
+                    "drop the fp16 variants)",
+                    view.info->name));
   return std::make_unique<VulkanGraphicsProgram>(std::move(view), source);
 }
 

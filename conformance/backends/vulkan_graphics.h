@@ -24,8 +24,8 @@ struct GraphicsSource {
   std::vector<uint32_t> vertexSpirv;    // entry point "main"
   std::vector<uint32_t> fragmentSpirv;  // entry point "main", writes locations 0..colourTargets-1
   uint32_t colourTargets = 1;
-  uint32_t pushBytes = 16;  // size of the fragment stage's push block (multiple of 4, <= 128)
-  bool usesFloat16 = false; // needs shaderFloat16
+  uint32_t pushBytes = 16;   // size of the fragment stage's push block (multiple of 4, <= 128)
+  bool usesFloat16 = false;  // needs shaderFloat16
   std::string label;
 };
 

@@ -20,16 +20,16 @@
 #include <thread>
 #include <vector>
 
-#include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/backends/vulkan_backend.h"
+#include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
-#include "model/brdf_direct.h"
-#include "model/precision.h"
-#include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
+#include "model/brdf_direct.h"
+#include "model/precision.h"
 #include "model/presets.h"
 #include "model/terms.h"
 
@@ -86,7 +86,8 @@ void Emit(benchmark::State& state, std::string preset) {
 
 void EmitCompile(benchmark::State& state, std::string preset, bool optimizeToo) {
   const VariantKey key = presetKey(preset);
-  compile(checkRequest(emitInclude(key, {Language::glsl, Precision::fp32, preset}).text));  // glslang's one-time start-up
+  compile(
+      checkRequest(emitInclude(key, {Language::glsl, Precision::fp32, preset}).text));  // glslang's one-time start-up
   for (auto _ : state) {
     const auto include = emitInclude(key, {Language::glsl, Precision::fp32, preset}).text;
     auto words = compile(checkRequest(include)).words;  // compile() validates
@@ -315,8 +316,7 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->Repetitions(5)
         ->ReportAggregatesOnly(true);
-    benchmark::RegisterBenchmark(("generator/emit+compile+validate+optimize/" + name).c_str(), EmitCompile, name,
-                                 true)
+    benchmark::RegisterBenchmark(("generator/emit+compile+validate+optimize/" + name).c_str(), EmitCompile, name, true)
         ->Unit(benchmark::kMillisecond)
         ->Repetitions(5)
         ->ReportAggregatesOnly(true);

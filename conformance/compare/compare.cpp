@@ -3,19 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <numeric>
 #include <set>
 #include <sstream>
-#include <ctime>
 
 #include <fmt/format.h>
 
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
-#include "model/precision.h"
 #include "gen/emitter.h"
 #include "model/error.h"
+#include "model/precision.h"
 #include "model/presets.h"
 
 namespace brdfgen::compare {
@@ -122,7 +122,8 @@ Variant variantOf(const VariantKey& key, const std::string& fallbackLabel) {
 
 std::vector<Variant> presetVariants() {
   std::vector<Variant> out;
-  for (const Preset& p : presets()) out.push_back({std::string(p.name), presetKey(p.name), true, std::string(p.description)});
+  for (const Preset& p : presets())
+    out.push_back({std::string(p.name), presetKey(p.name), true, std::string(p.description)});
   return out;
 }
 
@@ -204,7 +205,8 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
   if (variants.empty()) throw UserError("nothing to compare: give --preset, --variants FILE or --all");
   size_t baseline = 0;
   if (!request.baseline.empty()) {
-    auto it = std::find_if(variants.begin(), variants.end(), [&](const Variant& v) { return v.label == request.baseline; });
+    auto it =
+        std::find_if(variants.begin(), variants.end(), [&](const Variant& v) { return v.label == request.baseline; });
     if (it == variants.end()) {
       std::string labels;
       for (const auto& v : variants) labels += (labels.empty() ? "" : ", ") + v.label;
@@ -212,9 +214,10 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
       for (const Preset& p : presets())
         if (p.name == request.baseline) found = &p;
       if (!found)
-        throw UserError(fmt::format("unknown baseline '{}': neither a compared variant ({}) nor a preset (see "
-                                    "`brdfgen list`)",
-                                    request.baseline, labels));
+        throw UserError(
+            fmt::format("unknown baseline '{}': neither a compared variant ({}) nor a preset (see "
+                        "`brdfgen list`)",
+                        request.baseline, labels));
       const Preset& p = *found;
       const VariantKey key = presetKey(p.name);
       it = std::find_if(variants.begin(), variants.end(), [&](const Variant& v) { return v.key == key; });
@@ -224,13 +227,15 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
     baseline = static_cast<size_t>(it - variants.begin());
   }
   if (request.clock == RankClock::cpu && backend.device().type != "cpu")
-    throw UserError(fmt::format("--clock cpu ranks by the process's CPU time, which measures only a CPU device; '{}' "
-                                "is a {}: use --clock device",
-                                backend.device().name, backend.device().type));
+    throw UserError(
+        fmt::format("--clock cpu ranks by the process's CPU time, which measures only a CPU device; '{}' "
+                    "is a {}: use --clock device",
+                    backend.device().name, backend.device().type));
   if (request.precision == Precision::fp16 && !backend.device().shaderFloat16)
-    throw UserError(fmt::format("device '{}' has no 16-bit arithmetic (shaderFloat16); compare fp16 on another "
-                                "--device or use --precision fp32",
-                                backend.device().name));
+    throw UserError(
+        fmt::format("device '{}' has no 16-bit arithmetic (shaderFloat16); compare fp16 on another "
+                    "--device or use --precision fp32",
+                    backend.device().name));
 
   CompareResult result;
   result.device = backend.device();
@@ -242,13 +247,12 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
   result.evaluationsPerInvocation = kEvaluationsPerInvocation;
   result.baseline = baseline;
   result.clock = request.clock != RankClock::automatic ? request.clock
-                 : backend.device().type == "cpu"       ? RankClock::cpu
-                                                        : RankClock::device;
+                 : backend.device().type == "cpu"      ? RankClock::cpu
+                                                       : RankClock::device;
   const ref::Format format = ref::formatOf(request.precision);
 
   // Ground truth: once for every variant.
-  const TruthTable truth(request.selection, format,
-                         [&](uint64_t d, uint64_t t) { report("ground truth", d, t); });
+  const TruthTable truth(request.selection, format, [&](uint64_t d, uint64_t t) { report("ground truth", d, t); });
   result.vectors = truth.size();
   const AlbedoTable albedo;
 
@@ -292,13 +296,13 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
   for (size_t i = 0; i < n; ++i) {
     const auto& v = variants[i];
     const std::string include = emitInclude(v.key, {request.lang, request.precision, v.preset ? v.label : ""}).text;
-    programs.push_back(backend.load(buildTimingKernel(
-        include, request.lang, request.precision,
-        fmt::format("{} timing ({}, {})", v.label, result.lang, result.precision))));
+    programs.push_back(
+        backend.load(buildTimingKernel(include, request.lang, request.precision,
+                                       fmt::format("{} timing ({}, {})", v.label, result.lang, result.precision))));
     report("loading timing kernels", i + 1, n + 1);
   }
-  programs.push_back(backend.load(buildTimingKernel(nullInclude(request.lang, request.precision), request.lang,
-                                                    request.precision, "null timing")));
+  programs.push_back(backend.load(
+      buildTimingKernel(nullInclude(request.lang, request.precision), request.lang, request.precision, "null timing")));
   report("loading timing kernels", n + 1, n + 1);
 
   // ns per dispatch of `count` invocations, as many samples as `repeats`; *cpuNs: the
@@ -392,8 +396,7 @@ CompareResult runCompare(const CompareRequest& request, backends::Backend& backe
     for (const auto& v : result.variants) m.push_back(series(v.timing)[static_cast<size_t>(round)]);
     result.roundsAgreeing += order(m) == overall;
     for (size_t a = 0; a < n; ++a)
-      for (size_t b = a + 1; b < n; ++b, ++pairs)
-        pairsAgreeing += (m[overall[a]] <= m[overall[b]]);
+      for (size_t b = a + 1; b < n; ++b, ++pairs) pairsAgreeing += (m[overall[a]] <= m[overall[b]]);
   }
   result.pairsAgreeing = pairs ? double(pairsAgreeing) / double(pairs) : 1.0;
 

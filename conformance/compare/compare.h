@@ -24,7 +24,7 @@
 namespace brdfgen::compare {
 
 struct Variant {
-  std::string label;        // the preset's name, or "v1", "v2", ... for other keys
+  std::string label;  // the preset's name, or "v1", "v2", ... for other keys
   VariantKey key;
   bool preset = false;
   std::string description;  // the preset's, or empty
@@ -59,12 +59,12 @@ struct CompareRequest {
     s.randomCount = 20000;
     return s;
   }();
-  bool implementation = true;      // run the check on the device
-  int rounds = 21;                 // timing rounds (variants interleaved, order rotated)
-  int repeats = 3;                 // dispatches per variant per round
-  double targetDispatchMs = 10;    // the invocation count is set so the baseline takes about this
-  uint32_t invocations = 0;        // fixed count instead (0: calibrate to targetDispatchMs)
-  int compileRepeats = 5;          // static cost: the median of this many emit + compile runs
+  bool implementation = true;    // run the check on the device
+  int rounds = 21;               // timing rounds (variants interleaved, order rotated)
+  int repeats = 3;               // dispatches per variant per round
+  double targetDispatchMs = 10;  // the invocation count is set so the baseline takes about this
+  uint32_t invocations = 0;      // fixed count instead (0: calibrate to targetDispatchMs)
+  int compileRepeats = 5;        // static cost: the median of this many emit + compile runs
   RankClock clock = RankClock::automatic;
 };
 
@@ -97,7 +97,7 @@ struct VariantResult {
   Variant variant;
   Findings findings;
   ModelError model;
-  std::vector<AlbedoError> albedo;                       // furnace, dielectric
+  std::vector<AlbedoError> albedo;  // furnace, dielectric
   std::optional<conformance::CheckResult> implementation;
   // The physical properties on the device (with the implementation check; kPropertyPoints).
   std::vector<conformance::PropertyRow> properties;
@@ -108,7 +108,7 @@ struct VariantResult {
   // Run-time tier: variants whose Q1-Q3 (of `relative`) overlap the tier's so far share one;
   // within a tier the ranking is not resolved by this run.
   int tier = 0;
-  bool tied = false;    // shares its tier
+  bool tied = false;  // shares its tier
 };
 
 struct CompareResult {
@@ -117,13 +117,13 @@ struct CompareResult {
   uint64_t vectors = 0, seed = 0;
   int rounds = 0, repeats = 0;
   uint32_t invocations = 0, evaluationsPerInvocation = 0;
-  bool deviceTimed = true;  // timestamp queries; false: host wall clock per call
+  bool deviceTimed = true;              // timestamp queries; false: host wall clock per call
   RankClock clock = RankClock::device;  // what `relative`, the ranks and the tiers were measured by (resolved)
-  size_t baseline = 0;      // index into variants
+  size_t baseline = 0;                  // index into variants
   std::vector<VariantResult> variants;
-  Timing null;              // the null BRDF: the kernel's own cost
-  int roundsAgreeing = 0;   // rounds whose own run-time ranking equals the overall one (by `relative`)
-  double pairsAgreeing = 1; // of (round, pair of variants): the fraction ordered as the overall ranking
+  Timing null;               // the null BRDF: the kernel's own cost
+  int roundsAgreeing = 0;    // rounds whose own run-time ranking equals the overall one (by `relative`)
+  double pairsAgreeing = 1;  // of (round, pair of variants): the fraction ordered as the overall ranking
   double wallSeconds = 0;
 };
 
@@ -139,7 +139,6 @@ using ProgressFn = std::function<void(const std::string& phase, uint64_t done, u
 
 // Throws UserError for an empty selection, an unknown baseline, or a device that cannot
 // run the precision.
-CompareResult runCompare(const CompareRequest& request, backends::Backend& backend,
-                         const ProgressFn& progress = {});
+CompareResult runCompare(const CompareRequest& request, backends::Backend& backend, const ProgressFn& progress = {});
 
 }  // namespace brdfgen::compare

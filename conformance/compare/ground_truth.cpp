@@ -16,9 +16,7 @@ Real Tan2Theta(Real cosTheta) {
   return std::max(Real(0), 1 - cos2Theta) / cos2Theta;
 }
 
-Real dot(const std::array<Real, 3>& a, const std::array<Real, 3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+Real dot(const std::array<Real, 3>& a, const std::array<Real, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // f0 = 1 would make eta (and Gulbrandsen's k) infinite; one part in 1e9 below it changes
 // F by at most 1e-9.

@@ -61,8 +61,7 @@ struct Accumulator {
   }
 };
 
-void merge(ErrorStats& into, const ErrorStats& s, std::vector<double>& allErrors,
-           const std::vector<double>& errors) {
+void merge(ErrorStats& into, const ErrorStats& s, std::vector<double>& allErrors, const std::vector<double>& errors) {
   into.vectors += s.vectors;
   into.nonFinite += s.nonFinite;
   into.negative += s.negative;
@@ -166,8 +165,7 @@ ModelError measureModelError(const Model& model, const TruthTable& truth) {
 
 namespace {
 
-vectors::BrdfInput record(gt::RGB n, gt::RGB v, gt::RGB l, float albedo, float roughness, float metalness,
-                          float f0) {
+vectors::BrdfInput record(gt::RGB n, gt::RGB v, gt::RGB l, float albedo, float roughness, float metalness, float f0) {
   vectors::BrdfInput in{};
   for (int c = 0; c < 3; ++c) {
     in.n[c] = static_cast<float>(n[c]);
@@ -222,12 +220,13 @@ Findings findingsOf(const Model& model, const VariantKey* key) {
   } else if (near(f.diffuseScale, 1.0, 0.1)) {
     f.units = "radiometric: Lambert is albedo/pi, diffuse and specular in the same units";
     if (!near(f.diffuseScale, 1.0, 0.005))
-      f.notes.push_back(fmt::format("the diffuse lobe is {:.4g}x the ground truth's at v = l = n with f0 = 0: its "
-                                    "own shape or balance{}, not a light unit",
-                                    f.diffuseScale, diffuseAxes));
+      f.notes.push_back(
+          fmt::format("the diffuse lobe is {:.4g}x the ground truth's at v = l = n with f0 = 0: its "
+                      "own shape or balance{}, not a light unit",
+                      f.diffuseScale, diffuseAxes));
   } else if (near(f.diffuseScale, M_PI, 0.1)) {
-    f.units = fmt::format("no 1/pi on Lambert: diffuse is pi x brighter relative to the specular (x{:.4g})",
-                          f.diffuseScale);
+    f.units =
+        fmt::format("no 1/pi on Lambert: diffuse is pi x brighter relative to the specular (x{:.4g})", f.diffuseScale);
     f.notes.push_back(fmt::format(
         "light units: the diffuse lobe is {:.4g}x Lambert's albedo/pi (v = l = n, F = 0){}; the report keeps it "
         "in the model error instead of rescaling it away",
@@ -240,18 +239,16 @@ Findings findingsOf(const Model& model, const VariantKey* key) {
 
   if (!near(f.specularReciprocity, 1.0))
     f.notes.push_back(fmt::format(
-        "the specular is not reciprocal: f(v,l)/f(l,v) = {:.4g} at n.v = 0.25, n.l = 0.9 (1 for a BRDF){}", 
+        "the specular is not reciprocal: f(v,l)/f(l,v) = {:.4g} at n.v = 0.25, n.l = 0.9 (1 for a BRDF){}",
         f.specularReciprocity,
-        key ? fmt::format("; its denominator (denom={}) does not divide by 4 n.v n.l / n.l",
-                          (*key)[Axis::denom].value)
+        key ? fmt::format("; its denominator (denom={}) does not divide by 4 n.v n.l / n.l", (*key)[Axis::denom].value)
             : ""));
   if (key && key->is(Axis::denom, "max-ndotv-ndotl"))
     f.notes.push_back(
         "denominator 4 max(n.v, n.l): the radiometric D F G / (4 n.v) where n.l <= n.v, but n.v/n.l times too "
         "dark where n.l > n.v, and 0/0 (NaN) where both dots are 0 or below");
   if (!near(f.diffuseReciprocity, 1.0))
-    f.notes.push_back(fmt::format("the diffuse lobe is not reciprocal: f(v,l)/f(l,v) = {:.4g}",
-                                  f.diffuseReciprocity));
+    f.notes.push_back(fmt::format("the diffuse lobe is not reciprocal: f(v,l)/f(l,v) = {:.4g}", f.diffuseReciprocity));
   return f;
 }
 
@@ -321,7 +318,8 @@ AlbedoTable::AlbedoTable() {
   };
   std::vector<gt::Real> x, w;
   gaussLegendre(kNodes, x, w);
-  for (const SetupInputs& s : {SetupInputs{"furnace", 1.0f, 1.0f, 0.0f}, SetupInputs{"dielectric", 0.04f, 0.0f, 1.0f}}) {
+  for (const SetupInputs& s :
+       {SetupInputs{"furnace", 1.0f, 1.0f, 0.0f}, SetupInputs{"dielectric", 0.04f, 0.0f, 1.0f}}) {
     Setup setup{s.name, {}, {}, s.albedo > 0};
     for (double r : roughnessGrid())
       for (double mu : cosThetaGrid()) {
@@ -345,8 +343,8 @@ AlbedoTable::AlbedoTable() {
             const gt::Real c = std::cos(gt::kPi / 2 * t), cosH = std::cos(g.thetaH);
             const gt::Real dTheta = alpha * (gt::kPi / 2) / (c * c) * cosH * cosH;  // d(theta_h)/dt
             const gt::Real weight = 4 * g.vh * std::sin(g.thetaH) * dTheta * dphi * tMax * w[static_cast<size_t>(i)];
-            p.specular.push_back({record(n, v, g.l, s.albedo, static_cast<float>(r), s.metalness, s.f0),
-                                  static_cast<double>(weight)});
+            p.specular.push_back(
+                {record(n, v, g.l, s.albedo, static_cast<float>(r), s.metalness, s.f0), static_cast<double>(weight)});
           }
           // Diffuse, over l: cos(theta_l) d(omega_l) = d(sin^2 theta_l) d(phi) / 2, Gauss-Legendre in sin^2.
           for (int i = 0; setup.diffuse && i < kNodes; ++i) {

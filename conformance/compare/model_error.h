@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "model/format.h"
 #include "conformance/vectors/vectors.h"
+#include "model/format.h"
 #include "model/variant_key.h"
 
 namespace brdfgen::compare {

@@ -60,11 +60,12 @@ std::string deviceLine(const CompareResult& r) {
 }
 
 std::string timingLine(const CompareResult& r) {
-  return fmt::format("{} rounds x {} dispatches per variant, interleaved; {} invocations x {} evaluations per dispatch{}; "
-                     "ranked by {}",
-                     r.rounds, r.repeats, r.invocations, r.evaluationsPerInvocation,
-                     r.deviceTimed ? " (device timestamps)" : " (host clock: the device has no timestamps)",
-                     r.clock == RankClock::cpu ? "process CPU time" : "device time");
+  return fmt::format(
+      "{} rounds x {} dispatches per variant, interleaved; {} invocations x {} evaluations per dispatch{}; "
+      "ranked by {}",
+      r.rounds, r.repeats, r.invocations, r.evaluationsPerInvocation,
+      r.deviceTimed ? " (device timestamps)" : " (host clock: the device has no timestamps)",
+      r.clock == RankClock::cpu ? "process CPU time" : "device time");
 }
 
 // Where a variant breaks in one category: model non-finite / negative, device failures.
@@ -107,9 +108,15 @@ std::string xml(const std::string& s) {
 }
 
 nlohmann::json statsJson(const ErrorStats& s) {
-  return {{"category", s.category}, {"vectors", s.vectors},         {"measured", s.measured},
-          {"non_finite", s.nonFinite}, {"negative", s.negative},    {"truth_singular", s.truthSingular},
-          {"max", s.max},           {"mean", s.mean},              {"p99", s.p99}};
+  return {{"category", s.category},
+          {"vectors", s.vectors},
+          {"measured", s.measured},
+          {"non_finite", s.nonFinite},
+          {"negative", s.negative},
+          {"truth_singular", s.truthSingular},
+          {"max", s.max},
+          {"mean", s.mean},
+          {"p99", s.p99}};
 }
 
 nlohmann::json timingJson(const Timing& t) {
@@ -137,14 +144,19 @@ std::string propertyCell(const std::vector<conformance::PropertyRow>& rows, std:
     if (row.property != property) continue;
     ++n;
     claimed = row.claim.claimed;
-    if (!row.conclusive()) ++inconclusive;
-    else if (row.holds()) ++held;
+    if (!row.conclusive())
+      ++inconclusive;
+    else if (row.holds())
+      ++held;
   }
   if (n == 0) return "not measured";
   const size_t failed = n - held - inconclusive;
   std::string cell = claimed ? "claimed, " : "not claimed, ";
-  if (failed) cell += claimed ? fmt::format("**FAILS** ({} of {})", failed, n) : fmt::format("does not hold ({} of {})", failed, n);
-  else cell += claimed ? "holds" : "holds here";
+  if (failed)
+    cell +=
+        claimed ? fmt::format("**FAILS** ({} of {})", failed, n) : fmt::format("does not hold ({} of {})", failed, n);
+  else
+    cell += claimed ? "holds" : "holds here";
   if (inconclusive) cell += fmt::format(", {} inconclusive", inconclusive);
   return cell;
 }
@@ -170,46 +182,46 @@ std::string formatTable(const CompareResult& r) {
   size_t w = 8;
   for (const auto& v : r.variants) w = std::max(w, v.variant.label.size() + 2);
   out += fmt::format("\n  {:<{}} {:>4} {:>4} {:>8} {:>13} {:>6} {:>8} {:>6} {:>9} {:>6} {:>6} {:>6} {:>7} {:>7}\n",
-                     "variant", w, "rank", "tier", "rel-time", "rel Q1-Q3", "net", "ns/eval", "IQR", "Mevals/s", "instr", "trans", "branch",
-                     "ecv-ms", "pareto");
+                     "variant", w, "rank", "tier", "rel-time", "rel Q1-Q3", "net", "ns/eval", "IQR", "Mevals/s",
+                     "instr", "trans", "branch", "ecv-ms", "pareto");
   for (const auto& v : r.variants) {
     const Timing& t = v.timing;
     out += fmt::format(
         "  {:<{}} {:>4} {:>4} {:>8.3f} {:>13} {:>6.3f} {:>8.3g} {:>6} {:>9.4g} {:>6} {:>6} {:>6} {:>7.2f} {:>7}\n",
-                       v.variant.label + (&v == &r.variants[r.baseline] ? "*" : ""), w, v.rank, tierOf(v), t.relative,
-                       fmt::format("{:.3f}-{:.3f}", t.relativeQ1, t.relativeQ3), t.relativeNet, t.nsPerEvaluation,
-                       pct(t.iqrRelative()), t.evaluationsPerSecond * 1e-6,
-                       v.cost.counts.total, v.cost.counts.transcendental, v.cost.counts.branch,
-                       v.cost.emitCompileValidateMs(), v.pareto ? "front" : "");
+        v.variant.label + (&v == &r.variants[r.baseline] ? "*" : ""), w, v.rank, tierOf(v), t.relative,
+        fmt::format("{:.3f}-{:.3f}", t.relativeQ1, t.relativeQ3), t.relativeNet, t.nsPerEvaluation,
+        pct(t.iqrRelative()), t.evaluationsPerSecond * 1e-6, v.cost.counts.total, v.cost.counts.transcendental,
+        v.cost.counts.branch, v.cost.emitCompileValidateMs(), v.pareto ? "front" : "");
   }
-  out += fmt::format("  rank, tier, rel-time, net: by {}; ns/eval, IQR, Mevals/s: device timestamps. tier: variants whose "
-                     "rel Q1-Q3 overlap share one (=), this run does not order them\n",
-                     r.clock == RankClock::cpu ? "process CPU time (every lavapipe thread, not counting preemption)"
-                                               : "device timestamps");
+  out += fmt::format(
+      "  rank, tier, rel-time, net: by {}; ns/eval, IQR, Mevals/s: device timestamps. tier: variants whose "
+      "rel Q1-Q3 overlap share one (=), this run does not order them\n",
+      r.clock == RankClock::cpu ? "process CPU time (every lavapipe thread, not counting preemption)"
+                                : "device timestamps");
   if (const std::string other = otherClock(r); !other.empty()) out += "  " + other + "\n";
-  out += fmt::format("  * baseline. null BRDF (kernel overhead): {:.3g} ns/eval = {} of the baseline. "
-                     "Ranking held in {} of {} rounds, pairwise in {}.\n",
-                     r.null.nsPerEvaluation,
-                     pct(r.variants[r.baseline].timing.medianNs > 0
-                             ? r.null.medianNs / r.variants[r.baseline].timing.medianNs
-                             : 0),
-                     r.roundsAgreeing, r.rounds, pct(r.pairsAgreeing));
+  out += fmt::format(
+      "  * baseline. null BRDF (kernel overhead): {:.3g} ns/eval = {} of the baseline. "
+      "Ranking held in {} of {} rounds, pairwise in {}.\n",
+      r.null.nsPerEvaluation,
+      pct(r.variants[r.baseline].timing.medianNs > 0 ? r.null.medianNs / r.variants[r.baseline].timing.medianNs : 0),
+      r.roundsAgreeing, r.rounds, pct(r.pairsAgreeing));
 
   out += fmt::format("\n  {:<{}} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>7} {:>10} {:>6}\n", "variant", w,
                      "model-mean", "model-p99", "model-max", "spec-mean", "spec-p99", "E-furn", "E-diel", "nonfin",
                      "impl-max", "fail");
   for (const auto& v : r.variants) {
     const ErrorStats &m = v.model.totalHeadline(), &s = v.model.specularHeadline();
-    out += fmt::format("  {:<{}} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>7} {:>10} {:>6}\n",
-                       v.variant.label, w, g3(m.mean), g3(m.p99), g3(m.max), g3(s.mean), g3(s.p99),
-                       g3(albedoMaxAbs(v, "furnace")), g3(albedoMaxAbs(v, "dielectric")), v.model.totalAll().nonFinite,
+    out += fmt::format("  {:<{}} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>7} {:>10} {:>6}\n", v.variant.label,
+                       w, g3(m.mean), g3(m.p99), g3(m.max), g3(s.mean), g3(s.p99), g3(albedoMaxAbs(v, "furnace")),
+                       g3(albedoMaxAbs(v, "dielectric")), v.model.totalAll().nonFinite,
                        v.implementation ? g3(implHeadline(v)->maxRelError) : "-",
                        v.implementation ? std::to_string(v.implementation->total.fail) : "-");
   }
-  out += fmt::format("  model-*: relative error of the variant's model vs the ground truth on the {} vectors (total "
-                     "radiance; spec-*: specular alone); nonfin: model NaN/inf over every category; E-*: max |dE| "
-                     "of directional albedo; impl-max: device vs the variant's own reference on the random vectors; fail: every category\n",
-                     r.variants.front().model.totalHeadline().category);
+  out += fmt::format(
+      "  model-*: relative error of the variant's model vs the ground truth on the {} vectors (total "
+      "radiance; spec-*: specular alone); nonfin: model NaN/inf over every category; E-*: max |dE| "
+      "of directional albedo; impl-max: device vs the variant's own reference on the random vectors; fail: every category\n",
+      r.variants.front().model.totalHeadline().category);
 
   bool anyBreak = false;
   std::string breaks;
@@ -235,36 +247,38 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
   std::string md = "# brdfgen compare\n\n";
   if (!command.empty()) md += fmt::format("Command: `{}`  \n", command);
   md += fmt::format("Device: {}  \nTarget: {}, {}. brdfgen {}.  \n", deviceLine(r), r.lang, r.precision, kVersion);
-  md += fmt::format("Vectors: {} (seed {}), every selected category. Timing: {}.  \n", r.vectors, r.seed,
-                    timingLine(r));
-  md += fmt::format("Baseline: `{}`. Method and definitions: docs/compare.md.\n\n", r.variants[r.baseline].variant.label);
+  md +=
+      fmt::format("Vectors: {} (seed {}), every selected category. Timing: {}.  \n", r.vectors, r.seed, timingLine(r));
+  md +=
+      fmt::format("Baseline: `{}`. Method and definitions: docs/compare.md.\n\n", r.variants[r.baseline].variant.label);
   md += "![model error vs relative run time](error-vs-time.svg)\n\n";
 
-  md += fmt::format("## Summary\n\nModel error: on the `{}` vectors (every category has its own rows below). Run "
-                    "time: the median over rounds of each round's time over the baseline's in that round (Q1-Q3: "
-                    "its quartiles); tier: variants whose quartiles overlap share one (marked =), and this run does not "
-                    "order them; net: the same less the null BRDF's time; Mevals/s: the median over every dispatch.\n\n",
-                    r.variants.front().model.totalHeadline().category);
-  md += "| variant | rank | tier | run time (rel.) | Q1-Q3 over rounds | net of kernel | Mevals/s | model error mean | p99 | "
-        "specular mean | E furnace max abs err | E dielectric max abs err | impl. rel err max / mean "
-        "(random) | instructions | Pareto |\n";
+  md += fmt::format(
+      "## Summary\n\nModel error: on the `{}` vectors (every category has its own rows below). Run "
+      "time: the median over rounds of each round's time over the baseline's in that round (Q1-Q3: "
+      "its quartiles); tier: variants whose quartiles overlap share one (marked =), and this run does not "
+      "order them; net: the same less the null BRDF's time; Mevals/s: the median over every dispatch.\n\n",
+      r.variants.front().model.totalHeadline().category);
+  md +=
+      "| variant | rank | tier | run time (rel.) | Q1-Q3 over rounds | net of kernel | Mevals/s | model error mean | p99 | "
+      "specular mean | E furnace max abs err | E dielectric max abs err | impl. rel err max / mean "
+      "(random) | instructions | Pareto |\n";
   md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& v : r.variants) {
     const Timing& t = v.timing;
-    md += fmt::format("| {}{} | {} | {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {:.4g} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      v.variant.label, &v == &r.variants[r.baseline] ? " (baseline)" : "", v.rank, tierOf(v),
-                      t.relative, t.relativeQ1, t.relativeQ3, t.relativeNet, t.evaluationsPerSecond * 1e-6,
-                      g3(v.model.totalHeadline().mean),
-                      g3(v.model.totalHeadline().p99), g3(v.model.specularHeadline().mean), g3(albedoMaxAbs(v, "furnace")),
-                      g3(albedoMaxAbs(v, "dielectric")),
-                      v.implementation ? g3(implHeadline(v)->maxRelError) + " / " + g3(implHeadline(v)->meanRelError())
-                                       : "-",
-                      v.cost.counts.total,
-                      v.pareto ? "front" : "");
+    md += fmt::format(
+        "| {}{} | {} | {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {:.4g} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        v.variant.label, &v == &r.variants[r.baseline] ? " (baseline)" : "", v.rank, tierOf(v), t.relative,
+        t.relativeQ1, t.relativeQ3, t.relativeNet, t.evaluationsPerSecond * 1e-6, g3(v.model.totalHeadline().mean),
+        g3(v.model.totalHeadline().p99), g3(v.model.specularHeadline().mean), g3(albedoMaxAbs(v, "furnace")),
+        g3(albedoMaxAbs(v, "dielectric")),
+        v.implementation ? g3(implHeadline(v)->maxRelError) + " / " + g3(implHeadline(v)->meanRelError()) : "-",
+        v.cost.counts.total, v.pareto ? "front" : "");
   }
-  md += fmt::format("\nRun-time ranking held in {} of {} rounds; {} of the (round, pair) orders agree with it. Null "
-                    "BRDF (the kernel's own input generation and fold): {:.3g} ns/evaluation.\n\n",
-                    r.roundsAgreeing, r.rounds, pct(r.pairsAgreeing), r.null.nsPerEvaluation);
+  md += fmt::format(
+      "\nRun-time ranking held in {} of {} rounds; {} of the (round, pair) orders agree with it. Null "
+      "BRDF (the kernel's own input generation and fold): {:.3g} ns/evaluation.\n\n",
+      r.roundsAgreeing, r.rounds, pct(r.pairsAgreeing), r.null.nsPerEvaluation);
 
   md += "## Light units and findings\n\n";
   md += "| variant | light units | diffuse scale | specular scale | reciprocity f(v,l)/f(l,v) specular | diffuse |\n";
@@ -280,9 +294,10 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
   md += "\n";
 
   auto categoryTable = [&](const char* title, const char* what, auto statsOf) {
-    md += fmt::format("## {}\n\n{}\n\n| variant | category | vectors | mean | p99 | max | non-finite | negative | "
-                      "truth singular |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
-                      title, what);
+    md += fmt::format(
+        "## {}\n\n{}\n\n| variant | category | vectors | mean | p99 | max | non-finite | negative | "
+        "truth singular |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
+        title, what);
     for (const auto& v : r.variants)
       for (const ErrorStats& s : statsOf(v))
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v.variant.label, s.category, s.vectors,
@@ -308,23 +323,26 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
   categoryTable("Model error: specular alone", "The variant with albedo = 0 against the ground truth's specular lobe.",
                 [](const VariantResult& v) -> const std::vector<ErrorStats>& { return v.model.specular; });
 
-  md += "## Directional albedo E(v)\n\nQuadrature over the hemisphere of l; furnace: f0 = 1, metalness 1, albedo 0 "
-        "(F = 1); dielectric: f0 = 0.04, metalness 0, albedo 1. Grid: roughness {0.1, 0.25, 0.5, 0.75, 1} x cos(theta_v) "
-        "{0.1 .. 1}.\n\n| variant | setup | max abs err | mean abs err | max rel err | E at r=0.5, n.v=0.5 (variant / "
-        "truth) |\n|---|---|---:|---:|---:|---|\n";
+  md +=
+      "## Directional albedo E(v)\n\nQuadrature over the hemisphere of l; furnace: f0 = 1, metalness 1, albedo 0 "
+      "(F = 1); dielectric: f0 = 0.04, metalness 0, albedo 1. Grid: roughness {0.1, 0.25, 0.5, 0.75, 1} x cos(theta_v) "
+      "{0.1 .. 1}.\n\n| variant | setup | max abs err | mean abs err | max rel err | E at r=0.5, n.v=0.5 (variant / "
+      "truth) |\n|---|---|---:|---:|---:|---|\n";
   for (const auto& v : r.variants)
     for (const auto& a : v.albedo) {
       std::string at = "-";
       for (const auto& p : a.points)
-        if (p.roughness == 0.5 && std::fabs(p.cosTheta_v - 0.5) < 1e-9) at = fmt::format("{:.4f} / {:.4f}", p.variant, p.truth);
+        if (p.roughness == 0.5 && std::fabs(p.cosTheta_v - 0.5) < 1e-9)
+          at = fmt::format("{:.4f} / {:.4f}", p.variant, p.truth);
       md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", v.variant.label, a.setup, g3(a.maxAbs), g3(a.meanAbs),
                         g3(a.maxRel), at);
     }
   md += "\n";
 
-  md += "## Implementation error (device vs the variant's own reference)\n\n| variant | category | vectors | pass | "
-        "warn | fail | device non-finite | max rel | mean rel | max ulp |\n|---|---|---:|---:|---:|---:|---:|---:|---:|"
-        "---:|\n";
+  md +=
+      "## Implementation error (device vs the variant's own reference)\n\n| variant | category | vectors | pass | "
+      "warn | fail | device non-finite | max rel | mean rel | max ulp |\n|---|---|---:|---:|---:|---:|---:|---:|---:|"
+      "---:|\n";
   for (const auto& v : r.variants) {
     if (!v.implementation) continue;
     auto row = [&](const conformance::CategoryTally& t) {
@@ -349,21 +367,22 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
     for (const auto& v : r.variants) {
       if (v.properties.empty()) continue;
       md += "| " + v.variant.label;
-      for (const char* name : {"non-negativity", "reciprocity", "D normalization", "weak white furnace",
-                               "directional albedo"})
+      for (const char* name :
+           {"non-negativity", "reciprocity", "D normalization", "weak white furnace", "directional albedo"})
         md += " | " + propertyCell(v.properties, name);
       md += " |\n";
     }
     md += "\n";
   }
 
-  md += "## Run time\n\n| variant | median ns/dispatch | Q1 | Q3 | IQR | ns/evaluation | Mevals/s | relative | Q1-Q3 | "
-        "net | rank |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md +=
+      "## Run time\n\n| variant | median ns/dispatch | Q1 | Q3 | IQR | ns/evaluation | Mevals/s | relative | Q1-Q3 | "
+      "net | rank |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto timeRow = [&](const std::string& label, const Timing& t, int rank) {
-    md += fmt::format("| {} | {:.0f} | {:.0f} | {:.0f} | {} | {:.3g} | {:.4g} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {} |\n",
-                      label, t.medianNs, t.q1Ns, t.q3Ns, pct(t.iqrRelative()), t.nsPerEvaluation,
-                      t.evaluationsPerSecond * 1e-6, t.relative, t.relativeQ1, t.relativeQ3, t.relativeNet,
-                      rank ? std::to_string(rank) : "-");
+    md += fmt::format(
+        "| {} | {:.0f} | {:.0f} | {:.0f} | {} | {:.3g} | {:.4g} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {} |\n", label,
+        t.medianNs, t.q1Ns, t.q3Ns, pct(t.iqrRelative()), t.nsPerEvaluation, t.evaluationsPerSecond * 1e-6, t.relative,
+        t.relativeQ1, t.relativeQ3, t.relativeNet, rank ? std::to_string(rank) : "-");
   };
   for (const auto& v : r.variants) timeRow(v.variant.label, v.timing, v.rank);
   timeRow("(null BRDF)", r.null, 0);
@@ -373,10 +392,11 @@ std::string toMarkdown(const CompareResult& r, const std::string& command) {
                                               : "device timestamps",
                     otherClock(r).empty() ? "none on this device" : otherClock(r));
 
-  md += "## Static cost\n\nThe check kernel (one brdf_direct call, its 17-float load and 3-float store, the same for "
-        "every variant) after spirv-opt -O; times are medians.\n\n| variant | instructions | arithmetic | "
-        "transcendental | branch | other | emit ms | compile ms | validate ms | optimize ms |\n|---|---:|---:|---:|"
-        "---:|---:|---:|---:|---:|---:|\n";
+  md +=
+      "## Static cost\n\nThe check kernel (one brdf_direct call, its 17-float load and 3-float store, the same for "
+      "every variant) after spirv-opt -O; times are medians.\n\n| variant | instructions | arithmetic | "
+      "transcendental | branch | other | emit ms | compile ms | validate ms | optimize ms |\n|---|---:|---:|---:|"
+      "---:|---:|---:|---:|---:|---:|\n";
   for (const auto& v : r.variants) {
     const auto& c = v.cost;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.variant.label,
@@ -400,10 +420,14 @@ nlohmann::json toJson(const CompareResult& r, const std::string& command) {
     for (const auto& a : v.albedo) {
       nlohmann::json points = nlohmann::json::array();
       for (const auto& p : a.points)
-        points.push_back({{"roughness", p.roughness}, {"cos_theta_v", p.cosTheta_v}, {"variant", p.variant},
-                          {"truth", p.truth}});
-      albedo.push_back({{"setup", a.setup}, {"max_abs", a.maxAbs}, {"mean_abs", a.meanAbs}, {"max_rel", a.maxRel},
-                        {"non_finite", a.nonFinite}, {"points", points}});
+        points.push_back(
+            {{"roughness", p.roughness}, {"cos_theta_v", p.cosTheta_v}, {"variant", p.variant}, {"truth", p.truth}});
+      albedo.push_back({{"setup", a.setup},
+                        {"max_abs", a.maxAbs},
+                        {"mean_abs", a.meanAbs},
+                        {"max_rel", a.maxRel},
+                        {"non_finite", a.nonFinite},
+                        {"points", points}});
     }
     const auto& c = v.cost;
     variants.push_back(
@@ -425,7 +449,8 @@ nlohmann::json toJson(const CompareResult& r, const std::string& command) {
          {"model_error",
           {{"metric", modelErrorMetric(v)},
            {"metric_category", v.model.totalHeadline().category},
-           {"total", total}, {"specular", spec}}},
+           {"total", total},
+           {"specular", spec}}},
          {"directional_albedo", albedo},
          {"implementation_error", v.implementation ? conformance::toJson(*v.implementation) : nlohmann::json()},
          {"physical_properties", propertiesJson(v.properties)},
@@ -485,15 +510,14 @@ std::string toCsv(const CompareResult& r) {
         "{},{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},"
         "{:.6g},{:.6g},{:.6g},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6g},{:.6g},{:.6g},{},{},{},{}\n",
         csvField(v.variant.label), csvField(v.variant.key.str()), v.variant.preset ? 1 : 0,
-        &v == &r.variants[r.baseline] ? 1 : 0, v.rank, v.tier, v.tied ? 1 : 0, v.pareto ? 1 : 0, t.relative, t.relativeNet, t.medianNs, t.q1Ns,
-        t.q3Ns, t.nsPerEvaluation, t.evaluationsPerSecond, m.mean, m.p99, m.max, v.model.totalAll().nonFinite,
-        v.model.totalAll().negative, s.mean, s.p99,
-        s.max, albedoMaxAbs(v, "furnace"), albedoMaxAbs(v, "dielectric"), impl ? g3(impl->maxRelError) : "",
-        impl ? g3(impl->meanRelError()) : "", all ? std::to_string(all->fail) : "",
-        all ? std::to_string(all->deviceNonFinite) : "", v.cost.counts.total, v.cost.counts.arithmetic,
-        v.cost.counts.transcendental, v.cost.counts.branch, v.cost.emitMs, v.cost.compileMs, v.cost.validateMs,
-        v.cost.optimizeMs, v.findings.diffuseScale, v.findings.specularScale, v.findings.specularReciprocity,
-        v.model.totalHeadline().category, csvField(r.device.name), r.lang, r.precision);
+        &v == &r.variants[r.baseline] ? 1 : 0, v.rank, v.tier, v.tied ? 1 : 0, v.pareto ? 1 : 0, t.relative,
+        t.relativeNet, t.medianNs, t.q1Ns, t.q3Ns, t.nsPerEvaluation, t.evaluationsPerSecond, m.mean, m.p99, m.max,
+        v.model.totalAll().nonFinite, v.model.totalAll().negative, s.mean, s.p99, s.max, albedoMaxAbs(v, "furnace"),
+        albedoMaxAbs(v, "dielectric"), impl ? g3(impl->maxRelError) : "", impl ? g3(impl->meanRelError()) : "",
+        all ? std::to_string(all->fail) : "", all ? std::to_string(all->deviceNonFinite) : "", v.cost.counts.total,
+        v.cost.counts.arithmetic, v.cost.counts.transcendental, v.cost.counts.branch, v.cost.emitMs, v.cost.compileMs,
+        v.cost.validateMs, v.cost.optimizeMs, v.findings.diffuseScale, v.findings.specularScale,
+        v.findings.specularReciprocity, v.model.totalHeadline().category, csvField(r.device.name), r.lang, r.precision);
   }
   return csv;
 }
@@ -547,20 +571,22 @@ std::string toSvg(const CompareResult& r) {
   const double raw = (xhi - xlo) / 6, mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double step = raw / mag < 2 ? mag : raw / mag < 5 ? 2 * mag : 5 * mag;
   for (double x = std::ceil(xlo / step) * step; x <= xhi + 1e-12; x += step) {
-    svg += fmt::format("<line class=\"grid\" x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\"/>\n", X(x), top,
-                       top + ph);
+    svg += fmt::format("<line class=\"grid\" x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\"/>\n", X(x),
+                       top, top + ph);
     svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", X(x), top + ph + 16,
                        std::round(x / step) * step);
   }
   svg += fmt::format("<rect class=\"axis\" fill=\"none\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>\n", left, top,
                      pw, ph);
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">run time relative to {} ({}, median "
-                     "over rounds; bars: Q1-Q3)</text>\n",
-                     left + pw / 2, H - 18, xml(r.variants[r.baseline].variant.label),
-                     r.clock == RankClock::cpu ? "CPU time" : "device time");
-  svg += fmt::format("<text transform=\"translate(18,{:.1f}) rotate(-90)\" text-anchor=\"middle\">model error (mean "
-                     "relative, {} vectors, log)</text>\n",
-                     top + ph / 2, xml(r.variants.front().model.totalHeadline().category));
+  svg += fmt::format(
+      "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">run time relative to {} ({}, median "
+      "over rounds; bars: Q1-Q3)</text>\n",
+      left + pw / 2, H - 18, xml(r.variants[r.baseline].variant.label),
+      r.clock == RankClock::cpu ? "CPU time" : "device time");
+  svg += fmt::format(
+      "<text transform=\"translate(18,{:.1f}) rotate(-90)\" text-anchor=\"middle\">model error (mean "
+      "relative, {} vectors, log)</text>\n",
+      top + ph / 2, xml(r.variants.front().model.totalHeadline().category));
 
   // The front, then the points on top of it.
   std::vector<std::pair<double, double>> points;
@@ -585,8 +611,8 @@ std::string toSvg(const CompareResult& r) {
         cls, X(xs[i]), Y(ys[i]), v.variant.preset || onFront ? 5 : 3, xml(v.variant.label), xs[i],
         g3(modelErrorMetric(v)));
     if (v.variant.preset || onFront)
-      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", X(xs[i]) + 7, Y(ys[i]) - 7,
-                         xml(v.variant.label));
+      svg +=
+          fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", X(xs[i]) + 7, Y(ys[i]) - 7, xml(v.variant.label));
   }
   return svg + "</svg>\n";
 }

@@ -21,18 +21,21 @@ Claims claimsOf(const VariantKey& k) {
     c.reciprocal = {true, "every term is symmetric in v and l (h, v.h = l.h, and n.v, n.l enter alike)"};
 
   if (!k.is(Axis::dclamp, "none"))
-    c.normalizedD = {false, "dclamp=" + k[Axis::dclamp].value +
-                                " cuts D where it acts (near the peak at low roughness): D integrates to less than 1 there"};
+    c.normalizedD = {false,
+                     "dclamp=" + k[Axis::dclamp].value +
+                         " cuts D where it acts (near the peak at low roughness): D integrates to less than 1 there"};
   else
     c.normalizedD = {true, "ndf=" + k[Axis::ndf].value + " is normalized in projected area for every alpha"};
 
   if (smithGgx(k) && (k.is(Axis::ndotv, "abs-eps") || k.is(Axis::ndotv, "saturate-eps")))
-    c.weakFurnace = {false, "ndotv=" + k[Axis::ndotv].value +
-                                " evaluates G1 at n.v + eps: the furnace is off by O(eps / n.v)"};
+    c.weakFurnace = {
+        false, "ndotv=" + k[Axis::ndotv].value + " evaluates G1 at n.v + eps: the furnace is off by O(eps / n.v)"};
   else if (smithGgx(k) && !k.is(Axis::dclamp, "none"))
-    c.weakFurnace = {false, "dclamp=" + k[Axis::dclamp].value + " cuts D, so the furnace falls short of 1 where it acts"};
+    c.weakFurnace = {false,
+                     "dclamp=" + k[Axis::dclamp].value + " cuts D, so the furnace falls short of 1 where it acts"};
   else if (smithGgx(k) && !k.is(Axis::vclamp, "none"))
-    c.weakFurnace = {false, "vclamp=" + k[Axis::vclamp].value + " cuts V, so the furnace falls short of 1 where it acts"};
+    c.weakFurnace = {false,
+                     "vclamp=" + k[Axis::vclamp].value + " cuts V, so the furnace falls short of 1 where it acts"};
   else if (smithGgx(k))
     c.weakFurnace = {true, "g=" + k[Axis::g].value + " is built on GGX's exact Smith G1, and D is GGX"};
   else

@@ -15,11 +15,11 @@ struct Claim {
 };
 
 struct Claims {
-  Claim nonNegative;     // f >= 0 on the hemisphere
-  Claim reciprocal;      // f(v, l) = f(l, v)
-  Claim normalizedD;     // integral of D(h) (n.h) dw_h = 1
-  Claim weakFurnace;     // integral of D(h) G1(v, h) max(0, v.h) dw_h = n.v
-  Claim energyBounded;   // E(v) = integral of f_r (n.l) dw_l <= 1 with F = 1
+  Claim nonNegative;    // f >= 0 on the hemisphere
+  Claim reciprocal;     // f(v, l) = f(l, v)
+  Claim normalizedD;    // integral of D(h) (n.h) dw_h = 1
+  Claim weakFurnace;    // integral of D(h) G1(v, h) max(0, v.h) dw_h = n.v
+  Claim energyBounded;  // E(v) = integral of f_r (n.l) dw_l <= 1 with F = 1
 };
 
 Claims claimsOf(const VariantKey& key);

@@ -9,10 +9,10 @@
 #include "conformance/parallel.h"
 #include "conformance/properties/quadrature.h"
 #include "conformance/properties/term_probe.h"
-#include "model/brdf_direct.h"
-#include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "gen/emitter.h"
+#include "model/brdf_direct.h"
 #include "model/error.h"
 #include "model/terms.h"
 
@@ -27,8 +27,7 @@ using V3 = std::array<double, 3>;
 constexpr int kTermsN = 512, kTermsM = 64;    // D's nodes, shared by normalization and furnace
 constexpr int kAlbedoN = 256, kAlbedoM = 64;  // E(v)'s nodes, one set per (roughness, mu)
 
-Exact exactInput(const V3& n, const V3& v, const V3& l, double roughness, double metalness, double f0,
-                 double albedo) {
+Exact exactInput(const V3& n, const V3& v, const V3& l, double roughness, double metalness, double f0, double albedo) {
   Exact in;
   in.n = {n[0], n[1], n[2]};
   in.v = {v[0], v[1], v[2]};
@@ -51,17 +50,15 @@ vectors::BrdfInput toDevice(const Exact& e, ref::Format format) {
   return roundInput(d, format);
 }
 
-double allowance(const Judgement& j, int c) {
-  return std::fmax(j.hi[c] - j.reference[c], j.reference[c] - j.lo[c]);
-}
+double allowance(const Judgement& j, int c) { return std::fmax(j.hi[c] - j.reference[c], j.reference[c] - j.lo[c]); }
 
 // One include loaded on the device, run without judging.
 class DeviceEval {
  public:
   DeviceEval(const std::string& include, const PropertyTarget& t, backends::Backend& b, const std::string& what,
              const IncludeOrigin* origin = nullptr) {
-    const std::string label = fmt::format("{} {} ({}, {})", t.label.empty() ? "variant" : t.label, what,
-                                          name(t.lang), name(t.precision));
+    const std::string label =
+        fmt::format("{} {} ({}, {})", t.label.empty() ? "variant" : t.label, what, name(t.lang), name(t.precision));
     program_ = b.load(buildCheckKernel(include, t.lang, t.precision, t.api, label, origin));
   }
   std::vector<float> operator()(std::span<const vectors::BrdfInput> in) {
@@ -154,7 +151,8 @@ struct PropertyRun::State {
     return *direct;
   }
   DeviceEval& termsEval() {
-    if (!target.hasProbe) throw UserError("D normalization and the weak furnace need the term probe of an emitted include");
+    if (!target.hasProbe)
+      throw UserError("D normalization and the weak furnace need the term probe of an emitted include");
     if (!terms)
       terms = std::make_unique<DeviceEval>(
           target.probeText.empty() ? termProbeInclude(key, target.lang, target.precision) : target.probeText, target,
@@ -187,9 +185,7 @@ struct PropertyRun::State {
   }
 
   // D at retro-reflection v = l = h, so the shader's own h = normalize(v + l) is h.
-  static Exact termInput(const V3& h, double roughness) {
-    return exactInput({0, 0, 1}, h, h, roughness, 0, 0.04, 0);
-  }
+  static Exact termInput(const V3& h, double roughness) { return exactInput({0, 0, 1}, h, h, roughness, 0, 0.04, 0); }
 
   TermSamples& samplesAt(double roughness) {
     auto it = termSamples.find(roughness);

@@ -29,9 +29,9 @@ struct PropertyTarget {
   Language lang = Language::glsl;
   Precision precision = Precision::fp32;
   Api api = Api::vulkan;
-  std::string includeText;  // the engine include under test; empty: emitted from the key
+  std::string includeText;                     // the engine include under test; empty: emitted from the key
   std::optional<IncludeOrigin> includeOrigin;  // its file and -I directories, for errors
-  std::string probeText;    // its term probe (term_probe.h); empty: emitted from the key
+  std::string probeText;                       // its term probe (term_probe.h); empty: emitted from the key
   // False for a user's own include: no term probe exists for it, so D normalization and
   // the weak furnace (which need D and G1 alone) are left out of measureProperties.
   bool hasProbe = true;

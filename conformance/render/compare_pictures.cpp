@@ -53,16 +53,18 @@ std::string writeComparePictures(const compare::CompareResult& result, backends:
       const std::string diffStem = "diff-" + fileSafe(labels[i]) + "-vs-" + fileSafe(labels[result.baseline]);
       const FloatImage diff = relativeDifference(shaded[i], shaded[result.baseline]);
       writeFileAtomically(path(diffStem + ".pfm"), encodePfm(diff));
-      writeFileAtomically(
-          path(diffStem + ".png"),
-          encodePng(layoutVersus(grid, shaded[i], shaded[result.baseline], diff, cell, labels[i], labels[result.baseline],
-                                 {fmt::format("{} vs {} (glsl {}) on {}", labels[i], labels[result.baseline],
-                                              result.precision, result.device.name)})));
+      writeFileAtomically(path(diffStem + ".png"),
+                          encodePng(layoutVersus(
+                              grid, shaded[i], shaded[result.baseline], diff, cell, labels[i], labels[result.baseline],
+                              {fmt::format("{} vs {} (glsl {}) on {}", labels[i], labels[result.baseline],
+                                           result.precision, result.device.name)})));
       double worst = 0;
       size_t nonFinite = 0;
       for (size_t p = 0; p < diff.rgb.size(); p += 3) {
-        if (!std::isfinite(diff.rgb[p])) ++nonFinite;
-        else worst = std::max(worst, double(diff.rgb[p]));
+        if (!std::isfinite(diff.rgb[p]))
+          ++nonFinite;
+        else
+          worst = std::max(worst, double(diff.rgb[p]));
       }
       diffCell = fmt::format("![{0}]({0}.png) max {1:.3g}{2}", diffStem, worst,
                              nonFinite ? fmt::format(", {} NaN/inf pixels", nonFinite) : "");

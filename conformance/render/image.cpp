@@ -40,7 +40,8 @@ void Canvas::line(double x0, double y0, double x1, double y1, Rgb8 c, int thickn
   const int half = thickness / 2;
   for (int s = 0; s <= steps; ++s) {
     const double t = double(s) / steps;
-    const int x = static_cast<int>(std::lround(x0 + (x1 - x0) * t)), y = static_cast<int>(std::lround(y0 + (y1 - y0) * t));
+    const int x = static_cast<int>(std::lround(x0 + (x1 - x0) * t)),
+              y = static_cast<int>(std::lround(y0 + (y1 - y0) * t));
     fill(x - half, y - half, thickness, thickness, c);
   }
 }
@@ -80,13 +81,14 @@ Canvas toneMapped(const FloatImage& image, double exposure) {
 
 Rgb8 ramp(double t) {
   // Piecewise-linear through five stops of a viridis-like ramp.
-  static constexpr double stops[5][3] = {
-      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static constexpr double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   if (!(t >= 0)) t = 0;  // NaN too
   t = std::min(t, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double f = t - i;
-  const auto mix = [&](int c) { return static_cast<uint8_t>(std::lround(stops[i][c] + (stops[i + 1][c] - stops[i][c]) * f)); };
+  const auto mix = [&](int c) {
+    return static_cast<uint8_t>(std::lround(stops[i][c] + (stops[i + 1][c] - stops[i][c]) * f));
+  };
   return {mix(0), mix(1), mix(2)};
 }
 
@@ -95,7 +97,9 @@ void pngWrite(png_structp png, png_bytep data, png_size_t length) {
   static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
 }
 void pngFlush(png_structp) {}
-[[noreturn]] void pngError(png_structp, png_const_charp message) { throw std::runtime_error(std::string("libpng: ") + message); }
+[[noreturn]] void pngError(png_structp, png_const_charp message) {
+  throw std::runtime_error(std::string("libpng: ") + message);
+}
 void pngWarning(png_structp, png_const_charp) {}
 }  // namespace
 

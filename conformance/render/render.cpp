@@ -8,12 +8,12 @@
 
 #include "conformance/backends/vulkan_graphics.h"
 #include "conformance/kernel.h"
-#include "model/format.h"
-#include "model/precision.h"
-#include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "gen/emitter.h"
 #include "model/error.h"
+#include "model/format.h"
+#include "model/precision.h"
 #include "model/terms.h"
 
 namespace brdfgen::render {
@@ -144,7 +144,8 @@ std::string Target::include() const {
 }
 
 std::vector<Light> defaultLights() {
-  return {{normalized({-0.5f, 0.6f, 0.62f}), {1.8f, 1.76f, 1.66f}}, {normalized({0.8f, -0.1f, 0.6f}), {0.35f, 0.38f, 0.45f}}};
+  return {{normalized({-0.5f, 0.6f, 0.62f}), {1.8f, 1.76f, 1.66f}},
+          {normalized({0.8f, -0.1f, 0.6f}), {0.35f, 0.38f, 0.45f}}};
 }
 
 SphereChart roughnessMetalnessGrid(int cols, int rows, std::array<float, 3> albedo) {
@@ -173,9 +174,9 @@ SphereChart roughnessMetalnessGrid(int cols, int rows, std::array<float, 3> albe
 SphereChart f0Chart(float roughness) {
   // ../shared/seed/pbr-direct-light-lecture.md, "F0 charts" (and "Plastic F0 = 0.04").
   const std::pair<const char*, float> dielectrics[] = {
-      {"Ice", 0.017908907f},    {"Alcohol", 0.01995505f}, {"Water", 0.020373188f}, {"Milk", 0.022181983f},
-      {"Skin", 0.028f},         {"Plastic", 0.04f},       {"Glass", 0.04f},        {"Quartz", 0.045593921f},
-      {"Ruby", 0.077271957f},   {"Crystal", 0.111111111f}, {"Diamond", 0.171968833f}};
+      {"Ice", 0.017908907f},  {"Alcohol", 0.01995505f},  {"Water", 0.020373188f},  {"Milk", 0.022181983f},
+      {"Skin", 0.028f},       {"Plastic", 0.04f},        {"Glass", 0.04f},         {"Quartz", 0.045593921f},
+      {"Ruby", 0.077271957f}, {"Crystal", 0.111111111f}, {"Diamond", 0.171968833f}};
   const std::pair<const char*, std::array<float, 3>> metals[] = {
       {"Silver", {0.971519f, 0.959915f, 0.915324f}},   {"Aluminium", {0.913183f, 0.921494f, 0.924524f}},
       {"Gold", {1.0f, 0.765557f, 0.336057f}},          {"Copper", {0.955008f, 0.637427f, 0.538163f}},
@@ -216,7 +217,8 @@ Shaded shadeSpheres(backends::Backend& backend, const Target& target, const Sphe
                     const std::vector<Light>& lights) {
   if (target.lang != Language::glsl)
     throw UserError("render draws spheres with the GLSL include (the sphere shader is GLSL); use --lang glsl");
-  if (cell < 8 || cell > 1024) throw UserError(fmt::format("--size {} is out of range; use 8..1024 pixels per sphere", cell));
+  if (cell < 8 || cell > 1024)
+    throw UserError(fmt::format("--size {} is out of range; use 8..1024 pixels per sphere", cell));
   if (static_cast<int>(chart.cells.size()) != chart.cols * chart.rows)
     throw std::logic_error("sphere chart: cells != cols * rows");
   Target t = target;
@@ -330,8 +332,10 @@ Canvas layoutVersus(const SphereChart& chart, const Shaded& a, const Shaded& b, 
       const size_t p = size_t(y) * pw + x;
       if (!a.hit[p] && !b.hit[p]) continue;
       const float d = diff.at(x, y)[0];
-      if (!std::isfinite(d)) heat.set(x, y, kNonFinite);
-      else heat.set(x, y, ramp(d <= 0 ? 0.0 : (std::log10(double(d)) + 4.0) / 4.0));
+      if (!std::isfinite(d))
+        heat.set(x, y, kNonFinite);
+      else
+        heat.set(x, y, ramp(d <= 0 ? 0.0 : (std::log10(double(d)) + 4.0) / 4.0));
     }
   c.blit(heat, 3 * gap + 2 * pw, top);
   drawText(c, gap, 6, nameA, kWhite);
@@ -347,8 +351,10 @@ Canvas layoutVersus(const SphereChart& chart, const Shaded& a, const Shaded& b, 
   size_t nonFinite = 0;
   for (size_t p = 0; p < a.hit.size(); ++p) {
     const float d = diff.rgb[p * 3];
-    if (!std::isfinite(d)) ++nonFinite;
-    else worst = std::max(worst, double(d));
+    if (!std::isfinite(d))
+      ++nonFinite;
+    else
+      worst = std::max(worst, double(d));
   }
   std::vector<std::string> all = lines;
   all.push_back(fmt::format("max relative difference {:.3g}, {} NaN/inf pixels; |a-b|/max(|a|,|b|), log scale", worst,
@@ -381,8 +387,8 @@ Lobes computeLobes(backends::Backend& backend, const Target& target, Stage stage
     for (double tl : lobes.thetaL) {
       Material m = material;
       m.roughness = r;
-      inputs.push_back(conformance::roundInput(
-          inputOf(m, n, v, {float(std::sin(tl)), 0, float(std::cos(tl))}), formatOf(t.precision)));
+      inputs.push_back(conformance::roundInput(inputOf(m, n, v, {float(std::sin(tl)), 0, float(std::cos(tl))}),
+                                               formatOf(t.precision)));
     }
   auto program = checkProgram(backend, t, stage, "lobes");
   const std::vector<float> out = runVectors(*program, inputs);
@@ -418,7 +424,8 @@ Canvas layoutLobes(const Lobes& lobes, const std::vector<std::string>& lines, in
   c.line(cx - radius, cy, cx + radius, cy, kGrey);  // the surface
   const double tv = lobes.thetaVDegrees * kPi / 180;
   c.line(cx, cy, cx - radius * std::sin(tv), cy - radius * std::cos(tv), kWhite, 1);  // v
-  drawText(c, static_cast<int>(cx - radius * std::sin(tv)) - 10, static_cast<int>(cy - radius * std::cos(tv)) - 10, "V", kWhite);
+  drawText(c, static_cast<int>(cx - radius * std::sin(tv)) - 10, static_cast<int>(cy - radius * std::cos(tv)) - 10, "V",
+           kWhite);
   std::vector<std::string> legend;
   for (size_t r = 0; r < lobes.roughnesses.size(); ++r) {
     const Rgb8 colour = ramp(0.15 + 0.85 * double(r) / std::max<size_t>(1, lobes.roughnesses.size() - 1));
@@ -434,9 +441,10 @@ Canvas layoutLobes(const Lobes& lobes, const std::vector<std::string>& lines, in
     }
     const int ly = top + size + 14 + static_cast<int>(r) * 10;
     c.fill(6, ly, 14, 7, colour);
-    drawText(c, 26, ly, fmt::format("roughness {:.2f}: peak {:.4g} (each curve scaled to its own peak)",
-                                    lobes.roughnesses[r], peak),
-             kWhite);
+    drawText(
+        c, 26, ly,
+        fmt::format("roughness {:.2f}: peak {:.4g} (each curve scaled to its own peak)", lobes.roughnesses[r], peak),
+        kWhite);
   }
   caption(c, top + size + 18 + static_cast<int>(lobes.roughnesses.size()) * 10, lines);
   return c;
@@ -461,9 +469,10 @@ ErrorMap computeErrorMap(backends::Backend& backend, const Target& target, Stage
     for (int x = 0; x < size; ++x) {
       // cell centres, so 0 and 90 degrees themselves (where the spec allows anything) are not drawn
       const double tv = (x + 0.5) / size * kPi / 2, tl = (y + 0.5) / size * kPi / 2;
-      inputs.push_back(conformance::roundInput(inputOf(material, {0, 0, 1}, {float(-std::sin(tv)), 0, float(std::cos(tv))},
-                                                       {float(std::sin(tl)), 0, float(std::cos(tl))}),
-                                               format));
+      inputs.push_back(
+          conformance::roundInput(inputOf(material, {0, 0, 1}, {float(-std::sin(tv)), 0, float(std::cos(tv))},
+                                          {float(std::sin(tl)), 0, float(std::cos(tl))}),
+                                  format));
     }
   auto program = checkProgram(backend, t, stage, "error map");
   const std::vector<float> out = runVectors(*program, inputs);
@@ -497,8 +506,9 @@ ErrorMap computeErrorMap(backends::Backend& backend, const Target& target, Stage
 Canvas layoutErrorMap(const ErrorMap& map, const std::vector<std::string>& lines, int scale) {
   const Rgb8 warn{255, 160, 0}, fail{220, 30, 30}, unbounded{110, 110, 110};
   const int side = map.size * scale, left = 50, top = 24;
-  const std::string stats = fmt::format("{} inside, {} warn, {} fail of {}; colour = |dev - model| / (interval edge - model)",
-                                        map.pass, map.warn, map.fail, map.units.size());
+  const std::string stats =
+      fmt::format("{} inside, {} warn, {} fail of {}; colour = |dev - model| / (interval edge - model)", map.pass,
+                  map.warn, map.fail, map.units.size());
   int w = std::max(left + side + 150, 8 + textWidth(stats));
   for (const auto& line : lines) w = std::max(w, 8 + textWidth(line));
   Canvas c(w, top + side + 40 + 10 * int(lines.size() + 2), kBackground);

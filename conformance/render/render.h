@@ -57,8 +57,8 @@ struct Target {
 };
 
 struct Shaded {
-  FloatImage radiance;  // linear, per pixel the sum over lights of brdf_direct * radiance
-  FloatImage normal;    // the n the device passed to brdf_direct (after conversion to the precision)
+  FloatImage radiance;       // linear, per pixel the sum over lights of brdf_direct * radiance
+  FloatImage normal;         // the n the device passed to brdf_direct (after conversion to the precision)
   std::vector<uint8_t> hit;  // 1 where a sphere covers the pixel centre
 };
 // Draws the chart, `cell` pixels per sphere, through a fragment shader on `backend`

@@ -54,8 +54,8 @@ TEST(AutoClamp, TheDerivedBoundIsTight) {
     EXPECT_TRUE(autoClampHolds(k, c.precision, r)) << label(c) << " r* = " << r;
     const double below = ref::roundDown(std::nextafter(r, 0.0), f);
     if (below >= ref::traits(f).minNormal()) {
-      EXPECT_FALSE(autoClampHolds(k, c.precision, below)) << label(c) << ": r* = " << r << " is not the smallest, "
-                                                          << below << " holds too";
+      EXPECT_FALSE(autoClampHolds(k, c.precision, below))
+          << label(c) << ": r* = " << r << " is not the smallest, " << below << " holds too";
       ++tight;
     }
   }

@@ -22,12 +22,12 @@
 #include <string>
 
 #include "conformance/tests/oracle/interval.h"  // the frozen implementation, brdfgen::oracle
-#include "model/brdf_direct.h"
-#include "model/interval.h"
-#include "conformance/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "model/equivalence.h"
+#include "conformance/verdict.h"
 #include "gen/pairwise.h"
+#include "model/brdf_direct.h"
+#include "model/equivalence.h"
+#include "model/interval.h"
 #include "model/presets.h"
 #include "model/terms.h"
 
@@ -36,9 +36,16 @@ namespace {
 
 using ref::Format;
 
-template <Format F> struct OracleOf;
-template <> struct OracleOf<Format::fp32> { using type = oracle::Interval<oracle::Format::fp32>; };
-template <> struct OracleOf<Format::fp16> { using type = oracle::Interval<oracle::Format::fp16>; };
+template <Format F>
+struct OracleOf;
+template <>
+struct OracleOf<Format::fp32> {
+  using type = oracle::Interval<oracle::Format::fp32>;
+};
+template <>
+struct OracleOf<Format::fp16> {
+  using type = oracle::Interval<oracle::Format::fp16>;
+};
 
 uint64_t bits(double x) { return std::bit_cast<uint64_t>(x); }
 
@@ -136,8 +143,8 @@ void compareVector(const TermPlan& plan, const VariantKey& key, const vectors::B
 
 // Both tiers: the spec (looseness 0) and the warn tier, set in both implementations.
 template <Format F>
-void compareBothTiers(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in,
-                      ref::Spelling spelling, bool workflowF0, const std::string& where, Tally& t) {
+void compareBothTiers(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in, ref::Spelling spelling,
+                      bool workflowF0, const std::string& where, Tally& t) {
   compareVector<F>(plan, key, in, spelling, workflowF0, where + " (spec)", t);
   ++t.vectors;  // one (vector, key, format, spelling), compared in both tiers
   const double k = ref::warnLooseness(F);
@@ -152,8 +159,7 @@ std::vector<std::pair<std::string, vectors::BrdfInput>> vectorsOf(uint64_t perCa
   std::vector<std::pair<std::string, vectors::BrdfInput>> out;
   for (const auto& c : vectors::categories()) {
     const uint64_t n = c.fixedCount ? std::min(c.fixedCount, perCategory) : perCategory;
-    for (uint64_t i = 0; i < n; ++i)
-      out.push_back({std::string(c.name), conformance::roundInput(c.make(seed, i), f)});
+    for (uint64_t i = 0; i < n; ++i) out.push_back({std::string(c.name), conformance::roundInput(c.make(seed, i), f)});
   }
   return out;
 }
@@ -221,12 +227,11 @@ void pairwiseCase(uint64_t perCategory, uint64_t atLeast) {
 double operand(uint64_t i, uint64_t stream, Format f) {
   const uint64_t h = vectors::hash64(11, i, stream);
   const double mx = ref::traits(f).maxFinite, mn = ref::traits(f).minNormal(), ms = ref::traits(f).minSubnormal();
-  const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 2.0, mx, -mx, mn, -mn, ms, -ms, ref::kInf, -ref::kInf,
-                            1e-300, -1e300, 0x1p-1030, 3.0, 0.04, 1e-4};
+  const double special[] = {0.0, -0.0, 1.0,       -1.0,       0.5,    2.0,    mx,        -mx, mn,   -mn,
+                            ms,  -ms,  ref::kInf, -ref::kInf, 1e-300, -1e300, 0x1p-1030, 3.0, 0.04, 1e-4};
   const double sign = (h >> 63) ? -1.0 : 1.0;
   switch (h % 6) {
-    case 0:
-      return special[(h >> 8) % std::size(special)];
+    case 0: return special[(h >> 8) % std::size(special)];
     case 1:  // a format value of any binade
       return ref::roundNearest(sign * std::ldexp(1.0 + ((h >> 10) & 0xfffff) * 0x1p-20, int((h >> 40) % 300) - 160), f);
     case 2:  // near 1
@@ -235,8 +240,7 @@ double operand(uint64_t i, uint64_t stream, Format f) {
       return sign * std::ldexp(1.0 + ((h >> 8) & 0xfffffffffff) * 0x1p-44, int((h >> 52) % 80) - 40);
     case 4:  // subnormal range of the format
       return sign * ms * double((h >> 8) % 4096);
-    default:
-      return ref::roundNearest(sign * (double((h >> 8) & 0xffff) * 0x1p-12), f);
+    default: return ref::roundNearest(sign * (double((h >> 8) & 0xffff) * 0x1p-12), f);
   }
 }
 

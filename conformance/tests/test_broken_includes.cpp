@@ -49,8 +49,7 @@ const Mistake kMistakes[] = {
      "return real3(diffuse * (1.0 - metalness));", "random"},
     {"metalness ignored", "return diffuse * (1.0 - F) * (1.0 - metalness);", "return diffuse * (1.0 - F);", "random"},
     // v = l (retro) is the one configuration where the mistake is invisible
-    {"normalize(v + l) replaced by (v + l) * 0.5", "real3 h = normalize(v + l);", "real3 h = (v + l) * 0.5;",
-     "mirror"},
+    {"normalize(v + l) replaced by (v + l) * 0.5", "real3 h = normalize(v + l);", "real3 h = (v + l) * 0.5;", "mirror"},
 };
 
 class BrokenIncludes : public testing::SharedVulkanDeviceTest<> {

@@ -28,7 +28,9 @@ TEST(Cli, UnknownAxisValueListsTheValues) {
   expectUserError("emit --variant ndf=nope,remap=squared", "unknown value 'nope' for axis ndf; accepted:");
 }
 TEST(Cli, UnknownSubcommandOrOption) { expectUserError("emit --preset lecture --frobnicate", "frobnicate"); }
-TEST(Cli, UnknownDeviceNamesTheFix) { expectUserError("check --preset lecture --device no-such-gpu", "brdfgen devices"); }
+TEST(Cli, UnknownDeviceNamesTheFix) {
+  expectUserError("check --preset lecture --device no-such-gpu", "brdfgen devices");
+}
 TEST(Cli, UnknownCategoryListsThem) { expectUserError("vectors --category nope", "categories are: random"); }
 
 TEST(Cli, OutputIntoAMissingDirectoryWritesNothing) {

@@ -100,7 +100,9 @@ TEST(GroundTruth, ZeroBelowTheHorizonAndUnclampedAlpha) {
 // long double ground truth is ~0 — up to ~1e-7 where (a2 - 1) cos^2 + 1 cancels in double
 // near D's peak at small alpha.
 RGB groundTruthInDouble(const vectors::BrdfInput& in) {
-  auto dot3 = [](const float* a, const float* b) { return double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2]; };
+  auto dot3 = [](const float* a, const float* b) {
+    return double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
+  };
   const double nv = dot3(in.n, in.v), nl = dot3(in.n, in.l);
   if (!(nv > 0 && nl > 0)) return {0, 0, 0};
   double h[3];
@@ -220,7 +222,7 @@ TEST(ModelError, LectureHasModelErrorAndItsLightUnitFinding) {
 
   const TruthTable truth(randomOnly(2000), ref::Format::fp32);
   const ModelError e = measureModelError(model, truth);
-  EXPECT_GT(e.totalAll().mean, 0.1);     // the pi on the diffuse is not folded away
+  EXPECT_GT(e.totalAll().mean, 0.1);      // the pi on the diffuse is not folded away
   EXPECT_GT(e.specularAll().mean, 1e-3);  // Schlick-GGX, Schlick, max(): a different specular too
   EXPECT_GT(e.totalAll().p99, e.totalAll().mean);
   EXPECT_GE(e.totalAll().max, e.totalAll().p99);
@@ -287,7 +289,8 @@ TEST(CompareCli, BadVariantsFileExitsTwoAndWritesNothing) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   { std::ofstream(dir / "list.txt") << "lecture\nnot-a-preset # typo\n"; }
-  const auto r = testing::runCli("compare --variants " + (dir / "list.txt").string() + " --out " + (dir / "out").string());
+  const auto r =
+      testing::runCli("compare --variants " + (dir / "list.txt").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("list.txt:2: unknown preset 'not-a-preset'"), std::string::npos) << r.err;
@@ -351,7 +354,8 @@ TEST(CompareRun, WritesAllFourReportsForTwoPresets) {
   EXPECT_NE(md.find("Where each variant breaks"), std::string::npos);
   EXPECT_NE(md.find("## Physical properties (on the device)"), std::string::npos);
   EXPECT_NE(md.find("| lecture | claimed, holds | not claimed, does not hold"), std::string::npos)
-      << "the lecture's row: non-negative as claimed, not reciprocal\n" << md;
+      << "the lecture's row: non-negative as claimed, not reciprocal\n"
+      << md;
   EXPECT_FALSE(json["variants"][0]["physical_properties"].empty());
   EXPECT_NE(md.find(r.device.driverInfo), std::string::npos);
   fs::remove_all(dir);

@@ -28,10 +28,9 @@ TEST(CompileMatrix, PresetsValuesAndPairwiseSetCompileInEveryTarget) {
   const auto targets = allTargets();
   const CompileSummary s = compileKeys(keys, targets);
   for (const auto& f : s.failures)
-    ADD_FAILURE() << name(f.target.lang) << " " << name(f.target.precision) << " " << f.key.str() << ": "
-                  << f.message;
-  std::printf("compile matrix: %zu shaders (%zu keys x %zu targets) on %u threads in %.2f s, %zu failed\n",
-              s.shaders, keys.size(), targets.size(), s.threads, s.seconds, s.failures.size());
+    ADD_FAILURE() << name(f.target.lang) << " " << name(f.target.precision) << " " << f.key.str() << ": " << f.message;
+  std::printf("compile matrix: %zu shaders (%zu keys x %zu targets) on %u threads in %.2f s, %zu failed\n", s.shaders,
+              keys.size(), targets.size(), s.threads, s.seconds, s.failures.size());
   RecordProperty("shaders", static_cast<int>(s.shaders));
   RecordProperty("keys", static_cast<int>(keys.size()));
   RecordProperty("threads", static_cast<int>(s.threads));
@@ -70,8 +69,8 @@ TEST(CompileMatrix, ParallelCompilesGiveTheSameSpirvAsSerial) {
     });
   for (auto& t : pool) t.join();
   for (size_t i = 0; i < parallel.size(); ++i)
-    EXPECT_EQ(parallel[i], serial[i % jobs]) << keys[(i % jobs) / targets.size()].str() << " target "
-                                             << (i % jobs) % targets.size();
+    EXPECT_EQ(parallel[i], serial[i % jobs])
+        << keys[(i % jobs) / targets.size()].str() << " target " << (i % jobs) % targets.size();
 }
 
 TEST(CompileCli, AllValuesInOneTarget) {

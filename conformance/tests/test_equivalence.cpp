@@ -7,12 +7,12 @@
 #include <set>
 #include <string>
 
+#include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "model/brdf_direct.h"
+#include "model/equivalence.h"
 #include "model/format.h"
 #include "model/interval.h"
-#include "conformance/verdict.h"
-#include "conformance/vectors/vectors.h"
-#include "model/equivalence.h"
 #include "model/presets.h"
 #include "model/terms.h"
 

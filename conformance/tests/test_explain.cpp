@@ -13,7 +13,8 @@
 namespace brdfgen {
 namespace {
 
-class Explain : public testing::SharedVulkanDeviceTest<::testing::TestWithParam<std::pair<const char*, const char*>>> {};
+class Explain : public testing::SharedVulkanDeviceTest<::testing::TestWithParam<std::pair<const char*, const char*>>> {
+};
 
 TEST_P(Explain, OneChangedAxisIsNamed) {
   const auto [axisName, value] = GetParam();
@@ -21,13 +22,13 @@ TEST_P(Explain, OneChangedAxisIsNamed) {
   VariantKey changed = VariantKey::parse(preset.str());
   const Axis axis = *parseAxis(axisName);
   changed[axis] = VariantKey::parse([&] {
-                    std::string t = preset.str();
-                    const std::string from = std::string(axisName) + "=" + preset[axis].value;
-                    const size_t at = t.find(from);
-                    size_t end = t.find(',', at);
-                    if (end == std::string::npos) end = t.size();
-                    return t.replace(at, end - at, std::string(axisName) + "=" + value);
-                  }())[axis];
+    std::string t = preset.str();
+    const std::string from = std::string(axisName) + "=" + preset[axis].value;
+    const size_t at = t.find(from);
+    size_t end = t.find(',', at);
+    if (end == std::string::npos) end = t.size();
+    return t.replace(at, end - at, std::string(axisName) + "=" + value);
+  }())[axis];
   conformance::CheckRequest req;
   req.key = preset;
   req.label = "filament";

@@ -98,9 +98,10 @@ TEST_F(FragmentStage, DisagreementsAreFlushedSubnormals) {
     if (tiny(a[i]) || tiny(b[i])) ++flushed;
     if (tiny(b[i]) && !tiny(a[i])) ++flushedInFragment;
   }
-  std::printf("  subnormal category, filament glsl fp32: %zu of %zu channels differ between the stages; %zu of them "
-              "with one side zero/subnormal (%zu smaller in the fragment stage)\n",
-              differ, n * 3, flushed, flushedInFragment);
+  std::printf(
+      "  subnormal category, filament glsl fp32: %zu of %zu channels differ between the stages; %zu of them "
+      "with one side zero/subnormal (%zu smaller in the fragment stage)\n",
+      differ, n * 3, flushed, flushedInFragment);
   EXPECT_EQ(flushed, differ) << "the stages differ by more than flushed subnormals";
   EXPECT_TRUE(compute.finish().passed());
   EXPECT_TRUE(fragment.finish().passed());
@@ -128,8 +129,9 @@ TEST_F(FragmentStage, BrokenIncludeFails) {
 // partly empty, and the inputs of vector i come back as the output of vector i.
 TEST_F(FragmentStage, EveryVectorLandsOnItsOwnPixel) {
   auto program = backends::fragmentCheckProgram(
-      *backend_, conformance::buildFragmentCheckKernel(emitInclude(presetKey("lecture"), {Language::glsl, Precision::fp32, "lecture"}).text,
-                                                       Language::glsl, Precision::fp32, "mapping"));
+      *backend_, conformance::buildFragmentCheckKernel(
+                     emitInclude(presetKey("lecture"), {Language::glsl, Precision::fp32, "lecture"}).text,
+                     Language::glsl, Precision::fp32, "mapping"));
   const uint32_t count = backends::kFragmentCheckWidth * 3 + 17;
   std::vector<float> in(size_t(count) * vectors::kInputFloats), out(size_t(count) * 3, -1.0f);
   for (uint32_t i = 0; i < count; ++i) {
@@ -166,8 +168,10 @@ TEST(FragmentStageCli, StageAllReportsBothStagesAndBadStageIsExit2) {
   EXPECT_NE(all.out.find("compute vs fragment stage"), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("fragment shader"), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("PASS on every path"), std::string::npos) << all.out;
-  const std::string json = (std::filesystem::temp_directory_path() / ("brdfgen_stage_" + std::to_string(::getpid()) + ".json")).string();
-  const auto frag = testing::runCli("check --preset gltf --lang hlsl --precision fp32 --stage fragment --vectors 1000 --json " + json);
+  const std::string json =
+      (std::filesystem::temp_directory_path() / ("brdfgen_stage_" + std::to_string(::getpid()) + ".json")).string();
+  const auto frag = testing::runCli(
+      "check --preset gltf --lang hlsl --precision fp32 --stage fragment --vectors 1000 --json " + json);
   EXPECT_EQ(frag.status, 0) << frag.out << frag.err;
   EXPECT_NE(frag.out.find("stage: fragment"), std::string::npos) << frag.out;
   EXPECT_NE(testing::slurp(json).find("\"stage\": \"fragment\""), std::string::npos) << testing::slurp(json);

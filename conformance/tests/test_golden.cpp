@@ -18,7 +18,8 @@ using testing::runCli;
 using testing::slurp;
 
 constexpr const char* kCommand = "build/bin/brdfgen golden --update golden";
-const std::string kUpdate = std::string("if the change is intended, regenerate with: ") + kCommand + " (docs/golden.md)";
+const std::string kUpdate =
+    std::string("if the change is intended, regenerate with: ") + kCommand + " (docs/golden.md)";
 
 TEST(Golden, CommittedFilesMatchTheGenerator) {
   const fs::path dir(BRDFGEN_GOLDEN_DIR);
@@ -50,8 +51,8 @@ TEST(Golden, NoStaleFiles) {
 
 TEST(Golden, TextIsWhatEmitWrites) {
   for (const GoldenFile& g : goldenFiles()) {
-    const auto r = runCli("emit --preset " + g.presetName + " --lang " + std::string(name(g.lang)) +
-                          " --precision " + std::string(name(g.precision)));
+    const auto r = runCli("emit --preset " + g.presetName + " --lang " + std::string(name(g.lang)) + " --precision " +
+                          std::string(name(g.precision)));
     EXPECT_EQ(r.status, 0) << g.name << ": " << r.err;
     EXPECT_EQ(r.out, goldenText(g)) << g.name;
   }

@@ -13,9 +13,9 @@
 #include <fstream>
 
 #include "conformance/tests/cli_runner.h"
-#include "model/error.h"
 #include "gen/io.h"
 #include "gen/scene.h"
+#include "model/error.h"
 
 namespace brdfgen {
 namespace {
@@ -28,9 +28,8 @@ using testing::runCli;
 class Hardening : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("brdfgen-hardening-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("brdfgen-hardening-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -117,9 +116,9 @@ TEST_F(Hardening, ASymlinkToAFifoOrToNothingIsRefused) {
 
 TEST_F(Hardening, ABadJsonPathFailsBeforeAnyWork) {
   fs::create_directories(path("report.json"));
-  const auto r = runCli("check --preset lecture --lang glsl --precision fp32 --backend cpu --vectors 10 --json " +
-                            path("report.json"),
-                        "timeout 60");
+  const auto r = runCli(
+      "check --preset lecture --lang glsl --precision fp32 --backend cpu --vectors 10 --json " + path("report.json"),
+      "timeout 60");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.out, "") << "the check ran before the output was refused";
   expectRefused("vectors --count 4 -o " + path("report.json"), "is a directory");
@@ -200,8 +199,8 @@ TEST(HardeningScene, ValuesOutsideFloat32AreLocated) {
 TEST_F(Hardening, DeeplyDottedKeysAreAnErrorNotACrash) {
   std::string key = "a";
   for (int i = 0; i < 50000; ++i) key += ".a";
-  write("deep.toml", std::string(kSceneHead) + "direction = [0, 0, -1]\ncolor = [1, 1, 1]\nintensity = 1\n" + key +
-                         " = 1\n");
+  write("deep.toml",
+        std::string(kSceneHead) + "direction = [0, 0, -1]\ncolor = [1, 1, 1]\nintensity = 1\n" + key + " = 1\n");
   const auto r = runCli("emit --scene " + path("deep.toml"), "timeout 60");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
@@ -261,8 +260,8 @@ bool diedOf(int status, int sig) { return WIFSIGNALED(status) && WTERMSIG(status
 
 TEST_F(Hardening, AnErrorInASetRenamesNothingAndLeavesNoTemporary) {
   OutputSet set;
-  set.add(path("p.txt"), "p\n");                  // staged first...
-  set.add(path("no-such-dir/q.txt"), "q\n");      // ...then this one is refused
+  set.add(path("p.txt"), "p\n");              // staged first...
+  set.add(path("no-such-dir/q.txt"), "q\n");  // ...then this one is refused
   EXPECT_THROW(set.commit(), UserError);
   EXPECT_EQ(entries(), std::vector<std::string>{});
 }
@@ -352,10 +351,11 @@ vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float met
 )");
 
   const auto start = std::chrono::steady_clock::now();
-  const auto r = runCli("check --preset lecture --lang glsl --precision fp32 --vectors 100000 --category random "
-                        "--timeout 2 --include " +
-                            path("spin.glsl"),
-                        "timeout 120");
+  const auto r = runCli(
+      "check --preset lecture --lang glsl --precision fp32 --vectors 100000 --category random "
+      "--timeout 2 --include " +
+          path("spin.glsl"),
+      "timeout 120");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.status == 2 && r.err.find("mesa-vulkan-drivers") != std::string::npos) GTEST_SKIP() << r.err;
   EXPECT_EQ(r.status, 1) << r.out << r.err;

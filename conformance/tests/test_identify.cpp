@@ -32,9 +32,11 @@ TEST_F(Identify, EveryPresetsOwnIncludeIsItsPreset) {
 }
 
 TEST_F(Identify, OneChangedAxisIsFound) {
-  const std::pair<const char*, const char*> changes[] = {
-      {"g", "smith-separable"}, {"ndf", "beckmann"}, {"fresnel", "schlick-sg"}, {"diffuse", "burley"},
-      {"split", "lecture"}};
+  const std::pair<const char*, const char*> changes[] = {{"g", "smith-separable"},
+                                                         {"ndf", "beckmann"},
+                                                         {"fresnel", "schlick-sg"},
+                                                         {"diffuse", "burley"},
+                                                         {"split", "lecture"}};
   for (const auto& [axis, value] : changes) {
     std::string text = presetKey("filament").str();
     const Axis a = *parseAxis(axis);

@@ -14,8 +14,8 @@
 #include "conformance/kernel.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
-#include "model/error.h"
 #include "gen/include_file.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen {
@@ -28,9 +28,8 @@ using testing::runCli;
 class IncludeFrontEnd : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("brdfgen-inc-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("brdfgen-inc-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -250,8 +249,7 @@ TEST_F(IncludeFrontEnd, DeclaredResourcesAreRejectedWithTheirLine) {
        "declares a buffer or uniform block 'extra'"},
       {"storage buffer", "layout(std430, binding = 3) buffer Scratch { float s[]; } scratch;\n", "scratch.s[0] * ",
        "declares a buffer or uniform block 'scratch'"},
-      {"push constant", "layout(push_constant) uniform MorePush { float k; } more;\n", "more.k * ",
-       "push constant"},
+      {"push constant", "layout(push_constant) uniform MorePush { float k; } more;\n", "more.k * ", "push constant"},
       {"sampler", "layout(binding = 4) uniform sampler2D brdf_lut;\n", "textureLod(brdf_lut, vec2(0.5), 0.0).r * ",
        "declares a uniform (sampler, image or texture) 'brdf_lut'"},
       {"shared memory", "shared float brdf_scratch[64];\n", "brdf_scratch[0] * ", "shared (workgroup) memory"},
@@ -278,7 +276,8 @@ TEST_F(IncludeFrontEnd, DeclaredResourcesAreRejectedWithTheirLine) {
   // main() of its own, and in HLSL a non-static global (a uniform in $Global) or an entry point
   std::string withMain = lecture() + "\nvoid main() {}\n";
   const std::string fm = write("main.glsl", withMain);
-  expectError(runCli(check(fm)), fm + ":" + std::to_string(lineOf(withMain, "void main")) + ": the include defines main()");
+  expectError(runCli(check(fm)),
+              fm + ":" + std::to_string(lineOf(withMain, "void main")) + ": the include defines main()");
   std::string h = lecture(Language::hlsl);
   const std::string hguard = "#define BRDF_DIRECT_INCLUDED\n";
   h.insert(h.find(hguard) + hguard.size(), "float brdf_gain;\n");
@@ -301,8 +300,8 @@ TEST_F(IncludeFrontEnd, GeneratedIncludesPassTheAbiCheck) {
         const std::string p(pr.name);
         SCOPED_TRACE(p + " " + std::string(name(lang)) + " " + std::string(name(prec)));
         const conformance::IncludeOrigin origin{p + ".inc", {}};
-        EXPECT_NO_THROW(conformance::buildCheckKernel(preset(p, lang, prec), lang, prec, conformance::Api::vulkan,
-                                                      p, &origin));
+        EXPECT_NO_THROW(
+            conformance::buildCheckKernel(preset(p, lang, prec), lang, prec, conformance::Api::vulkan, p, &origin));
       }
 }
 
@@ -344,16 +343,16 @@ TEST_F(IncludeFrontEnd, HlslHalfIntrinsicTypingIsExplained) {
 
 // A CI job written this way used to pass a constant BRDF: every run skipped, exit 0.
 TEST_F(IncludeFrontEnd, EverythingSkippedIsExitThree) {
-  const std::string constant = write(
-      "constant.glsl",
-      "vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float metalness, vec3 f0)"
-      " { return vec3(0.1); }\n");
+  const std::string constant =
+      write("constant.glsl",
+            "vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float metalness, vec3 f0)"
+            " { return vec3(0.1); }\n");
   // fp16 version of the same, so that the up-front compile passes
-  const std::string constant16 = write(
-      "constant16.glsl",
-      "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n"
-      "f16vec3 brdf_direct(f16vec3 n, f16vec3 v, f16vec3 l, f16vec3 albedo, float16_t roughness, float16_t "
-      "metalness, f16vec3 f0) { return f16vec3(0.1hf); }\n");
+  const std::string constant16 =
+      write("constant16.glsl",
+            "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n"
+            "f16vec3 brdf_direct(f16vec3 n, f16vec3 v, f16vec3 l, f16vec3 albedo, float16_t roughness, float16_t "
+            "metalness, f16vec3 f0) { return f16vec3(0.1hf); }\n");
   const auto r = runCli("check --include " + constant16 +
                         " --preset lecture --lang glsl --precision fp16 --backend opengl --vectors 64");
   EXPECT_EQ(r.status, 3) << r.out << r.err;
@@ -431,8 +430,10 @@ namespace {
 // The include fuzzer's glslang crash (fuzz/known-crashes/): brdfgen compiles a user's include
 // in a child process first, so the crash is one located line and exit 2, not a SIGSEGV.
 TEST(IncludeFrontEndCrash, AGlslangCrashIsALocatedErrorNotACrash) {
-  const std::string file = std::string(BRDFGEN_SOURCE_DIR) + "/fuzz/known-crashes/glslang-hlsl-acceptParameterDeclaration.hlsl";
-  const auto r = testing::runCli("check --include " + file + " --preset lecture --lang hlsl --precision fp32 --vectors 10");
+  const std::string file =
+      std::string(BRDFGEN_SOURCE_DIR) + "/fuzz/known-crashes/glslang-hlsl-acceptParameterDeclaration.hlsl";
+  const auto r =
+      testing::runCli("check --include " + file + " --preset lecture --lang hlsl --precision fp32 --vectors 10");
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("glslang crashed compiling this include"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("glslang-hlsl-acceptParameterDeclaration.hlsl"), std::string::npos) << r.err;

@@ -77,9 +77,9 @@ TEST_F(IncludeTrust, FresnelAtLdotHPasses) {
 // UE4's own code saturates |n.v| + 1e-5; the preset writes |n.v| + 1e-5. Equal wherever
 // |n.v| <= 1 - 1e-5, and within its interval above (on unit vectors, n.v <= 1).
 TEST_F(IncludeTrust, Ue4SaturatedAbsNdotVPasses) {
-  const auto inc = rewritten("ue4", Language::glsl, Precision::fp32,
-                             {{"real NdotV = abs(dot(n, v)) + (1e-05);",
-                               "real NdotV = saturate(abs(dot(n, v)) + (1e-05));"}});
+  const auto inc =
+      rewritten("ue4", Language::glsl, Precision::fp32,
+                {{"real NdotV = abs(dot(n, v)) + (1e-05);", "real NdotV = saturate(abs(dot(n, v)) + (1e-05));"}});
   const auto r = check("ue4", inc, Language::glsl, Precision::fp32);
   EXPECT_TRUE(r.passed()) << table(r);
 }
@@ -107,9 +107,9 @@ TEST_F(IncludeTrust, TextbookDAgainstFilamentMobilePasses) {
 TEST_F(IncludeTrust, HammonWrittenWithMixPassesInFp16) {
   for (Precision p : {Precision::fp32, Precision::fp16}) {
     if (p == Precision::fp16 && !fp16()) continue;
-    const auto inc = rewritten("filament-mobile", Language::glsl, p,
-                               {{"return 0.5 / (GGXV + GGXL);",
-                                 "return 0.5 / mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);"}});
+    const auto inc =
+        rewritten("filament-mobile", Language::glsl, p,
+                  {{"return 0.5 / (GGXV + GGXL);", "return 0.5 / mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);"}});
     const auto r = check("filament-mobile", inc, Language::glsl, p);
     EXPECT_TRUE(r.passed()) << name(p) << "\n" << table(r);
   }
@@ -120,10 +120,11 @@ TEST_F(IncludeTrust, HammonWrittenWithMixPassesInFp16) {
 // same function; on HDR albedo and f0 (the `huge` category, outside the contract) it may
 // overflow elsewhere, which is a robustness finding, not a conformance failure.
 TEST_F(IncludeTrust, AnotherMultiplicationOrderPassesOnTheContract) {
-  const auto inc = rewritten("lecture", Language::glsl, Precision::fp32,
-                             {{"real3 diffuse = DiffuseEnergyConserve(Fd, F, metalness);\n    return diffuse * albedo + spec;",
-                               "real3 diffuse = (1.0 - F) * albedo * NdotL * (1.0 - metalness);\n"
-                               "    return diffuse + spec;"}});
+  const auto inc =
+      rewritten("lecture", Language::glsl, Precision::fp32,
+                {{"real3 diffuse = DiffuseEnergyConserve(Fd, F, metalness);\n    return diffuse * albedo + spec;",
+                  "real3 diffuse = (1.0 - F) * albedo * NdotL * (1.0 - metalness);\n"
+                  "    return diffuse + spec;"}});
   const auto r = check("lecture", inc, Language::glsl, Precision::fp32);
   EXPECT_TRUE(r.passed()) << table(r);
   EXPECT_GT(r.stressTotal.vectors, 0u);

@@ -12,11 +12,11 @@
 #include <limits>
 #include <vector>
 
+#include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
 #include "model/brdf_direct.h"
 #include "model/format.h"
 #include "model/interval.h"
-#include "conformance/verdict.h"
-#include "conformance/vectors/vectors.h"
 #include "model/presets.h"
 #include "model/terms.h"
 
@@ -76,16 +76,32 @@ constexpr int kModes[] = {FE_TONEAREST, FE_TOWARDZERO, FE_UPWARD, FE_DOWNWARD};
 
 // The host's float arithmetic under the current rounding mode: volatile operands keep it
 // from constant folding, the volatile result from being moved past fesetround.
-float fadd(float a, float b) { volatile float x = a, y = b; volatile float r = x + y; return r; }
-float fsub(float a, float b) { volatile float x = a, y = b; volatile float r = x - y; return r; }
-float fmul(float a, float b) { volatile float x = a, y = b; volatile float r = x * y; return r; }
-float fdiv(float a, float b) { volatile float x = a, y = b; volatile float r = x / y; return r; }
+float fadd(float a, float b) {
+  volatile float x = a, y = b;
+  volatile float r = x + y;
+  return r;
+}
+float fsub(float a, float b) {
+  volatile float x = a, y = b;
+  volatile float r = x - y;
+  return r;
+}
+float fmul(float a, float b) {
+  volatile float x = a, y = b;
+  volatile float r = x * y;
+  return r;
+}
+float fdiv(float a, float b) {
+  volatile float x = a, y = b;
+  volatile float r = x / y;
+  return r;
+}
 
 // Deterministic float operands: random sign, exponent in [-60, 60] (no over/underflow
 // in + - * /), random significand, plus a share of hand-picked awkward values.
 float operand(uint64_t i, uint64_t stream) {
-  static const float special[] = {0.0f, 1.0f, -1.0f, 0.1f, 1e30f, 1e-30f, 3.0f, 0x1.fffffep-1f,
-                                  0x1.000002p+0f, 0x1p-24f, 0x1p+24f, 7.0f};
+  static const float special[] = {0.0f, 1.0f,           -1.0f,          0.1f,     1e30f,    1e-30f,
+                                  3.0f, 0x1.fffffep-1f, 0x1.000002p+0f, 0x1p-24f, 0x1p+24f, 7.0f};
   const uint64_t h = vectors::hash64(7, i, stream);
   if (h % 8 == 0) return special[(h >> 8) % std::size(special)];
   const int e = static_cast<int>((h >> 8) % 121) - 60;
@@ -141,9 +157,9 @@ TEST(Fp16Rounding, KnownValues) {
   EXPECT_EQ(roundDown(-1e6, h), -kInf);
   // the bottom: 2^-24 is the smallest subnormal, 2^-14 the smallest normal
   EXPECT_EQ(roundNearest(0x1p-24, h), 0x1p-24);
-  EXPECT_EQ(roundNearest(0x1p-25, h), 0.0);              // tie: 0 is even
+  EXPECT_EQ(roundNearest(0x1p-25, h), 0.0);  // tie: 0 is even
   EXPECT_EQ(roundNearest(0x1p-25 + 0x1p-40, h), 0x1p-24);
-  EXPECT_EQ(roundNearest(3 * 0x1p-25, h), 0x1p-23);      // tie: 2 * 2^-24 is even
+  EXPECT_EQ(roundNearest(3 * 0x1p-25, h), 0x1p-23);  // tie: 2 * 2^-24 is even
   EXPECT_EQ(roundNearest(-3 * 0x1p-25, h), -0x1p-23);
   EXPECT_EQ(roundDown(1.5 * 0x1p-24, h), 0x1p-24);
   EXPECT_EQ(roundUp(1.5 * 0x1p-24, h), 0x1p-23);
@@ -156,7 +172,7 @@ TEST(Fp16Rounding, KnownValues) {
   EXPECT_EQ(roundNearest(2049.0, h), 2048.0);
   EXPECT_EQ(roundNearest(2051.0, h), 2052.0);
   EXPECT_EQ(roundNearest(-2049.0, h), -2048.0);
-  EXPECT_EQ(roundNearest(1.0 - 0x1p-12, h), 1.0);           // tie at the binade edge: 1 is even
+  EXPECT_EQ(roundNearest(1.0 - 0x1p-12, h), 1.0);  // tie at the binade edge: 1 is even
   EXPECT_EQ(roundNearest(1.0 - 3 * 0x1p-13, h), 1.0 - 0x1p-11);
   // non-finite passes through
   EXPECT_EQ(roundNearest(kInf, h), kInf);
@@ -233,7 +249,7 @@ TEST(CorrectlyRounded, OneUlpBeyondTheNeighboursIsRejected) {
         RoundingMode m(FE_UPWARD);
         up = op == 0 ? fadd(a, b) : op == 1 ? fsub(a, b) : fmul(a, b);
       }
-      const Interval32 iv = op == 0 ? Interval32(a) + Interval32(b)
+      const Interval32 iv = op == 0   ? Interval32(a) + Interval32(b)
                             : op == 1 ? Interval32(a) - Interval32(b)
                                       : Interval32(a) * Interval32(b);
       const float below = std::nextafter(down, -INFINITY), above = std::nextafter(up, INFINITY);
@@ -342,7 +358,7 @@ TEST(FlushToZero, SubnormalsMayBeFlushedOrKept) {
   // normal results never admit zero
   EXPECT_FALSE((Interval32(1.0) * Interval32(1.0)).contains(0.0));
   EXPECT_FALSE((Interval32(0x1p-63) * Interval32(0x1p-63)).contains(0.0));  // 2^-126, normal
-  const Interval16 h = Interval16(0x1p-8) * Interval16(0x1p-8);              // 2^-16, fp16 subnormal
+  const Interval16 h = Interval16(0x1p-8) * Interval16(0x1p-8);             // 2^-16, fp16 subnormal
   EXPECT_TRUE(h.contains(0.0));
   EXPECT_TRUE(h.contains(0x1p-16));
 }
@@ -402,10 +418,10 @@ TEST(Dot, NanAndFlushToZeroWhereTheyCanHappen) {
 TEST(Transcendentals, ContainTheHostFloatFunctions) {
   for (uint64_t i = 0; i < 20000; ++i) {
     const double u = vectors::uniform01(3, i, 0), w = vectors::uniform01(3, i, 1);
-    const float x = static_cast<float>(-40.0 + 80.0 * u);          // exp2 / exp argument
+    const float x = static_cast<float>(-40.0 + 80.0 * u);                                    // exp2 / exp argument
     const float p = static_cast<float>(std::ldexp(1.0 + u, static_cast<int>(w * 60) - 30));  // positive
-    const float y = static_cast<float>(0.25 + 8.0 * w);            // pow exponent
-    const float q = static_cast<float>(0.25 + 3.75 * u);           // pow base
+    const float y = static_cast<float>(0.25 + 8.0 * w);                                      // pow exponent
+    const float q = static_cast<float>(0.25 + 3.75 * u);                                     // pow base
     ASSERT_TRUE(exp2(Interval32(x)).contains(std::exp2(x))) << std::hexfloat << x;
     ASSERT_TRUE(exp(Interval32(x * 0.5f)).contains(std::exp(x * 0.5f))) << std::hexfloat << x;
     ASSERT_TRUE(log2(Interval32(p)).contains(std::log2(p))) << std::hexfloat << p;

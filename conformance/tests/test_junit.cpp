@@ -33,7 +33,8 @@ fs::path scratch(const std::string& name) {
 // xmllint's verdict on the file: "" when it validates, else its messages.
 std::string schemaErrors(const fs::path& file) {
   const fs::path log = file.string() + ".xmllint";
-  const std::string cmd = "xmllint --noout --schema '" + kSchema + "' '" + file.string() + "' >'" + log.string() + "' 2>&1";
+  const std::string cmd =
+      "xmllint --noout --schema '" + kSchema + "' '" + file.string() + "' >'" + log.string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   const std::string out = slurp(log.string());
   fs::remove(log);
@@ -52,8 +53,10 @@ size_t countOf(const std::string& text, const std::string& what) {
 // Each <testsuite>'s tests/failures/errors/skipped attributes against its own cases, and the
 // root's against the sum. Returns "" or what is off.
 std::string countsMismatch(const std::string& xml) {
-  const std::regex suite(R"re(<testsuite name="[^"]*" id="\d+" package="[^"]*" tests="(\d+)" failures="(\d+)" errors="(\d+)" skipped="(\d+)")re");
-  const std::regex root(R"re(<testsuites name="[^"]*" tests="(\d+)" failures="(\d+)" errors="(\d+)" skipped="(\d+)")re");
+  const std::regex suite(
+      R"re(<testsuite name="[^"]*" id="\d+" package="[^"]*" tests="(\d+)" failures="(\d+)" errors="(\d+)" skipped="(\d+)")re");
+  const std::regex root(
+      R"re(<testsuites name="[^"]*" tests="(\d+)" failures="(\d+)" errors="(\d+)" skipped="(\d+)")re");
   size_t total[4] = {};
   size_t suites = 0;
   for (auto it = std::sregex_iterator(xml.begin(), xml.end(), suite); it != std::sregex_iterator(); ++it) {
@@ -63,7 +66,9 @@ std::string countsMismatch(const std::string& xml) {
     const size_t got[4] = {countOf(body, "<testcase "), countOf(body, "<failure "), countOf(body, "<error "),
                            countOf(body, "<skipped ")};
     for (int i = 0; i < 4; ++i) {
-      if (std::stoul((*it)[i + 1]) != got[i]) return "suite " + std::to_string(suites) + ": count " + std::to_string(i) + " says " + (*it)[i + 1].str() + ", has " + std::to_string(got[i]);
+      if (std::stoul((*it)[i + 1]) != got[i])
+        return "suite " + std::to_string(suites) + ": count " + std::to_string(i) + " says " + (*it)[i + 1].str() +
+               ", has " + std::to_string(got[i]);
       total[i] += got[i];
     }
   }
@@ -156,11 +161,13 @@ TEST(Junit, SweepAndCompileHaveACasePerKeyWithTheirFailures) {
   EXPECT_EQ(countOf(xml, "<error "), 1u);
   EXPECT_EQ(countOf(xml, "<skipped message=\"no shaderFloat16\"/>"), 3u);
   // The failure is on keys[1] in the glsl suite, named by its categories, with its vectors.
-  const size_t at = xml.find("name=\"" + keys[1].str() + "\">\n      <failure message=\"outside the tolerance: grazing (3 of 100)\"");
+  const size_t at =
+      xml.find("name=\"" + keys[1].str() + "\">\n      <failure message=\"outside the tolerance: grazing (3 of 100)\"");
   EXPECT_NE(at, std::string::npos) << xml;
   EXPECT_LT(at, xml.find("[hlsl, fp32, vulkan]"));
   EXPECT_NE(xml.find("<error message=\"kernel did not compile: &apos;x&apos; : undeclared\" type=\"could-not-run\">"),
-            std::string::npos) << xml;
+            std::string::npos)
+      << xml;
 
   conformance::CompileSummary s;
   s.failures = {{keys[0], {Language::hlsl, Precision::fp16}, "ERROR: 0:12: 'half' : undeclared"}};
@@ -223,8 +230,10 @@ TEST_F(JunitCli, CheckPassingAndFailingInclude) {
   inc.replace(inc.find(from), from.size(), "(1.0 + metalness)");
   const fs::path broken = scratch("broken.glsl");
   writeFileAtomically(broken.string(), inc);
-  r = runCli("check --include " + broken.string() + " --preset lecture --lang glsl --precision fp32 --vectors 2000 "
-             "--junit " + file.string());
+  r = runCli("check --include " + broken.string() +
+             " --preset lecture --lang glsl --precision fp32 --vectors 2000 "
+             "--junit " +
+             file.string());
   ASSERT_EQ(r.status, 1) << r.out << r.err;
   xml = slurp(file.string());
   EXPECT_EQ(schemaErrors(file), "") << xml;
@@ -236,8 +245,10 @@ TEST_F(JunitCli, CheckPassingAndFailingInclude) {
 TEST_F(JunitCli, SkippedPathsAcrossBackends) {
   // fp16 on --backend all: the GL path runs fp32 only, so it is a skip with that reason.
   const fs::path file = scratch("all.xml");
-  const auto r = runCli("check --backend all --preset lecture --precision fp16 --category grazing --vectors 0 "
-                        "--junit " + file.string());
+  const auto r = runCli(
+      "check --backend all --preset lecture --precision fp16 --category grazing --vectors 0 "
+      "--junit " +
+      file.string());
   ASSERT_LE(r.status, 1) << r.out << r.err;
   const std::string xml = slurp(file.string());
   EXPECT_EQ(schemaErrors(file), "") << xml;

@@ -4,8 +4,8 @@
 
 #include "conformance/tests/device_test.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <sstream>
 
@@ -13,9 +13,9 @@
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/kernel.h"
-#include "model/brdf_direct.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
+#include "model/brdf_direct.h"
 #include "model/error.h"
 #include "model/presets.h"
 
@@ -28,8 +28,9 @@ std::string lectureInclude(Language lang = Language::glsl, Precision p = Precisi
 
 TEST(LectureInclude, HasTheEntryPointAndGuardAndNothingEngineSpecific) {
   const std::string inc = lectureInclude();
-  EXPECT_NE(inc.find("vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float metalness, vec3 f0)"),
-            std::string::npos);
+  EXPECT_NE(
+      inc.find("vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float metalness, vec3 f0)"),
+      std::string::npos);
   EXPECT_NE(inc.find("#ifndef BRDF_DIRECT_INCLUDED"), std::string::npos);
   EXPECT_EQ(inc.find("#version"), std::string::npos);
   EXPECT_EQ(inc.find("binding"), std::string::npos);
@@ -62,7 +63,8 @@ TEST(LectureInclude, IsDeterministic) { EXPECT_EQ(lectureInclude(), lectureInclu
 TEST(LectureInclude, CompilesAndValidatesInEveryTarget) {
   for (Language lang : {Language::glsl, Language::hlsl})
     for (Precision p : {Precision::fp32, Precision::fp16}) {
-      const auto k = conformance::buildCheckKernel(lectureInclude(lang, p), lang, p, conformance::Api::vulkan, "lecture");
+      const auto k =
+          conformance::buildCheckKernel(lectureInclude(lang, p), lang, p, conformance::Api::vulkan, "lecture");
       EXPECT_GT(k.spirv.size(), 100u) << name(lang) << " " << name(p);
     }
 }
@@ -74,18 +76,20 @@ TEST(LectureInclude, CompilesIntoAFragmentShader) {
   glsl.stage = Stage::fragment;
   glsl.label = "engine.frag";
   glsl.includes["brdf.glsl"] = lectureInclude();
-  glsl.source = "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"brdf.glsl\"\n"
-                "layout(location = 0) in vec3 N; layout(location = 1) in vec3 V;\n"
-                "layout(location = 0) out vec4 color;\n"
-                "void main() { color = vec4(brdf_direct(normalize(N), normalize(V), vec3(0, 0, 1), vec3(0.5), 0.5, 0.0, vec3(0.04)), 1.0); }\n";
+  glsl.source =
+      "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"brdf.glsl\"\n"
+      "layout(location = 0) in vec3 N; layout(location = 1) in vec3 V;\n"
+      "layout(location = 0) out vec4 color;\n"
+      "void main() { color = vec4(brdf_direct(normalize(N), normalize(V), vec3(0, 0, 1), vec3(0.5), 0.5, 0.0, vec3(0.04)), 1.0); }\n";
   EXPECT_NO_THROW(compile(glsl));
   CompileRequest hlsl = glsl;
   hlsl.lang = Language::hlsl;
   hlsl.includes = {{"brdf.hlsl", lectureInclude(Language::hlsl)}};
-  hlsl.source = "#include \"brdf.hlsl\"\n"
-                "float4 main(float3 N : NORMAL, float3 V : TEXCOORD0) : SV_Target {\n"
-                "  return float4(brdf_direct(normalize(N), normalize(V), float3(0, 0, 1), float3(0.5, 0.5, 0.5), 0.5, 0.0,\n"
-                "                            float3(0.04, 0.04, 0.04)), 1.0); }\n";
+  hlsl.source =
+      "#include \"brdf.hlsl\"\n"
+      "float4 main(float3 N : NORMAL, float3 V : TEXCOORD0) : SV_Target {\n"
+      "  return float4(brdf_direct(normalize(N), normalize(V), float3(0, 0, 1), float3(0.5, 0.5, 0.5), 0.5, 0.0,\n"
+      "                            float3(0.04, 0.04, 0.04)), 1.0); }\n";
   EXPECT_NO_THROW(compile(hlsl));
 }
 
@@ -104,7 +108,10 @@ TEST(LectureReference, MatchesTheLectureLineByLine) {
   const double dts = NdotH * NdotH * (a2 - 1) + 1, D = a2 / (3.14159265358979 * dts * dts);
   // G_SchlickGGX(n, v) * G_SchlickGGX(n, l)
   const double k = std::pow(roughness + 1, 2) / 8.0;
-  auto G1 = [&](const double* x) { const double d = sat(dot(n, x)); return d / (d * (1 - k) + k); };
+  auto G1 = [&](const double* x) {
+    const double d = sat(dot(n, x));
+    return d / (d * (1 - k) + k);
+  };
   const double G = G1(v) * G1(l);
   const double VdotH = sat(dot(v, h));
   ref::Inputs<double> in;

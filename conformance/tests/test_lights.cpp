@@ -10,13 +10,13 @@
 #include <cmath>
 
 #include "conformance/backends/select.h"
-#include "model/brdf_shade.h"
-#include "model/interval.h"
 #include "conformance/scene_kernel.h"
-#include "model/error.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
 #include "gen/template_store.h"
+#include "model/brdf_shade.h"
+#include "model/error.h"
+#include "model/interval.h"
 
 namespace brdfgen {
 namespace {
@@ -26,10 +26,11 @@ using ref::Interval32;
 using ref::Vec3;
 
 TEST(LightReference, DistanceFalloffAtItsStiffPoints) {
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(0.0, 2.0), 1e4);         // d = 0: 1 / 1e-4, not 1 / 0
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(4.0, 2.0), 0.0);         // d = range: the window closes
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(9.0, 2.0), 0.0);         // beyond range
-  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Distance(1.0, 2.0), std::pow(1 - 1.0 / 16, 2), 1e-15);  // (1 - (1/2)^4)^2 / 1
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(0.0, 2.0), 1e4);  // d = 0: 1 / 1e-4, not 1 / 0
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(4.0, 2.0), 0.0);  // d = range: the window closes
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Distance(9.0, 2.0), 0.0);  // beyond range
+  EXPECT_NEAR(ref::Terms<double>{}.Falloff_Distance(1.0, 2.0), std::pow(1 - 1.0 / 16, 2),
+              1e-15);  // (1 - (1/2)^4)^2 / 1
   // Inverse square well inside the range.
   EXPECT_NEAR(ref::Terms<double>{}.Falloff_Distance(0.01, 100.0) * 0.01, 1.0, 1e-11);
   for (double d2 : {0.0, 1e-8, 1e-4, 4.0}) {
@@ -39,10 +40,10 @@ TEST(LightReference, DistanceFalloffAtItsStiffPoints) {
 }
 
 TEST(LightReference, SpotFalloffAtItsEdges) {
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.75, 0.9, 0.75), 0.0);  // outer edge
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.75, 0.9, 0.75), 0.0);   // outer edge
   EXPECT_NEAR(ref::Terms<double>{}.Falloff_Spot(0.9, 0.9, 0.75), 1.0, 1e-15);  // inner edge
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.5, 0.9, 0.75), 0.0);   // outside
-  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(1.0, 0.9, 0.75), 1.0);   // inside
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.5, 0.9, 0.75), 0.0);    // outside
+  EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(1.0, 0.9, 0.75), 1.0);    // inside
   // inner = outer: guarded like Filament, an edge 1/1024 wide in cosine, never 0 / 0.
   EXPECT_DOUBLE_EQ(ref::Terms<double>{}.Falloff_Spot(0.8, 0.8, 0.8), 0.0);
   EXPECT_NEAR(ref::Terms<double>{}.Falloff_Spot(0.8 + 1.0 / 2048, 0.8, 0.8), 0.25, 1e-12);
@@ -130,12 +131,14 @@ std::vector<Stiff> stiffCases() {
       {"spot: inner = outer, the point on the edge", off, dark, spotAt({3, 0, 4}, 0.8, 0.8)},
       {"spot: inner = outer = 1", off, dark, spotAt({0, 0, 4}, 1.0, 1.0)},
       {"spot at distance 0", off, dark, spotAt({0, 0, 0}, 0.9, 0.8)},
-      {"directional light grazing", [] {
+      {"directional light grazing",
+       [] {
          conformance::LightValues L;
          L.positionOrDirection = {-1, 0, 0};
          L.intensity = 3;
          return L;
-       }(), dark, darkSpot},
+       }(),
+       dark, darkSpot},
   };
 }
 
@@ -151,17 +154,18 @@ TEST_F(LightsOnDevice, StiffCasesAreFiniteAndWithinTheModel) {
       std::vector<float> records(cases.size() * S, 0.0f);
       for (size_t i = 0; i < cases.size(); ++i) {
         float* rec = &records[i * S];
-        rec[2] = 1;                 // n = +z
-        rec[3] = 0.6f, rec[5] = 0.8f;  // v
+        rec[2] = 1;                         // n = +z
+        rec[3] = 0.6f, rec[5] = 0.8f;       // v
         rec[9] = rec[10] = rec[11] = 0.5f;  // albedo; position = origin
-        rec[12] = 0.5f;             // roughness
-        rec[13] = 0.0f;             // metalness
+        rec[12] = 0.5f;                     // roughness
+        rec[13] = 0.0f;                     // metalness
         rec[14] = rec[15] = rec[16] = 0.04f;
         conformance::setLight(scene, rec, 0, cases[i].directional);
         conformance::setLight(scene, rec, 1, cases[i].point);
         conformance::setLight(scene, rec, 2, cases[i].spot);
         if (p == Precision::fp16)
-          for (int k : {3, 5, 12, 14, 15, 16}) rec[k] = static_cast<float>(ref::roundNearest(rec[k], ref::Format::fp16));
+          for (int k : {3, 5, 12, 14, 15, 16})
+            rec[k] = static_cast<float>(ref::roundNearest(rec[k], ref::Format::fp16));
       }
       for (bool specialize : {false, true}) {
         const SceneInclude inc = emitScene(scene, lang, p, specialize);
@@ -170,7 +174,8 @@ TEST_F(LightsOnDevice, StiffCasesAreFiniteAndWithinTheModel) {
           const auto j = conformance::judgeScene(scene, inc.key, p, &records[i * S], &out[i * 3]);
           const std::string where = std::string(cases[i].what) + " (" + std::string(name(lang)) + " " +
                                     std::string(name(p)) + (specialize ? ", specialized)" : ")");
-          EXPECT_FALSE(j.deviceNonFinite) << where << ": " << out[i * 3] << " " << out[i * 3 + 1] << " " << out[i * 3 + 2];
+          EXPECT_FALSE(j.deviceNonFinite)
+              << where << ": " << out[i * 3] << " " << out[i * 3 + 1] << " " << out[i * 3 + 2];
           EXPECT_FALSE(j.modelNonFinite) << where;
           EXPECT_NE(j.verdict, conformance::Verdict::fail)
               << where << ": device " << out[i * 3] << ", model " << j.reference[0] << " in [" << j.lo[0] << ", "

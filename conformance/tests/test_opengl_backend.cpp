@@ -116,8 +116,7 @@ TEST(OpenGLDevices, ListsLlvmpipe) {
       EXPECT_NE(d.apiVersion.find("(Core Profile)"), std::string::npos) << d.apiVersion;
     }
   }
-  if (!llvmpipe)
-    GTEST_SKIP() << "no llvmpipe among the GL devices (first: " << devices[0].name << ")";
+  if (!llvmpipe) GTEST_SKIP() << "no llvmpipe among the GL devices (first: " << devices[0].name << ")";
 }
 
 TEST_F(OpenGLBackend, SelectsByIndexAndName) {
@@ -141,8 +140,7 @@ TEST_F(OpenGLBackend, DoublesExactlyAndGrowsBuffers) {
 
 TEST_F(OpenGLBackend, CompileErrorIsOneLineWithLabel) {
   try {
-    backend_->load(kernel("#version 450\nlayout(local_size_x = 64) in;\nvoid main() { x = ; }\n",
-                          "broken_kernel"));
+    backend_->load(kernel("#version 450\nlayout(local_size_x = 64) in;\nvoid main() { x = ; }\n", "broken_kernel"));
     FAIL() << "expected a UserError";
   } catch (const UserError& e) {
     const std::string what = e.what();
@@ -174,7 +172,8 @@ layout(local_size_x = 64) in;
 layout(std430, binding = 1) writeonly buffer Outputs { float data[]; } outputs;
 layout(location = 0) uniform float count;
 void main() { outputs.data[gl_GlobalInvocationID.x] = count; }
-)", "float_count")),
+)",
+                                     "float_count")),
                UserError);
 }
 
@@ -219,8 +218,7 @@ TEST_F(OpenGLBackend, CoexistsWithVulkan) {
   info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
   info.pApplicationInfo = &app;
   VkInstance instance = VK_NULL_HANDLE;
-  if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS)
-    GTEST_SKIP() << "no Vulkan instance";
+  if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) GTEST_SKIP() << "no Vulkan instance";
   uint32_t n = 1;
   VkPhysicalDevice physical = VK_NULL_HANDLE;
   VkDevice device = VK_NULL_HANDLE;

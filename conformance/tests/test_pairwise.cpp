@@ -181,8 +181,8 @@ TEST(Pairwise, ScalesToALargeConstrainedSpace) {
   // At least 7 x 6 rows are needed (columns 0 and 1); greedy stays near that.
   EXPECT_GE(cover.rows.size(), 41u);
   EXPECT_LE(cover.rows.size(), 70u);
-  std::printf("pairwise on %zu synthetic tuples: %zu rows for %zu pairs (%.3f s)\n", s.rows.size(),
-              cover.rows.size(), cover.allowedPairs, seconds);
+  std::printf("pairwise on %zu synthetic tuples: %zu rows for %zu pairs (%.3f s)\n", s.rows.size(), cover.rows.size(),
+              cover.allowedPairs, seconds);
   RecordProperty("synthetic_rows", static_cast<int>(cover.rows.size()));
   RecordProperty("synthetic_seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 5.0);

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "conformance/verdict.h"
 #include "model/interval.h"
 #include "model/precision.h"
-#include "conformance/verdict.h"
 
 namespace brdfgen::ref {
 namespace {

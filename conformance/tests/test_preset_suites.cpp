@@ -42,8 +42,8 @@ void PrintTo(const Case& c, std::ostream* os) {
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
-  std::string n = info.param.preset + "_" + paths()[info.param.path].id + "_" + std::string(name(info.param.precision)) +
-                  "_" + info.param.category;
+  std::string n = info.param.preset + "_" + paths()[info.param.path].id + "_" +
+                  std::string(name(info.param.precision)) + "_" + info.param.category;
   for (char& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return n;
@@ -128,9 +128,9 @@ TEST_P(PresetSuite, CategoryPassesOnDevice) {
   ASSERT_NE(tally, nullptr);
   ASSERT_NE(stress, nullptr);
   EXPECT_GT(tally->vectors + stress->vectors, 0u);
-  EXPECT_EQ(tally->fail + stress->fail, 0u) << result->device.name << "\n"
-                                            << conformance::formatCheckTable(*result)
-                                            << conformance::formatFailures(*result);
+  EXPECT_EQ(tally->fail + stress->fail, 0u)
+      << result->device.name << "\n"
+      << conformance::formatCheckTable(*result) << conformance::formatFailures(*result);
   RecordProperty("vectors", std::to_string(tally->vectors));
   RecordProperty("warn", std::to_string(tally->warn));
   RecordProperty("model_non_finite", std::to_string(tally->modelNonFinite));

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-#include <cmath>
 #include <ostream>
+#include <sstream>
 #include <string>
 
 #include "conformance/backends/select.h"
@@ -19,8 +19,8 @@
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
-#include "model/error.h"
 #include "gen/pairwise.h"
+#include "model/error.h"
 #include "model/presets.h"
 
 namespace brdfgen {
@@ -42,8 +42,10 @@ PropertyTarget targetOf(const VariantKey& key, std::string label, Language lang 
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "the include has no '" << from << "'";
-  else text.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    ADD_FAILURE() << "the include has no '" << from << "'";
+  else
+    text.replace(at, from.size(), to);
   return text;
 }
 
@@ -104,8 +106,8 @@ std::vector<ClaimCase> claimCases() {
 }
 
 std::string claimCaseName(const ::testing::TestParamInfo<ClaimCase>& info) {
-  std::string n = info.param.name + "_" + std::string(name(info.param.lang)) + "_" +
-                  std::string(name(info.param.precision));
+  std::string n =
+      info.param.name + "_" + std::string(name(info.param.lang)) + "_" + std::string(name(info.param.precision));
   for (char& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return n;
@@ -128,8 +130,7 @@ TEST_P(ClaimedPropertiesOnDevice, Hold) {
   for (const auto& row : conformance::measureProperties(run, points)) {
     if (!row.claim.claimed) continue;
     ++claimed;
-    EXPECT_FALSE(row.failsClaim()) << c.key.str() << "\n  " << describe(row) << "\n  claimed because "
-                                   << row.claim.why;
+    EXPECT_FALSE(row.failsClaim()) << c.key.str() << "\n  " << describe(row) << "\n  claimed because " << row.claim.why;
     // fp32 must be able to decide every claim: an fp32 tolerance that lets a node be
     // anything would make the row pass without testing anything.
     if (c.precision == Precision::fp32) {
@@ -251,9 +252,9 @@ TEST_F(PropertiesOnDevice, CliMeasuresAnEnginesOwnInclude) {
   bool albedoFails = false;
   std::istringstream lines(bad.out);
   for (std::string line; std::getline(lines, line);)
-    albedoFails = albedoFails || (line.find("directional albedo") != std::string::npos &&
-                                  line.find("roughness 1, n.v 0.1") != std::string::npos &&
-                                  line.find("FAILS") != std::string::npos);
+    albedoFails = albedoFails ||
+                  (line.find("directional albedo") != std::string::npos &&
+                   line.find("roughness 1, n.v 0.1") != std::string::npos && line.find("FAILS") != std::string::npos);
   EXPECT_TRUE(albedoFails) << bad.out;
   for (const auto& f : files) std::remove(f.c_str());
 }

@@ -42,7 +42,9 @@ std::string withMistake(Precision p, const char* fromText, const char* toText) {
   return include.replace(at, from.size(), to);
 }
 
-std::string withFresnelExponent4(Precision p) { return withMistake(p, "pow(1.0 - VdotH, 5.0)", "pow(1.0 - VdotH, 4.0)"); }
+std::string withFresnelExponent4(Precision p) {
+  return withMistake(p, "pow(1.0 - VdotH, 5.0)", "pow(1.0 - VdotH, 4.0)");
+}
 
 class Render : public testing::SharedVulkanDeviceTest<> {
  protected:
@@ -72,7 +74,8 @@ class Render : public testing::SharedVulkanDeviceTest<> {
     for (int y = 0; y < shaded.radiance.height; ++y)
       for (int x = 0; x < shaded.radiance.width; ++x) {
         // the same ray-sphere in double: a pixel well inside/outside the disc must agree
-        const double qx = ((x + 0.5) - (x / cell) * cell) / cell * 2 - 1, qy = -(((y + 0.5) - (y / cell) * cell) / cell * 2 - 1);
+        const double qx = ((x + 0.5) - (x / cell) * cell) / cell * 2 - 1,
+                     qy = -(((y + 0.5) - (y / cell) * cell) / cell * 2 - 1);
         const double disc = 0.81 - qx * qx - qy * qy;
         const bool hit = shaded.hit[size_t(y) * shaded.radiance.width + x];
         if (std::fabs(disc) > 1e-3 && hit != (disc > 0)) ++g.geometryOff;
@@ -95,7 +98,9 @@ class Render : public testing::SharedVulkanDeviceTest<> {
         in.metalness = m.metalness;
         in = conformance::roundInput(in, format);  // as the shader received them
         const auto j = conformance::judge(plan, key, format, in, shaded.radiance.at(x, y));
-        (j.verdict == conformance::Verdict::pass ? g.pass : j.verdict == conformance::Verdict::warn ? g.warn : g.fail)++;
+        (j.verdict == conformance::Verdict::pass   ? g.pass
+         : j.verdict == conformance::Verdict::warn ? g.warn
+                                                   : g.fail)++;
       }
     return g;
   }
@@ -196,7 +201,8 @@ TEST_F(Render, ComparePicturesAreWrittenAndLinked) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string md = render::writeComparePictures(r, *backend_, dir.string(), 16);
-  for (const char* f : {"spheres-lecture", "spheres-gltf", "spheres-filament", "diff-lecture-vs-gltf", "diff-filament-vs-gltf"}) {
+  for (const char* f :
+       {"spheres-lecture", "spheres-gltf", "spheres-filament", "diff-lecture-vs-gltf", "diff-filament-vs-gltf"}) {
     EXPECT_TRUE(fs::exists(dir / (std::string(f) + ".png"))) << f;
     EXPECT_TRUE(fs::exists(dir / (std::string(f) + ".pfm"))) << f;
     EXPECT_NE(md.find(std::string("(") + f + ".png)"), std::string::npos) << md;
@@ -259,8 +265,8 @@ TEST(RenderCli, WritesEveryPictureAndRefusesBadInput) {
   // install); any other error of the render is a failure below.
   if (run.status == 2 && run.err.find("mesa-vulkan-drivers") != std::string::npos) GTEST_SKIP() << run.err;
   ASSERT_EQ(run.status, 0) << run.out << run.err;
-  for (const char* stem : {"filament-spheres", "filament-f0-chart", "filament-lobes", "filament-error-map",
-                           "filament-vs-gltf"})
+  for (const char* stem :
+       {"filament-spheres", "filament-f0-chart", "filament-lobes", "filament-error-map", "filament-vs-gltf"})
     for (const char* ext : {".png", ".pfm"}) EXPECT_TRUE(fs::exists(dir / (std::string(stem) + ext))) << stem << ext;
   // re-run: the float images are the same bytes
   const std::string first = testing::slurp((dir / "filament-spheres.pfm").string());

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "conformance/tests/cli_runner.h"
-#include "model/error.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
+#include "model/error.h"
 
 namespace brdfgen {
 namespace {
@@ -85,7 +85,8 @@ struct Bad {
 const Bad kBad[] = {
     {"unknown top-level key", "preset = \"lecture\"\nshininess = 3\n[[lights]]\ntype = \"directional\"\n",
      ":2: shininess: unknown key", "keys are: description, preset"},
-    {"unknown material key", "preset = \"lecture\"\n[material]\nmetalness = 0.0\nsheen = 0.5\n[[lights]]\ntype = \"point\"\n",
+    {"unknown material key",
+     "preset = \"lecture\"\n[material]\nmetalness = 0.0\nsheen = 0.5\n[[lights]]\ntype = \"point\"\n",
      ":4: material.sheen: unknown key", "metalness, roughness, f0, diffuse"},
     {"unknown light key", "preset = \"lecture\"\n[[lights]]\ntype = \"directional\"\nrange = 3.0\n",
      ":4: lights[0].range: unknown key for a directional light", "direction, color, intensity"},
@@ -97,7 +98,8 @@ const Bad kBad[] = {
      ":6: lights[0].intensity: expected a number, got a string", ""},
     {"wrong type: count", "preset = \"lecture\"\n[[lights]]\ntype = \"point\"\ncount = 2.5\n",
      ":4: lights[0].count: expected an integer, got a float", ""},
-    {"wrong type: direction", "preset = \"lecture\"\n[[lights]]\ntype = \"directional\"\ndirection = [0, -1]\n"
+    {"wrong type: direction",
+     "preset = \"lecture\"\n[[lights]]\ntype = \"directional\"\ndirection = [0, -1]\n"
      "color = [1, 1, 1]\nintensity = 1\n",
      ":4: lights[0].direction: expected an array of 3 numbers, got 2", ""},
     {"roughness min > max",
@@ -129,11 +131,13 @@ const Bad kBad[] = {
     {"no BRDF", "[[lights]]\ntype = \"point\"\n", ":1: preset: the scene names no BRDF", ""},
     {"unknown preset", "preset = \"unreal\"\n[[lights]]\ntype = \"point\"\n", ":1: preset: unknown preset 'unreal'",
      "presets are:"},
-    {"invalid variant", "variant = \"ndf=ggx\"\n[[lights]]\ntype = \"point\"\n", ":1: variant: variant key lacks axis", ""},
+    {"invalid variant", "variant = \"ndf=ggx\"\n[[lights]]\ntype = \"point\"\n", ":1: variant: variant key lacks axis",
+     ""},
     {"bad language", "preset = \"lecture\"\nlang = \"wgsl\"\n[[lights]]\ntype = \"point\"\n",
      ":2: lang: unknown language 'wgsl'", ""},
     {"TOML syntax", "preset = \"lecture\"\n[material\nmetalness = 0\n", ":2: syntax:", ""},
-    {"zero direction", "preset = \"lecture\"\n[[lights]]\ntype = \"directional\"\ndirection = [0, 0, 0]\n"
+    {"zero direction",
+     "preset = \"lecture\"\n[[lights]]\ntype = \"directional\"\ndirection = [0, 0, 0]\n"
      "color = [1, 1, 1]\nintensity = 1\n",
      ":4: lights[0].direction: must not be the zero vector", ""},
 };
@@ -152,9 +156,7 @@ TEST(SceneFile, BadInputIsLocated) {
   }
 }
 
-TEST(SceneFile, AMissingFileIsAUserError) {
-  EXPECT_THROW(loadScene("/nonexistent/scene.toml"), UserError);
-}
+TEST(SceneFile, AMissingFileIsAUserError) { EXPECT_THROW(loadScene("/nonexistent/scene.toml"), UserError); }
 
 // ---- the CLI -----------------------------------------------------------------------------
 class SceneCli : public ::testing::Test {
@@ -193,8 +195,8 @@ TEST_F(SceneCli, EveryBadSceneExitsTwoWithOneLocatedLineAndWritesNothing) {
 
 TEST_F(SceneCli, EmitsTheIncludeAndTheManifest) {
   const std::string out = (dir_ / "sun.glsl").string(), manifest = (dir_ / "sun.json").string();
-  const auto r = testing::runCli("emit --scene " + example("sun-dielectrics.toml") + " --lang hlsl --precision fp16 -o " +
-                                 out + " --manifest " + manifest);
+  const auto r = testing::runCli("emit --scene " + example("sun-dielectrics.toml") +
+                                 " --lang hlsl --precision fp16 -o " + out + " --manifest " + manifest);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string inc = testing::slurp(out);
   EXPECT_NE(inc.find("half3 brdf_shade("), std::string::npos);
@@ -218,8 +220,8 @@ TEST_F(SceneCli, EmitsTheIncludeAndTheManifest) {
 
 TEST_F(SceneCli, ManifestIntoAMissingDirectoryWritesNothing) {
   const std::string out = (dir_ / "sun.glsl").string();
-  const auto r = testing::runCli("emit --scene " + example("sun-dielectrics.toml") + " -o " + out +
-                                 " --manifest " + (dir_ / "no-such-dir" / "m.json").string());
+  const auto r = testing::runCli("emit --scene " + example("sun-dielectrics.toml") + " -o " + out + " --manifest " +
+                                 (dir_ / "no-such-dir" / "m.json").string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;

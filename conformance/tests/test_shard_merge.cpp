@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "conformance/tests/cli_runner.h"
 #include "cli/shard.h"
+#include "conformance/tests/cli_runner.h"
 #include "model/error.h"
 
 namespace brdfgen {
@@ -218,8 +218,10 @@ TEST(ShardMerge, CompileShardsMergeToo) {
 // projection that applies; both projections are printed, and they differ.
 TEST(PipelineCacheCli, AnEmptyAndAWarmCachePrintDifferentCorrectlyLabelledProjections) {
   const fs::path dir = scratchDir("cache");
-  const std::string args = "check --limit 5 --key-seed 1 --vectors 10 --category roughness-zero --category grazing "
-                           "--lang glsl --precision fp32 --pipeline-cache " + (dir / "c").string();
+  const std::string args =
+      "check --limit 5 --key-seed 1 --vectors 10 --category roughness-zero --category grazing "
+      "--lang glsl --precision fp32 --pipeline-cache " +
+      (dir / "c").string();
   auto projections = [](const std::string& out) {
     std::string lines;
     for (const char* which : {"cold pipelines", "warm pipelines"}) {
@@ -255,8 +257,10 @@ TEST(PipelineCacheCli, AnEmptyAndAWarmCachePrintDifferentCorrectlyLabelledProjec
   ASSERT_FALSE(cacheFile.empty()) << "the VkPipelineCache file is written to DIR";
   const std::string good = testing::slurp(cacheFile.string());
   ASSERT_GE(good.size(), 32u);
-  const std::string quick = "check --limit 1 --vectors 0 --category roughness-zero --lang glsl --precision fp32 "
-                            "--pipeline-cache " + (dir / "c").string();
+  const std::string quick =
+      "check --limit 1 --vectors 0 --category roughness-zero --lang glsl --precision fp32 "
+      "--pipeline-cache " +
+      (dir / "c").string();
   std::ofstream(cacheFile, std::ios::binary | std::ios::trunc) << "garbage";
   auto r = testing::runCli(quick);
   EXPECT_EQ(r.status, 0) << r.err;
@@ -269,7 +273,8 @@ TEST(PipelineCacheCli, AnEmptyAndAWarmCachePrintDifferentCorrectlyLabelledProjec
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("it is device"), std::string::npos) << r.err;
   EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
-  EXPECT_EQ(testing::slurp(cacheFile.string()).substr(0, 32), good.substr(0, 32)) << "rewritten with this device's header";
+  EXPECT_EQ(testing::slurp(cacheFile.string()).substr(0, 32), good.substr(0, 32))
+      << "rewritten with this device's header";
   EXPECT_EQ(testing::runCli("check --preset lecture --pipeline-cache " + dir.string()).status, 2)
       << "--pipeline-cache goes with --full/--limit";
   fs::remove_all(dir);

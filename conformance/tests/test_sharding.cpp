@@ -45,10 +45,10 @@ std::string slurp(const std::filesystem::path& p) {
 // Runs this binary with `args` in a clean GoogleTest environment (the parent's own shard
 // variables, output and filter settings removed), plus `shard` when given.
 int runSelf(const std::string& args, const std::string& shardEnv, const std::filesystem::path& out) {
-  const std::string cmd = "env -u GTEST_TOTAL_SHARDS -u GTEST_SHARD_INDEX -u GTEST_SHARD_STATUS_FILE -u GTEST_OUTPUT "
-                          "-u GTEST_FILTER -u GTEST_ALSO_RUN_DISABLED_TESTS -u GTEST_REPEAT " +
-                          std::string(kChildVar) + "=1 " + shardEnv + " '" + self() + "' " + args + " >'" +
-                          out.string() + "' 2>&1";
+  const std::string cmd =
+      "env -u GTEST_TOTAL_SHARDS -u GTEST_SHARD_INDEX -u GTEST_SHARD_STATUS_FILE -u GTEST_OUTPUT "
+      "-u GTEST_FILTER -u GTEST_ALSO_RUN_DISABLED_TESTS -u GTEST_REPEAT " +
+      std::string(kChildVar) + "=1 " + shardEnv + " '" + self() + "' " + args + " >'" + out.string() + "' 2>&1";
   return std::system(cmd.c_str());
 }
 

@@ -8,27 +8,25 @@
 #include "conformance/tests/device_test.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
-#include <nlohmann/json.hpp>
 
 #include "conformance/backends/select.h"
 #include "conformance/scene_kernel.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
-#include "model/error.h"
-#include "model/presets.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
+#include "model/error.h"
+#include "model/presets.h"
 
 namespace brdfgen {
 namespace {
 
 const char* kExamples[] = {"sun-dielectrics.toml", "indoor.toml", "metals-product.toml"};
 
-Scene example(const std::string& name) {
-  return loadScene(std::string(BRDFGEN_SOURCE_DIR) + "/docs/examples/" + name);
-}
+Scene example(const std::string& name) { return loadScene(std::string(BRDFGEN_SOURCE_DIR) + "/docs/examples/" + name); }
 
 struct Target {
   Language lang;
@@ -94,7 +92,8 @@ TEST(Specialize, SunDielectricsLeavesOutPointSpotAndTheMetalnessFactor) {
     EXPECT_TRUE(removedFor(inc, "the scene has no point or spot lights")) << t.str();
     EXPECT_TRUE(removedFor(inc, "material.metalness = 0")) << t.str();
     EXPECT_TRUE(removedFor(inc, "never acts")) << t.str();
-    EXPECT_TRUE(has(inc.emitted.text, "//   - point lights: lights/Light_Point.tmpl")) << t.str() << ": listed in the header";
+    EXPECT_TRUE(has(inc.emitted.text, "//   - point lights: lights/Light_Point.tmpl"))
+        << t.str() << ": listed in the header";
   }
 }
 
@@ -135,8 +134,8 @@ TEST(Specialize, TheUnspecializedSceneIncludeHasEveryLightType) {
   for (const Target& t : kTargets) {
     const auto inc = emitScene(scene, t.lang, t.precision, false);
     const std::string text = code(inc.emitted.text);
-    for (const char* f : {"brdf_Light_Directional(", "brdf_Light_Point(", "brdf_Light_Spot(", "struct brdf_Light",
-                          "BRDF_MAX_LIGHTS"})
+    for (const char* f :
+         {"brdf_Light_Directional(", "brdf_Light_Point(", "brdf_Light_Spot(", "struct brdf_Light", "BRDF_MAX_LIGHTS"})
       EXPECT_TRUE(has(text, f)) << t.str() << ": " << f;
     EXPECT_TRUE(hasMetalnessFactor(text)) << t.str();
     EXPECT_TRUE(inc.removed.empty());
@@ -173,10 +172,12 @@ TEST(Specialize, IsDeterministic) {
 }
 
 std::string sceneWith(const std::string& brdf, const std::string& material) {
-  return brdf + "\n[material]\n" + material + "\n[[lights]]\ntype = \"point\"\ncount = 2\n[[lights]]\ntype = \"directional\"\n";
+  return brdf + "\n[material]\n" + material +
+         "\n[[lights]]\ntype = \"point\"\ncount = 2\n[[lights]]\ntype = \"directional\"\n";
 }
 const std::string kLecture = "preset = \"lecture\"";
-std::string variant(const std::string& clamp, const std::string& split, const std::string& diffuse = "lambert-lecture") {
+std::string variant(const std::string& clamp, const std::string& split,
+                    const std::string& diffuse = "lambert-lecture") {
   return "variant = \"ndf=ggx,remap=squared,clamp=" + clamp +
          ",g=schlick-ggx-direct,denom=max-ndotv-ndotl,ndotv=saturate,fresnel=schlick,f90=one,diffuse=" + diffuse +
          ",split=" + split + "\"";
@@ -260,12 +261,14 @@ TEST(Specialize, TheDocumentedInterfaceCompilesInAFragmentShader) {
     glsl.label = "indoor.frag";
     glsl.includes["brdf.glsl"] = emitScene(scene, Language::glsl, p, true).emitted.text;
     const std::string r = p == Precision::fp16 ? "float16_t" : "float", r3 = p == Precision::fp16 ? "f16vec3" : "vec3";
-    glsl.source = "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"brdf.glsl\"\n"
-                  "layout(std140, binding = 0) uniform Lights { brdf_Light pointLights[3]; } lights;\n"
-                  "layout(location = 0) in vec3 N; layout(location = 1) in vec3 V; layout(location = 2) in vec3 P;\n"
-                  "layout(location = 0) out vec4 color;\n"
-                  "void main() { color = vec4(vec3(brdf_shade(" + r3 + "(normalize(N)), " + r3 + "(normalize(V)), P, " + r3 +
-                  "(0.5), " + r + "(0.5), " + r + "(0.0), " + r3 + "(0.04), lights.pointLights)), 1.0); }\n";
+    glsl.source =
+        "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include \"brdf.glsl\"\n"
+        "layout(std140, binding = 0) uniform Lights { brdf_Light pointLights[3]; } lights;\n"
+        "layout(location = 0) in vec3 N; layout(location = 1) in vec3 V; layout(location = 2) in vec3 P;\n"
+        "layout(location = 0) out vec4 color;\n"
+        "void main() { color = vec4(vec3(brdf_shade(" +
+        r3 + "(normalize(N)), " + r3 + "(normalize(V)), P, " + r3 + "(0.5), " + r + "(0.5), " + r + "(0.0), " + r3 +
+        "(0.04), lights.pointLights)), 1.0); }\n";
     EXPECT_NO_THROW(compile(glsl)) << name(p);
     CompileRequest hlsl;
     hlsl.lang = Language::hlsl;
@@ -273,10 +276,12 @@ TEST(Specialize, TheDocumentedInterfaceCompilesInAFragmentShader) {
     hlsl.label = "indoor.hlsl";
     hlsl.includes["brdf.hlsl"] = emitScene(scene, Language::hlsl, p, true).emitted.text;
     const std::string h = p == Precision::fp16 ? "half" : "float";
-    hlsl.source = "#include \"brdf.hlsl\"\ncbuffer Lights : register(b0) { brdf_Light pointLights[3]; };\n"
-                  "float4 main(float3 N : NORMAL, float3 V : TEXCOORD0, float3 P : TEXCOORD1) : SV_Target {\n"
-                  "  return float4((float3)brdf_shade((" + h + "3)normalize(N), (" + h + "3)normalize(V), P, (" + h +
-                  "3)0.5, (" + h + ")0.5, (" + h + ")0.0, (" + h + "3)0.04, pointLights), 1.0);\n}\n";
+    hlsl.source =
+        "#include \"brdf.hlsl\"\ncbuffer Lights : register(b0) { brdf_Light pointLights[3]; };\n"
+        "float4 main(float3 N : NORMAL, float3 V : TEXCOORD0, float3 P : TEXCOORD1) : SV_Target {\n"
+        "  return float4((float3)brdf_shade((" +
+        h + "3)normalize(N), (" + h + "3)normalize(V), P, (" + h + "3)0.5, (" + h + ")0.5, (" + h + ")0.0, (" + h +
+        "3)0.04, pointLights), 1.0);\n}\n";
     EXPECT_NO_THROW(compile(hlsl)) << name(p);
   }
 }
@@ -288,10 +293,11 @@ TEST(Specialize, FewerInstructionsInEveryTarget) {
     for (const Target& t : kTargets) {
       const auto generic = conformance::sceneKernelCost(scene, emitScene(scene, t.lang, t.precision, false));
       const auto special = conformance::sceneKernelCost(scene, emitScene(scene, t.lang, t.precision, true));
-      std::printf("[ cost     ] %-22s %s  instructions %4d -> %4d  (arithmetic %3d -> %3d, transcendental %2d -> %2d, "
-                  "branch %2d -> %2d)\n",
-                  file, t.str().c_str(), generic.total, special.total, generic.arithmetic, special.arithmetic,
-                  generic.transcendental, special.transcendental, generic.branch, special.branch);
+      std::printf(
+          "[ cost     ] %-22s %s  instructions %4d -> %4d  (arithmetic %3d -> %3d, transcendental %2d -> %2d, "
+          "branch %2d -> %2d)\n",
+          file, t.str().c_str(), generic.total, special.total, generic.arithmetic, special.arithmetic,
+          generic.transcendental, special.transcendental, generic.branch, special.branch);
       EXPECT_LT(special.total, generic.total) << file << " " << t.str();
       EXPECT_LE(special.arithmetic, generic.arithmetic) << file << " " << t.str();
     }
@@ -337,11 +343,12 @@ TEST_F(SpecializeOnDevice, SameResultsOnTheScenesDomain) {
                         << b[i * 3 + 1] << " " << b[i * 3 + 2] << ", model " << js.reference[0] << " in [" << js.lo[0]
                         << ", " << js.hi[0] << "]";
       }
-      std::printf("[ agree    ] %-22s %s  %llu/%llu bit-identical, specialized: %llu warn, %llu fail, max rel error "
-                  "%.3g; unspecialized: %llu fail%s\n",
-                  file, t.str().c_str(), (unsigned long long)identical, (unsigned long long)kRecords,
-                  (unsigned long long)warn, (unsigned long long)specialFail, maxRel, (unsigned long long)genericFail,
-                  special.exact() ? " (every removal exact)" : "");
+      std::printf(
+          "[ agree    ] %-22s %s  %llu/%llu bit-identical, specialized: %llu warn, %llu fail, max rel error "
+          "%.3g; unspecialized: %llu fail%s\n",
+          file, t.str().c_str(), (unsigned long long)identical, (unsigned long long)kRecords, (unsigned long long)warn,
+          (unsigned long long)specialFail, maxRel, (unsigned long long)genericFail,
+          special.exact() ? " (every removal exact)" : "");
       EXPECT_EQ(specialFail, 0u) << file << " " << t.str();
       EXPECT_EQ(genericFail, 0u) << file << " " << t.str();
       EXPECT_EQ(nonFinite, 0u) << file << " " << t.str();
@@ -410,8 +417,8 @@ TEST_F(SpecializeOnDevice, RunTimeSideBySide) {
       const auto timing = conformance::timeScene(*backend_, scene, emitScene(scene, t.lang, t.precision, false),
                                                  emitScene(scene, t.lang, t.precision, true), 1 << 16, 5, 5);
       if (timing.generic.empty()) GTEST_SKIP() << "the device cannot time";
-      std::printf("[ time     ] %-22s %s  65536 shading points: %8.1f us -> %8.1f us (x%.2f)\n", file,
-                  t.str().c_str(), timing.genericMedian / 1e3, timing.specializedMedian / 1e3,
+      std::printf("[ time     ] %-22s %s  65536 shading points: %8.1f us -> %8.1f us (x%.2f)\n", file, t.str().c_str(),
+                  timing.genericMedian / 1e3, timing.specializedMedian / 1e3,
                   timing.genericMedian / timing.specializedMedian);
       EXPECT_GT(timing.specializedMedian, 0);
     }

@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "gen/emitter.h"
-#include "model/error.h"
-#include "model/presets.h"
 #include "gen/scene.h"
 #include "gen/sections.h"
 #include "gen/specialize/evaluator.h"
 #include "gen/specialize/expr.h"
 #include "gen/specialize/lights.h"
 #include "gen/specialize/material.h"
+#include "model/error.h"
+#include "model/presets.h"
 #include "model/syntax.h"
 #include "model/terms.h"
 

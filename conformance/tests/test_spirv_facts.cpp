@@ -75,9 +75,7 @@ TEST(SpirvFacts, LocalSizeIdReadsItsConstant) {
   EXPECT_EQ(*f.localSizeX, 16u);
 }
 
-TEST(SpirvFacts, NoLocalSizeIsUnknownNotZero) {
-  EXPECT_FALSE(computeKernelFacts(assemble(""), "k").localSizeX);
-}
+TEST(SpirvFacts, NoLocalSizeIsUnknownNotZero) { EXPECT_FALSE(computeKernelFacts(assemble(""), "k").localSizeX); }
 
 std::string pushBlock(int members) {
   std::string m;
@@ -101,8 +99,7 @@ TEST(SpirvFacts, AThreeMemberStructThatIsNotPushedIsNotBase) {
 }
 
 TEST(SpirvFacts, AnInvalidModuleIsAnErrorNamingTheKernel) {
-  for (std::vector<uint32_t> words : {std::vector<uint32_t>{1, 2, 3, 4, 5, 6}, std::vector<uint32_t>{},
-                                      [] {
+  for (std::vector<uint32_t> words : {std::vector<uint32_t>{1, 2, 3, 4, 5, 6}, std::vector<uint32_t>{}, [] {
                                         auto w = assemble("OpExecutionMode %main LocalSize 64 1 1");
                                         w.back() = (3u << 16) | w.back();  // OpFunctionEnd runs past the end
                                         return w;

@@ -2,8 +2,8 @@
 // term template is reachable from a valid key, every axis value has rows, G and V come in
 // pairs, each value compiles in every target, and a few reference terms are checked
 // against closed forms they must satisfy.
-#include <algorithm>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <unistd.h>
 
@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "conformance/kernel.h"
-#include "model/brdf_direct.h"
 #include "gen/emitter.h"
+#include "gen/template_store.h"
+#include "model/brdf_direct.h"
 #include "model/error.h"
 #include "model/presets.h"
-#include "gen/template_store.h"
 #include "model/terms.h"
 #include "model/variant_key.h"
 
@@ -44,7 +44,8 @@ std::set<std::string> termFamilies() {
 
 VariantKey keyFrom(const std::map<std::string, std::string>& items) {
   std::string text;
-  for (const auto& a : axes()) text += (text.empty() ? "" : ",") + std::string(a.name) + "=" + items.at(std::string(a.name));
+  for (const auto& a : axes())
+    text += (text.empty() ? "" : ",") + std::string(a.name) + "=" + items.at(std::string(a.name));
   return VariantKey::parse(text);
 }
 
@@ -101,10 +102,10 @@ TEST(TermsCoverage, EveryAxisValueOfTheCatalogueIsInTheTable) {
 TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
   // The slots each axis is responsible for (none for the values that compute nothing).
   const std::map<Axis, std::set<Slot>> owns = {
-      {Axis::ndotv, {Slot::NdotV}}, {Axis::clamp, {Slot::r, Slot::a2}}, {Axis::remap, {Slot::alpha}},
-      {Axis::ndf, {Slot::D}},       {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
-      {Axis::g, {Slot::G, Slot::V}}, {Axis::denom, {Slot::spec}},       {Axis::diffuse, {Slot::Fd}},
-      {Axis::split, {Slot::diffuse}}, {Axis::dclamp, {Slot::D}},        {Axis::vclamp, {Slot::V}},
+      {Axis::ndotv, {Slot::NdotV}},   {Axis::clamp, {Slot::r, Slot::a2}}, {Axis::remap, {Slot::alpha}},
+      {Axis::ndf, {Slot::D}},         {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
+      {Axis::g, {Slot::G, Slot::V}},  {Axis::denom, {Slot::spec}},        {Axis::diffuse, {Slot::Fd}},
+      {Axis::split, {Slot::diffuse}}, {Axis::dclamp, {Slot::D}},          {Axis::vclamp, {Slot::V}},
   };
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
@@ -125,8 +126,8 @@ TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
         }
       }
       EXPECT_GE(rows, 1u) << a.name << "=" << v;
-      if (v == "none" && (a.axis == Axis::diffuse || a.axis == Axis::split || a.axis == Axis::dclamp ||
-                          a.axis == Axis::vclamp))
+      if (v == "none" &&
+          (a.axis == Axis::diffuse || a.axis == Axis::split || a.axis == Axis::dclamp || a.axis == Axis::vclamp))
         EXPECT_TRUE(slots.empty()) << a.name << "=none computes nothing";
       else
         EXPECT_EQ(slots, owns.at(a.axis)) << a.name << "=" << v;
@@ -277,7 +278,8 @@ TEST(TermsCoverage, EveryPresetCompilesInEveryTarget) {
   for (const Preset& preset : presets())
     for (Language lang : {Language::glsl, Language::hlsl})
       for (Precision p : {Precision::fp32, Precision::fp16}) {
-        const std::string what = std::string(preset.name) + " [" + std::string(name(lang)) + ", " + std::string(name(p)) + "]";
+        const std::string what =
+            std::string(preset.name) + " [" + std::string(name(lang)) + ", " + std::string(name(p)) + "]";
         const std::string inc = emitInclude(presetKey(preset.name), {lang, p, std::string(preset.name)}).text;
         EXPECT_NO_THROW(conformance::buildCheckKernel(inc, lang, p, conformance::Api::vulkan, what)) << what;
       }
@@ -314,7 +316,8 @@ TEST(TermsReference, EveryVRowIsItsGRowOverFourNdotVNdotL) {
           const auto in = inputs(tv, tl, 2.0, r);
           const auto a = ref::brdf_direct(planFor(vis), vis, in);
           const auto b = ref::brdf_direct(planFor(gForm), gForm, in);
-          EXPECT_NEAR(a.x, b.x, 1e-12 * std::fmax(1.0, std::fabs(b.x))) << g << " tv=" << tv << " tl=" << tl << " r=" << r;
+          EXPECT_NEAR(a.x, b.x, 1e-12 * std::fmax(1.0, std::fabs(b.x)))
+              << g << " tv=" << tv << " tl=" << tl << " r=" << r;
           EXPECT_NEAR(a.z, b.z, 1e-12 * std::fmax(1.0, std::fabs(b.z))) << g;
         }
   }
@@ -341,12 +344,14 @@ TEST(TermsReference, EveryNdfIsNormalized) {
                 }),
                 1.0, 1e-3)
         << alpha;
-    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_Beckmann(c, a2); }), 1.0, 1e-3) << alpha;
-    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_BlinnPhong(c, a2); }), 1.0, 1e-3) << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_Beckmann(c, a2); }), 1.0, 1e-3)
+        << alpha;
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_BlinnPhong(c, a2); }), 1.0, 1e-3)
+        << alpha;
     // The Lagrange form is GGX itself.
     for (double c : {0.1, 0.5, 0.9, 0.999})
-      EXPECT_NEAR(ref::Terms<double>{}.D_GGXLagrange(n, ref::Vec3<double>(std::sqrt(1 - c * c), 0, c), c, alpha), ref::Terms<double>{}.D_GGX(c, a2),
-                  1e-9 * ref::Terms<double>{}.D_GGX(c, a2));
+      EXPECT_NEAR(ref::Terms<double>{}.D_GGXLagrange(n, ref::Vec3<double>(std::sqrt(1 - c * c), 0, c), c, alpha),
+                  ref::Terms<double>{}.D_GGX(c, a2), 1e-9 * ref::Terms<double>{}.D_GGX(c, a2));
   }
 }
 
@@ -373,7 +378,8 @@ TEST(TermsReference, DielectricExactMatchesTheTextbookForm) {
 TEST(TermsReference, SchlickFitsAgree) {
   const ref::Vec3<double> f0(0.04, 0.04, 0.04);
   for (double c = 0.0; c <= 1.0; c += 0.05) {
-    const double schlick = ref::Terms<double>{}.F_Schlick(c, f0, 1.0).x, sg = ref::Terms<double>{}.F_SchlickSG(c, f0, 1.0).x;
+    const double schlick = ref::Terms<double>{}.F_Schlick(c, f0, 1.0).x,
+                 sg = ref::Terms<double>{}.F_SchlickSG(c, f0, 1.0).x;
     EXPECT_NEAR(sg, schlick, 0.01) << c;
   }
   EXPECT_DOUBLE_EQ(ref::Terms<double>{}.F90_FromF0(ref::Vec3<double>(0.04, 0.04, 0.04)), 1.0);
@@ -388,7 +394,8 @@ TEST(TermsReference, DiffuseLobesReduceToLambert) {
       EXPECT_NEAR(ref::Terms<double>{}.Fd_OrenNayar(0.3, nv, nl, 0.0), ref::Terms<double>{}.Fd_Lambert(nl), 1e-12);
     }
   // Burley at normal incidence and view is Lambert for any roughness (fd90 does not enter).
-  for (double r : {0.0, 0.5, 1.0}) EXPECT_NEAR(ref::Terms<double>{}.Fd_Burley(1.0, 1.0, 1.0, r), ref::Terms<double>{}.Fd_Lambert(1.0), 1e-12);
+  for (double r : {0.0, 0.5, 1.0})
+    EXPECT_NEAR(ref::Terms<double>{}.Fd_Burley(1.0, 1.0, 1.0, r), ref::Terms<double>{}.Fd_Lambert(1.0), 1e-12);
   // The lecture's Lambert lacks the 1/pi.
   EXPECT_NEAR(ref::Terms<double>{}.Fd_LambertLecture(0.5), M_PI * ref::Terms<double>{}.Fd_Lambert(0.5), 1e-12);
 }
@@ -473,14 +480,17 @@ int main() {
   auto run = [](const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); };
   const std::string d = dir.string();
   ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
-                "/generated/model/terms.inc -P " + d + "/model/reference_terms.cmake"), 0);
+                "/generated/model/terms.inc -P " + d + "/model/reference_terms.cmake"),
+            0);
   ASSERT_EQ(run(std::string(BRDFGEN_CMAKE) + " -DDIR=" + d + "/templates -DOUT=" + d +
-                "/generated/templates_embedded.cpp -P " + d + "/gen/embed_templates.cmake"), 0);
+                "/generated/templates_embedded.cpp -P " + d + "/gen/embed_templates.cmake"),
+            0);
   // The translation units that read terms.def or the templates, compiled in parallel.
   std::string compile = "cd " + d + " && (", link = std::string(BRDFGEN_CXX) + " -o probe";
   int unit = 0;
-  for (const char* f : {"probe.cpp", "model/terms.cpp", "model/variant_key.cpp", "model/syntax.cpp", "gen/emitter.cpp",
-                        "gen/sections.cpp", "model/presets.cpp", "model/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
+  for (const char* f :
+       {"probe.cpp", "model/terms.cpp", "model/variant_key.cpp", "model/syntax.cpp", "gen/emitter.cpp",
+        "gen/sections.cpp", "model/presets.cpp", "model/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
     const std::string object = "unit" + std::to_string(unit++) + ".o";
     compile += std::string(BRDFGEN_CXX) + " -std=c++20 -O0 -g0 -I. -Igenerated -c " + f + " -o " + object + " & ";
     link += " " + object;

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/format.h"
 #include "gen/emitter.h"
 #include "model/error.h"
+#include "model/format.h"
 #include "model/presets.h"
 #include "model/terms.h"
 #include "model/variant_key.h"

@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "model/format.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/vectors/vectors.h"
 #include "conformance/verdict.h"
+#include "model/format.h"
 
 namespace brdfgen::vectors {
 namespace {

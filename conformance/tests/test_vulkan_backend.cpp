@@ -37,8 +37,7 @@ std::vector<uint32_t> compileCompute(const std::string& source) {
     throw std::runtime_error(std::string("glslang: ") + shader.getInfoLog());
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(messages))
-    throw std::runtime_error(std::string("glslang: ") + program.getInfoLog());
+  if (!program.link(messages)) throw std::runtime_error(std::string("glslang: ") + program.getInfoLog());
   std::vector<uint32_t> spirv;
   glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), spirv);
   return spirv;
@@ -63,8 +62,7 @@ const std::string kNoBase = "uint count; uint seed;";
 
 // out[i] = in[i] * 2 + seed
 std::string doubling(uint32_t localSize, const std::string& push = kWithBase) {
-  const std::string index =
-      push == kWithBase ? "gl_GlobalInvocationID.x + pc.base" : "gl_GlobalInvocationID.x";
+  const std::string index = push == kWithBase ? "gl_GlobalInvocationID.x + pc.base" : "gl_GlobalInvocationID.x";
   return kernelSource(localSize, push,
                       "  uint i = " + index +
                           ";\n"
@@ -72,8 +70,7 @@ std::string doubling(uint32_t localSize, const std::string& push = kWithBase) {
                           "  outputs.data[i] = inputs.data[i] * 2.0 + float(pc.seed);");
 }
 
-KernelSource kernel(const std::string& glsl, uint32_t localSize, const std::string& label,
-                    bool fp16 = false) {
+KernelSource kernel(const std::string& glsl, uint32_t localSize, const std::string& label, bool fp16 = false) {
   KernelSource k;
   k.spirv = compileCompute(glsl);
   k.localSizeX = localSize;
@@ -122,8 +119,7 @@ TEST(VulkanDevices, ListsLavapipe) {
     EXPECT_EQ(devices[i].index, i);
     EXPECT_FALSE(devices[i].name.empty());
     EXPECT_FALSE(devices[i].type.empty());
-    EXPECT_EQ(std::count(devices[i].apiVersion.begin(), devices[i].apiVersion.end(), '.'), 2)
-        << devices[i].apiVersion;
+    EXPECT_EQ(std::count(devices[i].apiVersion.begin(), devices[i].apiVersion.end(), '.'), 2) << devices[i].apiVersion;
     if (devices[i].driver == "llvmpipe") lavapipe = &devices[i];
   }
   if (!lavapipe) GTEST_SKIP() << "lavapipe (mesa-vulkan-drivers) is not installed";
@@ -188,15 +184,14 @@ TEST_F(VulkanBackendTest, Fp16ArithmeticIsReally16Bit) {
   if (!backend_->device().shaderFloat16)
     GTEST_SKIP() << "device '" << backend_->device().name << "' reports no shaderFloat16";
   // Inputs come from the buffer so the compiler cannot fold the sums in fp32.
-  const std::string glsl =
-      kernelSource(1, kNoBase,
-                   "  if (gl_GlobalInvocationID.x != 0) return;\n"
-                   "  float16_t one = float16_t(inputs.data[0]);\n"
-                   "  float16_t quarterUlp = float16_t(inputs.data[1]);\n"
-                   "  outputs.data[0] = float(one + quarterUlp);\n"
-                   "  outputs.data[1] = float(float16_t(inputs.data[2]));\n"
-                   "  outputs.data[2] = inputs.data[0] + inputs.data[1];",
-                   "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n");
+  const std::string glsl = kernelSource(1, kNoBase,
+                                        "  if (gl_GlobalInvocationID.x != 0) return;\n"
+                                        "  float16_t one = float16_t(inputs.data[0]);\n"
+                                        "  float16_t quarterUlp = float16_t(inputs.data[1]);\n"
+                                        "  outputs.data[0] = float(one + quarterUlp);\n"
+                                        "  outputs.data[1] = float(float16_t(inputs.data[2]));\n"
+                                        "  outputs.data[2] = inputs.data[0] + inputs.data[1];",
+                                        "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n");
   auto program = backend_->load(kernel(glsl, 1, "fp16", /*fp16=*/true));
   const std::vector<float> in = {1.0f, 1.0f / 4096.0f, 0.1f};
   std::vector<float> out(3, -1.0f);
@@ -207,13 +202,12 @@ TEST_F(VulkanBackendTest, Fp16ArithmeticIsReally16Bit) {
 }
 
 TEST_F(VulkanBackendTest, TimeReturnsOnePositiveValuePerRepeat) {
-  const std::string glsl =
-      kernelSource(64, kWithBase,
-                   "  uint i = gl_GlobalInvocationID.x + pc.base;\n"
-                   "  if (i >= pc.count) return;\n"
-                   "  uint h = i ^ pc.seed;\n"
-                   "  for (int k = 0; k < 64; ++k) h = h * 1664525u + 1013904223u;\n"
-                   "  outputs.data[i] = float(h & 0xffffu);");
+  const std::string glsl = kernelSource(64, kWithBase,
+                                        "  uint i = gl_GlobalInvocationID.x + pc.base;\n"
+                                        "  if (i >= pc.count) return;\n"
+                                        "  uint h = i ^ pc.seed;\n"
+                                        "  for (int k = 0; k < 64; ++k) h = h * 1664525u + 1013904223u;\n"
+                                        "  outputs.data[i] = float(h & 0xffffu);");
   auto program = backend_->load(kernel(glsl, 64, "hash"));
   std::vector<float> out(1 << 16);
   if (program->run({}, out, 1 << 16, 1) < 0) GTEST_SKIP() << "the device cannot write timestamps";
@@ -247,8 +241,7 @@ TEST_F(VulkanBackendTest, LoadErrorsNameTheKernel) {
 class ScopedCacheHome {
  public:
   ScopedCacheHome()
-      : dir_(std::filesystem::temp_directory_path() /
-             ("brdfgen-vk-cache-test-" + std::to_string(getpid()))) {
+      : dir_(std::filesystem::temp_directory_path() / ("brdfgen-vk-cache-test-" + std::to_string(getpid()))) {
     if (const char* old = std::getenv("XDG_CACHE_HOME")) old_ = old;
     std::filesystem::remove_all(dir_);
     setenv("XDG_CACHE_HOME", dir_.c_str(), 1);
@@ -264,8 +257,7 @@ class ScopedCacheHome {
   std::vector<std::filesystem::path> files() const {
     std::vector<std::filesystem::path> found;
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir_ / "brdfgen", ec))
-      found.push_back(entry.path());
+    for (const auto& entry : std::filesystem::directory_iterator(dir_ / "brdfgen", ec)) found.push_back(entry.path());
     return found;
   }
 

@@ -28,7 +28,7 @@ void fill3(float out[3], double a, double b, double c) {
 // ---- fresnel-edges ------------------------------------------------------------------------
 constexpr std::array<std::array<double, 3>, 3> kEdgeF0 = {{{0, 0, 0}, {1, 1, 1}, {0, 0.5, 1}}};
 constexpr std::array kEdgeVdotH = {1e-7, 1e-4, 1e-2, 0.1};  // v.h -> 0: v and l nearly opposite
-constexpr std::array kEdgeTilt = {0.0, M_PI / 3};            // angle between n and h
+constexpr std::array kEdgeTilt = {0.0, M_PI / 3};           // angle between n and h
 constexpr size_t kEdgeLow = kEdgeVdotH.size() * kEdgeTilt.size();
 constexpr size_t kEdgeGeometries = kEdgeLow + 3 + 2 + 1 + 1;
 

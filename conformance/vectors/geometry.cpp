@@ -46,7 +46,7 @@ constexpr std::array kBackPos = {0.1, 0.5, 0.9};
 constexpr std::array kBothNeg = {-0.01, -0.5};
 constexpr std::array kOverOne = {0x1p-23, 0x1p-20, 0x1p-16, 0x1p-10};  // |n.v| = 1 + this
 constexpr size_t kBackfacingA = kBackNeg.size() * kBackPos.size();     // n.v < 0 < n.l, and swapped
-constexpr size_t kBackfacingC = kBothNeg.size() * kBothNeg.size();    // both below
+constexpr size_t kBackfacingC = kBothNeg.size() * kBothNeg.size();     // both below
 constexpr size_t kUnnormalized = 4 * kOverOne.size();                  // |n.v| or |n.l| > 1
 
 // ---- opposite, mirror, retro --------------------------------------------------------------
@@ -99,10 +99,10 @@ BrdfInput makeUnnormalized(uint64_t seed, uint64_t i) {
   const double eps = kOverOne[k % kOverOne.size()], s = 1.0 + eps;
   const Dir up{0, 0, 1}, side = polar(0.6, psi + delta);
   switch (k / kOverOne.size()) {
-    case 0: place(in, f, {0, 0, s}, side); break;    // v = (1 + eps) n
-    case 1: place(in, f, {0, 0, -s}, side); break;   // v = -(1 + eps) n
-    case 2: place(in, f, side, {0, 0, s}); break;    // l = (1 + eps) n
-    default:                                         // n = (1 + eps) v, v = l
+    case 0: place(in, f, {0, 0, s}, side); break;   // v = (1 + eps) n
+    case 1: place(in, f, {0, 0, -s}, side); break;  // v = -(1 + eps) n
+    case 2: place(in, f, side, {0, 0, s}); break;   // l = (1 + eps) n
+    default:                                        // n = (1 + eps) v, v = l
       place(in, f, up, up);
       store(in.n, toWorld(f, {0, 0, s}));
       break;

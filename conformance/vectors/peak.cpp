@@ -39,8 +39,7 @@ void straddle(double ndoth, double spread, double psi, double chi, float v[3], f
         float cand[3] = {l[0], l[1], l[2]};
         const int d[3] = {dx, dy, dz};
         for (int k = 0; k < 3; ++k)
-          for (int step = 0; step < std::abs(d[k]); ++step)
-            cand[k] = std::nextafter(cand[k], d[k] > 0 ? 2.0f : -2.0f);
+          for (int step = 0; step < std::abs(d[k]); ++step) cand[k] = std::nextafter(cand[k], d[k] > 0 ? 2.0f : -2.0f);
         const long double err = std::fabs(localNdotH(v, cand) - static_cast<long double>(ndoth));
         if (err < bestErr) {
           bestErr = err;
@@ -74,9 +73,8 @@ constexpr std::array kUnderflowNdotH = {1.0, 1.0 - 0x1p-11, 0.9999, 0.999, 0.99,
 constexpr std::array kUnderflowSpread = {0.3, 1.0};
 
 // n.h within a few ULPs of 1 in fp32 (2^-24 spacing) and in fp16 (2^-11 spacing).
-constexpr std::array kCancelNdotH = {1.0 - 0x1p-24, 1.0 - 0x1p-23, 1.0 - 3 * 0x1p-24, 1.0 - 0x1p-22,
-                                     1.0 - 0x1p-20, 1.0 - 0x1p-16, 1.0 - 0x1p-12, 1.0 - 0x1p-11,
-                                     1.0 - 0x1p-10, 1.0 - 3 * 0x1p-11};
+constexpr std::array kCancelNdotH = {1.0 - 0x1p-24, 1.0 - 0x1p-23, 1.0 - 3 * 0x1p-24, 1.0 - 0x1p-22, 1.0 - 0x1p-20,
+                                     1.0 - 0x1p-16, 1.0 - 0x1p-12, 1.0 - 0x1p-11,     1.0 - 0x1p-10, 1.0 - 3 * 0x1p-11};
 constexpr std::array kCancelR = {0.02, 0.05, 0.1, 0.2, 0.4, 0.7};
 constexpr std::array kCancelSpread = {0.1, 0.5, 1.0, 1.4};
 

@@ -58,9 +58,9 @@ inline void store(float out[3], Dir d) {
 // A sphere frame puts n anywhere (dots with n are then rounded, ~2^-24).
 struct Frame {
   bool axis = true;
-  int k = 2;           // axis frames: n = sign e_k, local x -> e_(k+1), local y -> sign e_(k+2)
+  int k = 2;  // axis frames: n = sign e_k, local x -> e_(k+1), local y -> sign e_(k+2)
   double sign = 1;
-  Dir n{0, 0, 1};      // sphere frames
+  Dir n{0, 0, 1};  // sphere frames
 };
 inline Frame axisFrame(uint64_t seed, uint64_t index, uint64_t stream) {
   const uint64_t h = hash64(seed, index, stream);

@@ -48,8 +48,8 @@ const std::vector<Category>& categories() {
        "l = reflect(-v, n): h = n, so n.h = 1 and v.h = n.v; n.v 0.01..1, r 0..1, axis and sphere frames: "
        "D at its peak for every roughness",
        mirrorCount(), makeMirror},
-      {"retro", "l = v: h = v, v.h = 1, so pow(1 - v.h, 5) = pow(0, 5) and F = f0; n.v 0..1, r 0..1",
-       retroCount(), makeRetro},
+      {"retro", "l = v: h = v, v.h = 1, so pow(1 - v.h, 5) = pow(0, 5) and F = f0; n.v 0..1, r 0..1", retroCount(),
+       makeRetro},
       {"fresnel-edges",
        "f0 in {0, 1, (0, 0.5, 1)} with v.h in {1e-7 .. 0.1} (v, l nearly opposite) and v.h at or rounding "
        "above 1 (|v| = |l| slightly > 1, l one float step from v): Schlick's ends",

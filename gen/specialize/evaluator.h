@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "gen/specialize/expr.h"
 #include "model/format.h"
 #include "model/interval.h"
 #include "model/vocabulary_check.h"
-#include "gen/specialize/expr.h"
 
 namespace brdfgen::specializer {
 
@@ -113,17 +113,32 @@ class Evaluator {
         if (!a) return std::nullopt;
         return Val<F>{-a->iv, -a->step, a->constant};
       }
-      case Expr::Add: case Expr::Sub: case Expr::Mul: case Expr::Div: {
+      case Expr::Add:
+      case Expr::Sub:
+      case Expr::Mul:
+      case Expr::Div: {
         auto a = eval(e.kids[0]);
         auto b = eval(e.kids[1]);
         if (!a || !b) return std::nullopt;
         Val<F> r;
         r.constant = a->constant && b->constant;
         switch (e.kind) {
-          case Expr::Add: r.iv = a->iv + b->iv; r.step = near<F>(a->step + b->step); break;
-          case Expr::Sub: r.iv = a->iv - b->iv; r.step = near<F>(a->step - b->step); break;
-          case Expr::Mul: r.iv = a->iv * b->iv; r.step = near<F>(a->step * b->step); break;
-          default: r.iv = a->iv / b->iv; r.step = near<F>(a->step / b->step); break;
+          case Expr::Add:
+            r.iv = a->iv + b->iv;
+            r.step = near<F>(a->step + b->step);
+            break;
+          case Expr::Sub:
+            r.iv = a->iv - b->iv;
+            r.step = near<F>(a->step - b->step);
+            break;
+          case Expr::Mul:
+            r.iv = a->iv * b->iv;
+            r.step = near<F>(a->step * b->step);
+            break;
+          default:
+            r.iv = a->iv / b->iv;
+            r.step = near<F>(a->step / b->step);
+            break;
         }
         return r;
       }
@@ -153,11 +168,11 @@ class Evaluator {
 #define BRDF_EVALUATOR_constant(word, signature)
 #define BRDF_EVALUATOR_clamp(word, signature) \
   if (f == #word) return clamp_##word(e, a, constant);
-#define BRDF_EVALUATOR_function(word, signature)                                                  \
-  if (f == #word)                                                                                 \
-    return fold(Signature<signature>{}, a, constant, [](const auto&... x) {                       \
-      using ref::word;                                                                            \
-      return word(x...);                                                                          \
+#define BRDF_EVALUATOR_function(word, signature)                            \
+  if (f == #word)                                                           \
+    return fold(Signature<signature>{}, a, constant, [](const auto&... x) { \
+      using ref::word;                                                      \
+      return word(x...);                                                    \
     });
 #include "model/vocabulary.def"
 #undef BRDF_WORD
@@ -180,7 +195,8 @@ class Evaluator {
       if (a.size() != sizeof...(A)) return std::nullopt;
       return [&]<size_t... I>(std::index_sequence<I...>) {
         return Val<F>{fn(a[I].iv...), fn(Stepped<F>(a[I].step)...).v, constant};
-      }(std::index_sequence_for<A...>{});
+      }
+      (std::index_sequence_for<A...>{});
     } else {
       return std::nullopt;
     }

@@ -51,17 +51,23 @@ class ExprParser {
   Expr sum() {
     Expr e = product();
     for (;;) {
-      if (eat('+')) e = node(Expr::Add, std::move(e), product());
-      else if (eat('-')) e = node(Expr::Sub, std::move(e), product());
-      else return e;
+      if (eat('+'))
+        e = node(Expr::Add, std::move(e), product());
+      else if (eat('-'))
+        e = node(Expr::Sub, std::move(e), product());
+      else
+        return e;
     }
   }
   Expr product() {
     Expr e = unary();
     for (;;) {
-      if (eat('*')) e = node(Expr::Mul, std::move(e), unary());
-      else if (eat('/')) e = node(Expr::Div, std::move(e), unary());
-      else return e;
+      if (eat('*'))
+        e = node(Expr::Mul, std::move(e), unary());
+      else if (eat('/'))
+        e = node(Expr::Div, std::move(e), unary());
+      else
+        return e;
     }
   }
   Expr unary() {
@@ -129,8 +135,10 @@ std::optional<Expr> parseExpr(std::string_view text) { return ExprParser(text).p
 namespace {
 int precedence(const Expr& e) {
   switch (e.kind) {
-    case Expr::Add: case Expr::Sub: return 1;
-    case Expr::Mul: case Expr::Div: return 2;
+    case Expr::Add:
+    case Expr::Sub: return 1;
+    case Expr::Mul:
+    case Expr::Div: return 2;
     case Expr::Neg: return 3;
     default: return 4;
   }
@@ -144,7 +152,8 @@ std::string print(const Expr& e) {
     return paren ? "(" + print(k) + ")" : print(k);
   };
   switch (e.kind) {
-    case Expr::Num: case Expr::Var: return e.text;
+    case Expr::Num:
+    case Expr::Var: return e.text;
     case Expr::Call: {
       std::string out = e.text + "(";
       for (size_t i = 0; i < e.kids.size(); ++i) out += (i ? ", " : "") + print(e.kids[i]);
@@ -175,8 +184,7 @@ std::string literal(double v, Format f) {
   auto readsBack = [&](const std::string& s) {
     // Through a double straight to the format, or through a 32-bit float first: either way.
     const double back = std::strtod(s.c_str(), nullptr);
-    return ref::roundNearest(back, f) == v &&
-           ref::roundNearest(static_cast<double>(static_cast<float>(back)), f) == v;
+    return ref::roundNearest(back, f) == v && ref::roundNearest(static_cast<double>(static_cast<float>(back)), f) == v;
   };
   if (!std::isfinite(v) || static_cast<double>(static_cast<float>(v)) != v) return floatLiteralNeutral(v);
   for (int digits = 1; digits <= 9; ++digits) {

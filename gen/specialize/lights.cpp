@@ -7,8 +7,8 @@
 #include "gen/emitter.h"
 #include "gen/sections.h"
 #include "gen/specialize/expr.h"
-#include "model/precision.h"
 #include "gen/template_store.h"
+#include "model/precision.h"
 
 namespace brdfgen::specializer {
 
@@ -151,7 +151,8 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
       case LightType::directional:
         return "Light_Directional(" + lit3(l.direction) + ", " + lit3(l.color) + ", " + lit(l.intensity) + ", l)";
       case LightType::point:
-        return "Light_Point(" + toLightOf() + ", " + lit3(l.color) + ", " + lit(l.intensity) + ", " + lit(l.range) + ", l)";
+        return "Light_Point(" + toLightOf() + ", " + lit3(l.color) + ", " + lit(l.intensity) + ", " + lit(l.range) +
+               ", l)";
       case LightType::spot:
         return "Light_Spot(" + toLightOf() + ", " + lit3(l.direction) + ", " + lit3(l.color) + ", " + lit(l.intensity) +
                ", " + lit(l.range) + ", " + lit(l.cosInner) + ", " + lit(l.cosOuter) + ", l)";
@@ -164,9 +165,10 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
   const char* loopVar[] = {"i", "j", "k"};
   if (!specialize) {
     params = ", brdf_Light lights[BRDF_MAX_LIGHTS], uint directionalCount, uint pointCount, uint spotCount";
-    doc = "// Lights: lights[0 .. directionalCount - 1] are directional, the next pointCount point lights, the\n"
-          "// next spotCount spot lights (sorted by type), with directionalCount + pointCount + spotCount <=\n"
-          "// BRDF_MAX_LIGHTS.\n";
+    doc =
+        "// Lights: lights[0 .. directionalCount - 1] are directional, the next pointCount point lights, the\n"
+        "// next spotCount spot lights (sorted by type), with directionalCount + pointCount + spotCount <=\n"
+        "// BRDF_MAX_LIGHTS.\n";
     const std::string offset[] = {"", "directionalCount + ", "directionalCount + pointCount + "};
     const char* countName[] = {"directionalCount", "pointCount", "spotCount"};
     for (LightType t : {LightType::directional, LightType::point, LightType::spot}) {
@@ -183,8 +185,8 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
       // Fixed lights first, then the run-time ones (orderedLights()).
       for (const SceneLight& l : scene.lights) {
         if (l.type != t || !l.fixed) continue;
-        body += "    // " + lightLabel(scene, l) + " (scene line " + std::to_string(l.line) + "): " +
-                std::string(name(t)) + " light, fixed\n";
+        body += "    // " + lightLabel(scene, l) + " (scene line " + std::to_string(l.line) +
+                "): " + std::string(name(t)) + " light, fixed\n";
         body += "    radiance = " + fixedCall(l) + ";\n    " + accumulate;
       }
       const int runtime = scene.runtimeCount(t);
@@ -196,7 +198,8 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
       arrays += (arrays.empty() ? "" : ", ") + std::to_string(runtime) + " " + std::string(name(t));
       std::string from;
       for (const SceneLight& l : scene.lights)
-        if (l.type == t && !l.fixed) from += (from.empty() ? "" : ", ") + lightLabel(scene, l) + " at line " + std::to_string(l.line);
+        if (l.type == t && !l.fixed)
+          from += (from.empty() ? "" : ", ") + lightLabel(scene, l) + " at line " + std::to_string(l.line);
       doc += "// " + array + ": the scene's " + std::to_string(runtime) + " " + std::string(name(t)) + " light" +
              (runtime == 1 ? "" : "s") + " passed at run time: " + from + ".\n";
       body += "    // " + array + ": " + from + "\n";
@@ -210,9 +213,11 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
       removed.push_back({"the brdf_Light struct and brdf_shade's light parameters",
                          "every light of the scene gives all its parameters", "lights", firstLine, true});
     } else {
-      removed.push_back({"the type-sorted light array, its three counts and BRDF_MAX_LIGHTS: brdf_shade takes one "
-                         "array per type (" + arrays + ")",
-                         "the scene fixes how many lights of each type it has", "lights", firstLine, true});
+      removed.push_back(
+          {"the type-sorted light array, its three counts and BRDF_MAX_LIGHTS: brdf_shade takes one "
+           "array per type (" +
+               arrays + ")",
+           "the scene fixes how many lights of each type it has", "lights", firstLine, true});
     }
     for (const SceneLight& l : scene.lights)
       if (l.fixed)
@@ -223,8 +228,9 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
   if (!doc.empty() && doc.back() == '\n') doc.pop_back();
   if (!body.empty() && body.back() == '\n') body.pop_back();
   const bool structNeeded = !specialize || !params.empty();
-  std::string shadeText = expandShade(templateText("brdf_shade.tmpl"), {{"struct", structNeeded}, {"generic", !specialize}},
-                                      {{"doc", doc}, {"params", params}, {"lights", body}});
+  std::string shadeText =
+      expandShade(templateText("brdf_shade.tmpl"), {{"struct", structNeeded}, {"generic", !specialize}},
+                  {{"doc", doc}, {"params", params}, {"lights", body}});
   tail.templates.push_back("brdf_shade.tmpl");
   text += shadeText;
   tail.text = w.finish(text);

@@ -23,14 +23,15 @@ std::string manifestJson(const Scene& scene, const SceneInclude& inc, const std:
   auto lights = nlohmann::ordered_json::array();
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const SceneLight& l = scene.lights[i];
-    lights.push_back({{"index", i}, {"type", std::string(name(l.type))}, {"count", l.count}, {"fixed", l.fixed},
-                      {"line", l.line}});
+    lights.push_back(
+        {{"index", i}, {"type", std::string(name(l.type))}, {"count", l.count}, {"fixed", l.fixed}, {"line", l.line}});
   }
   j["lights"] = lights;
   j["templates"] = inc.emitted.templates;
   auto removed = nlohmann::ordered_json::array();
   for (const Removal& r : inc.removed)
-    removed.push_back({{"part", r.part}, {"reason", r.reason}, {"field", r.field}, {"line", r.line}, {"exact", r.exact}});
+    removed.push_back(
+        {{"part", r.part}, {"reason", r.reason}, {"field", r.field}, {"line", r.line}, {"exact", r.exact}});
   j["removed"] = removed;
   return j.dump(2) + "\n";
 }

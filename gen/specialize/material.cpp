@@ -6,9 +6,9 @@
 #include <map>
 
 #include "gen/specialize/evaluator.h"
-#include "model/precision.h"
 #include "gen/specialize/expr.h"
 #include "gen/template_store.h"
+#include "model/precision.h"
 
 namespace brdfgen::specializer {
 
@@ -25,8 +25,7 @@ std::string show(double v, bool lower) {
 // Split terms (templates/split) whose whole result is scaled by the factor (1.0 - metalness),
 // written exactly so in their template.
 bool scalesByOneMinusMetalness(std::string_view templateName) {
-  return templateName == "DiffuseEnergyConserve" || templateName == "DiffuseGltf" ||
-         templateName == "DiffuseMetalness";
+  return templateName == "DiffuseEnergyConserve" || templateName == "DiffuseGltf" || templateName == "DiffuseMetalness";
 }
 constexpr std::string_view kMetalnessFactor = " * (1.0 - metalness)";
 
@@ -73,11 +72,12 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
         size_t afterHeader = 0;  // the line after the template's header comment
         while (text.compare(afterHeader, 2, "//") == 0 && text.find('\n', afterHeader) != std::string::npos)
           afterHeader = text.find('\n', afterHeader) + 1;
-        text.insert(afterHeader, "// Specialized: the scene fixes metalness = 0, so the factor (1 - metalness) is 1 and is left out.\n");
+        text.insert(
+            afterHeader,
+            "// Specialized: the scene fixes metalness = 0, so the factor (1 - metalness) is 1 and is left out.\n");
         spec.templates[path] = text;
-        removed.push_back({"the factor (1.0 - metalness) of " + path,
-                           "material.metalness = 0: the factor is exactly 1", "material.metalness", m.metalnessLine,
-                           true});
+        removed.push_back({"the factor (1.0 - metalness) of " + path, "material.metalness = 0: the factor is exactly 1",
+                           "material.metalness", m.metalnessLine, true});
         metalnessConsumed = true;
       }
     }
@@ -140,9 +140,10 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
     for (const auto& d : drops) {
       removed.push_back({"the clamp " + d.clamp + " of slot " + std::string(name(slot)) + " (" +
                              std::string(info(row->axis).name) + "=" + key[row->axis].value + ")",
-                         "material.roughness in [" + n(m.roughness.min) + ", " + n(m.roughness.max) + "]: " +
-                             d.operand + " stays in [" + show(d.lo, true) + ", " + show(d.hi, false) + "] on every conforming " +
-                             prec + " device (interval model, " + looser + " than the spec), so the clamp never acts",
+                         "material.roughness in [" + n(m.roughness.min) + ", " + n(m.roughness.max) +
+                             "]: " + d.operand + " stays in [" + show(d.lo, true) + ", " + show(d.hi, false) +
+                             "] on every conforming " + prec + " device (interval model, " + looser +
+                             " than the spec), so the clamp never acts",
                          "material.roughness", m.roughnessLine, true});
       changed = true;
     }
@@ -160,8 +161,8 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
     return out;
   };
   if (m.roughness.constant() && !usedLiterals["roughness"].empty()) {
-    std::string part = "input roughness: the literal " + literal(inputValue(m.roughness.min, F), F) +
-                       " in slot " + slotsOf("roughness");
+    std::string part = "input roughness: the literal " + literal(inputValue(m.roughness.min, F), F) + " in slot " +
+                       slotsOf("roughness");
     if (!folded.empty()) {
       part += "; slots folded to literals:";
       for (size_t i = 0; i < folded.size(); ++i) part += (i ? ", " : " ") + folded[i];
@@ -171,18 +172,17 @@ void foldMaterial(const Scene& scene, const VariantKey& key, const TermPlan& pla
     ignored.push_back("roughness (fixed at " + n(m.roughness.min) + " by the scene)");
   }
   if (m.metalness && !metalnessConsumed && !usedLiterals["metalness"].empty()) {
-    removed.push_back({"input metalness: the literal " + literal(inputValue(*m.metalness, F), F) +
-                           " in slot " + slotsOf("metalness"),
-                       "material.metalness = " + n(*m.metalness), "material.metalness", m.metalnessLine, false});
+    removed.push_back(
+        {"input metalness: the literal " + literal(inputValue(*m.metalness, F), F) + " in slot " + slotsOf("metalness"),
+         "material.metalness = " + n(*m.metalness), "material.metalness", m.metalnessLine, false});
     ignored.push_back("metalness (fixed at " + n(*m.metalness) + " by the scene)");
   }
   if (m.f0 && !usedLiterals["f0"].empty()) {
     const auto& f = *m.f0;
-    removed.push_back({"input f0: the literal real3(" + literal(inputValue(f[0], F), F) + ", " +
-                           literal(inputValue(f[1], F), F) + ", " + literal(inputValue(f[2], F), F) +
-                           ") in slot " + slotsOf("f0"),
-                       "material.f0 = (" + n(f[0]) + ", " + n(f[1]) + ", " + n(f[2]) + ")", "material.f0", m.f0Line,
-                       false});
+    removed.push_back(
+        {"input f0: the literal real3(" + literal(inputValue(f[0], F), F) + ", " + literal(inputValue(f[1], F), F) +
+             ", " + literal(inputValue(f[2], F), F) + ") in slot " + slotsOf("f0"),
+         "material.f0 = (" + n(f[0]) + ", " + n(f[1]) + ", " + n(f[2]) + ")", "material.f0", m.f0Line, false});
     ignored.push_back("f0 (fixed by the scene)");
   }
 }

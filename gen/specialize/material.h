@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "model/format.h"
 #include "gen/emitter.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
+#include "model/format.h"
 #include "model/terms.h"
 
 namespace brdfgen::specializer {

@@ -21,15 +21,12 @@ VkDevice createDevice(const Probe& p, uint32_t family) {
                                       .queueCount = 1,
                                       .pQueuePriorities = &priority};
   // Kernels may compute in fp16 and use 16-bit types; enable what the device has.
-  VkPhysicalDeviceShaderFloat16Int8Features f16{
-      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES,
-      .shaderFloat16 = p.info.shaderFloat16};
-  VkPhysicalDevice16BitStorageFeatures s16{
-      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES,
-      .pNext = p.float16Chainable ? &f16 : nullptr,
-      .storageBuffer16BitAccess = p.storage16};
-  VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
-                                     .pNext = &s16};
+  VkPhysicalDeviceShaderFloat16Int8Features f16{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES,
+                                                .shaderFloat16 = p.info.shaderFloat16};
+  VkPhysicalDevice16BitStorageFeatures s16{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES,
+                                           .pNext = p.float16Chainable ? &f16 : nullptr,
+                                           .storageBuffer16BitAccess = p.storage16};
+  VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &s16};
   features.features.shaderInt16 = p.int16;
   // Out-of-bounds buffer accesses of a kernel (e.g. an include that indexes past an array
   // bound into a buffer) stay inside the buffer or read zero instead of being undefined
@@ -56,13 +53,11 @@ uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits) {
   std::optional<uint32_t> best;
   for (uint32_t i = 0; i < n; ++i) {
     if (!(families[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
-    if (!best || (families[*best].timestampValidBits == 0 && families[i].timestampValidBits > 0))
-      best = i;
+    if (!best || (families[*best].timestampValidBits == 0 && families[i].timestampValidBits > 0)) best = i;
   }
   if (!best)
-    throw UserError(fmt::format(
-        "device '{}' has no compute queue; pick another one (`brdfgen devices` lists them)",
-        p.info.name));
+    throw UserError(
+        fmt::format("device '{}' has no compute queue; pick another one (`brdfgen devices` lists them)", p.info.name));
   *timestampBits = families[*best].timestampValidBits;
   return *best;
 }
@@ -82,24 +77,20 @@ Context::Context(Instance instance_, Probe probe_)
                    .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                    .descriptorCount = 1,
                    .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT};
-  setLayout =
-      make<UniqueSetLayout>(dev, vkCreateDescriptorSetLayout,
-                            VkDescriptorSetLayoutCreateInfo{
-                                .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                .bindingCount = 2,
-                                .pBindings = bindings},
-                            "vkCreateDescriptorSetLayout");
-  const VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
-                                 .size = sizeof(PushConstants)};
+  setLayout = make<UniqueSetLayout>(
+      dev, vkCreateDescriptorSetLayout,
+      VkDescriptorSetLayoutCreateInfo{
+          .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 2, .pBindings = bindings},
+      "vkCreateDescriptorSetLayout");
+  const VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT, .size = sizeof(PushConstants)};
   const VkDescriptorSetLayout set = setLayout.get();
-  layout = make<UniquePipelineLayout>(
-      dev, vkCreatePipelineLayout,
-      VkPipelineLayoutCreateInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                 .setLayoutCount = 1,
-                                 .pSetLayouts = &set,
-                                 .pushConstantRangeCount = 1,
-                                 .pPushConstantRanges = &push},
-      "vkCreatePipelineLayout");
+  layout = make<UniquePipelineLayout>(dev, vkCreatePipelineLayout,
+                                      VkPipelineLayoutCreateInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                                                 .setLayoutCount = 1,
+                                                                 .pSetLayouts = &set,
+                                                                 .pushConstantRangeCount = 1,
+                                                                 .pPushConstantRanges = &push},
+                                      "vkCreatePipelineLayout");
 
   cachePaths = cacheFiles(probe.props);
   const std::optional<std::string> dir = cacheDir();
@@ -113,8 +104,7 @@ Context::Context(Instance instance_, Probe probe_)
   if (vkCreatePipelineCache(dev, &info, nullptr, &handle) != VK_SUCCESS) {
     info.initialDataSize = 0;
     info.pInitialData = nullptr;
-    if (vkCreatePipelineCache(dev, &info, nullptr, &handle) != VK_SUCCESS)
-      handle = VK_NULL_HANDLE;
+    if (vkCreatePipelineCache(dev, &info, nullptr, &handle) != VK_SUCCESS) handle = VK_NULL_HANDLE;
   }
   cache = UniquePipelineCache(dev, handle);
 }
@@ -125,22 +115,19 @@ void Context::saveCache(const void* writer) noexcept {
     size_t size = 0;
     if (vkGetPipelineCacheData(device.get(), cache.get(), &size, nullptr) != VK_SUCCESS) return;
     std::vector<char> data(size);
-    if (vkGetPipelineCacheData(device.get(), cache.get(), &size, data.data()) != VK_SUCCESS)
-      return;
+    if (vkGetPipelineCacheData(device.get(), cache.get(), &size, data.data()) != VK_SUCCESS) return;
     data.resize(size);
     for (const std::filesystem::path& file : cachePaths)
       if (writeAtomically(file, data, writer)) return;
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
-uint32_t Context::findMemoryType(uint32_t allowed, VkMemoryPropertyFlags need,
-                        VkMemoryPropertyFlags prefer) const {
+uint32_t Context::findMemoryType(uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer) const {
   for (VkMemoryPropertyFlags want : {need | prefer, need})
     for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
       if ((allowed & (1u << i)) && (memory.memoryTypes[i].propertyFlags & want) == want) return i;
-  throw std::runtime_error(fmt::format(
-      "device '{}' has no suitable memory type for a storage buffer", probe.info.name));
+  throw std::runtime_error(
+      fmt::format("device '{}' has no suitable memory type for a storage buffer", probe.info.name));
 }
 
 }  // namespace brdfgen::backends::vk

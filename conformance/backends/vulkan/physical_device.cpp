@@ -17,34 +17,25 @@ namespace {
 
 bool hasExtension(VkPhysicalDevice device, const char* name) {
   uint32_t n = 0;
-  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &n, nullptr) != VK_SUCCESS)
-    return false;
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &n, nullptr) != VK_SUCCESS) return false;
   std::vector<VkExtensionProperties> extensions(n);
-  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &n, extensions.data()) != VK_SUCCESS)
-    return false;
-  return std::any_of(
-      extensions.begin(), extensions.begin() + n,
-      [&](const VkExtensionProperties& e) { return !std::strcmp(e.extensionName, name); });
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &n, extensions.data()) != VK_SUCCESS) return false;
+  return std::any_of(extensions.begin(), extensions.begin() + n,
+                     [&](const VkExtensionProperties& e) { return !std::strcmp(e.extensionName, name); });
 }
 
 const char* typeString(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_CPU:
-      return "cpu";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
-      return "integrated-gpu";
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
-      return "discrete-gpu";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
-      return "virtual-gpu";
-    default:
-      return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated-gpu";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete-gpu";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual-gpu";
+    default: return "other";
   }
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -66,8 +57,7 @@ Probe probe(const Instance& instance, VkPhysicalDevice device, uint32_t index) {
   p.float16Extension = !core12 && hasExtension(device, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
   p.float16Chainable = core12 || p.float16Extension;
 
-  VkPhysicalDeviceDriverProperties driver{.sType =
-                                              VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   VkPhysicalDeviceProperties2 props2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
   const bool hasDriver = core12 || hasExtension(device, VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME);
   if (hasDriver) props2.pNext = &driver;
@@ -77,20 +67,18 @@ Probe probe(const Instance& instance, VkPhysicalDevice device, uint32_t index) {
     p.info.driverInfo = driver.driverInfo;
   }
 
-  VkPhysicalDeviceShaderFloat16Int8Features f16{
-      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES};
-  VkPhysicalDevice16BitStorageFeatures s16{
-      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES,
-      .pNext = p.float16Chainable ? &f16 : nullptr};
-  VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
-                                     .pNext = &s16};
+  VkPhysicalDeviceShaderFloat16Int8Features f16{.sType =
+                                                    VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES};
+  VkPhysicalDevice16BitStorageFeatures s16{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES,
+                                           .pNext = p.float16Chainable ? &f16 : nullptr};
+  VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &s16};
   vkGetPhysicalDeviceFeatures2(device, &features);
   p.info.shaderFloat16 = p.float16Chainable && f16.shaderFloat16;
   p.storage16 = s16.storageBuffer16BitAccess;
   p.int16 = features.features.shaderInt16;
   p.robustBufferAccess = features.features.robustBufferAccess;
-  p.lavapipe = (hasDriver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) ||
-               p.info.name.find("llvmpipe") != std::string::npos;
+  p.lavapipe =
+      (hasDriver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) || p.info.name.find("llvmpipe") != std::string::npos;
   return p;
 }
 
@@ -107,26 +95,20 @@ const Probe& select(const std::vector<Probe>& devices, const std::string& select
         "no Vulkan device found; install mesa-vulkan-drivers (lavapipe) or your GPU's Vulkan "
         "driver");
   if (selector.empty()) {
-    auto it =
-        std::find_if(devices.begin(), devices.end(), [](const Probe& p) { return p.lavapipe; });
+    auto it = std::find_if(devices.begin(), devices.end(), [](const Probe& p) { return p.lavapipe; });
     return it != devices.end() ? *it : devices.front();
   }
-  if (std::all_of(selector.begin(), selector.end(),
-                  [](unsigned char c) { return std::isdigit(c); })) {
+  if (std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); })) {
     // Compare as text first so a huge number cannot overflow the conversion.
-    if (selector.size() < 10 && std::stoul(selector) < devices.size())
-      return devices[std::stoul(selector)];
-    throw UserError(
-        fmt::format("no Vulkan device {} (there are {}); run `brdfgen devices` to list them",
-                    selector, devices.size()));
+    if (selector.size() < 10 && std::stoul(selector) < devices.size()) return devices[std::stoul(selector)];
+    throw UserError(fmt::format("no Vulkan device {} (there are {}); run `brdfgen devices` to list them", selector,
+                                devices.size()));
   }
   const std::string needle = lower(selector);
   for (const Probe& p : devices)
-    if (lower(p.info.name).find(needle) != std::string::npos ||
-        lower(p.info.driver).find(needle) != std::string::npos)
+    if (lower(p.info.name).find(needle) != std::string::npos || lower(p.info.driver).find(needle) != std::string::npos)
       return p;
-  throw UserError(
-      fmt::format("no Vulkan device matches '{}'; run `brdfgen devices` to list them", selector));
+  throw UserError(fmt::format("no Vulkan device matches '{}'; run `brdfgen devices` to list them", selector));
 }
 
 }  // namespace brdfgen::backends::vk

@@ -72,13 +72,12 @@ std::vector<char> readCache(const std::vector<fs::path>& files, const VkPhysical
       std::error_code ec;
       if (!fs::exists(file, ec)) continue;
       std::ifstream in(file, std::ios::binary);
-      std::vector<char> data((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
+      std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       const std::string why = in.bad() ? "unreadable" : cacheMismatch(data, props);
       if (why.empty()) return data;
       if (noteMismatch)
-        fmt::print(stderr, "brdfgen: note: ignoring pipeline cache {}: {}; starting with an empty one\n",
-                   file.string(), why);
+        fmt::print(stderr, "brdfgen: note: ignoring pipeline cache {}: {}; starting with an empty one\n", file.string(),
+                   why);
     }
   } catch (...) {  // an unreadable cache is an empty one
   }

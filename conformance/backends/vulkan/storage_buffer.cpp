@@ -17,10 +17,10 @@ bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_
   if (bytes <= size_) return false;
   const VkDeviceSize limit = ctx.limits().maxStorageBufferRange;
   if (bytes > limit)
-    throw UserError(fmt::format(
-        "kernel '{}' needs a {}-byte buffer but device '{}' binds at most {}; run fewer "
-        "invocations per call",
-        label, bytes, ctx.probe.info.name, limit));
+    throw UserError(
+        fmt::format("kernel '{}' needs a {}-byte buffer but device '{}' binds at most {}; run fewer "
+                    "invocations per call",
+                    label, bytes, ctx.probe.info.name, limit));
   // Geometric growth: a sweep over rising sizes reallocates only a few times.
   const VkDeviceSize size = std::max(bytes, std::min(size_ * 2, limit));
   buffer_.reset();  // free first: the old buffer is idle and may be large
@@ -37,8 +37,7 @@ bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_
                                "vkCreateBuffer");
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(dev, buffer_.get(), &req);
-  VkMemoryPropertyFlags need =
-      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   VkMemoryPropertyFlags prefer = 0;
   if (use_ == BufferUse::Readback) prefer = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
   if (use_ == BufferUse::Scratch) {
@@ -46,12 +45,11 @@ bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_
     prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
   }
   const uint32_t type = ctx.findMemoryType(req.memoryTypeBits, need, prefer);
-  memory_ =
-      make<UniqueMemory>(dev, vkAllocateMemory,
-                         VkMemoryAllocateInfo{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                                              .allocationSize = req.size,
-                                              .memoryTypeIndex = type},
-                         "vkAllocateMemory");
+  memory_ = make<UniqueMemory>(
+      dev, vkAllocateMemory,
+      VkMemoryAllocateInfo{
+          .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type},
+      "vkAllocateMemory");
   check(vkBindBufferMemory(dev, buffer_.get(), memory_.get(), 0), "vkBindBufferMemory", label);
   if (use_ != BufferUse::Scratch)
     check(vkMapMemory(dev, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory", label);

@@ -22,8 +22,7 @@ std::atomic<bool> gAbandoned{false};
 std::string resultString(VkResult r) {
   switch (r) {
 #define BRDFGEN_VK_RESULT(name) \
-  case name:                    \
-    return #name;
+  case name: return #name;
     BRDFGEN_VK_RESULT(VK_NOT_READY)
     BRDFGEN_VK_RESULT(VK_TIMEOUT)
     BRDFGEN_VK_RESULT(VK_INCOMPLETE)
@@ -41,8 +40,7 @@ std::string resultString(VkResult r) {
     BRDFGEN_VK_RESULT(VK_ERROR_INVALID_SHADER_NV)
     BRDFGEN_VK_RESULT(VK_ERROR_UNKNOWN)
 #undef BRDFGEN_VK_RESULT
-    default:
-      return fmt::format("VkResult {}", static_cast<int>(r));
+    default: return fmt::format("VkResult {}", static_cast<int>(r));
   }
 }
 
@@ -51,37 +49,32 @@ void abandon() { gAbandoned.store(true); }
 
 [[noreturn]] void deviceLost(std::string_view call, std::string_view label) {
   abandon();
-  throw DeviceFailure(fmt::format("device lost (VK_ERROR_DEVICE_LOST from {}) running kernel '{}'; the run failed",
-                                  call, label));
+  throw DeviceFailure(
+      fmt::format("device lost (VK_ERROR_DEVICE_LOST from {}) running kernel '{}'; the run failed", call, label));
 }
 
 void check(VkResult r, const char* call, std::string_view label) {
   if (r == VK_SUCCESS) return;
   if (r == VK_ERROR_DEVICE_LOST) deviceLost(call, label);
   if (label.empty()) throw std::runtime_error(fmt::format("{} failed: {}", call, resultString(r)));
-  throw std::runtime_error(
-      fmt::format("{} failed for kernel '{}': {}", call, label, resultString(r)));
+  throw std::runtime_error(fmt::format("{} failed for kernel '{}': {}", call, label, resultString(r)));
 }
 
 std::string versionString(uint32_t v) {
-  return fmt::format("{}.{}.{}", VK_API_VERSION_MAJOR(v), VK_API_VERSION_MINOR(v),
-                     VK_API_VERSION_PATCH(v));
+  return fmt::format("{}.{}.{}", VK_API_VERSION_MAJOR(v), VK_API_VERSION_MINOR(v), VK_API_VERSION_PATCH(v));
 }
 
 Instance::Instance() {
   uint32_t loader = VK_API_VERSION_1_0;
   vkEnumerateInstanceVersion(&loader);
   if (loader < VK_API_VERSION_1_1)
-    throw UserError(fmt::format(
-        "the Vulkan loader is version {}, brdfgen needs 1.1; install a newer libvulkan1",
-        versionString(loader)));
+    throw UserError(fmt::format("the Vulkan loader is version {}, brdfgen needs 1.1; install a newer libvulkan1",
+                                versionString(loader)));
   // 1.2 makes driver properties and fp16 features core; 1.1 works through extensions.
   apiVersion_ = loader >= VK_API_VERSION_1_2 ? VK_API_VERSION_1_2 : VK_API_VERSION_1_1;
-  const VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
-                              .pApplicationName = "brdfgen",
-                              .apiVersion = apiVersion_};
-  const VkInstanceCreateInfo info{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
-                                  .pApplicationInfo = &app};
+  const VkApplicationInfo app{
+      .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO, .pApplicationName = "brdfgen", .apiVersion = apiVersion_};
+  const VkInstanceCreateInfo info{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO, .pApplicationInfo = &app};
   if (VkResult r = vkCreateInstance(&info, nullptr, &handle_); r != VK_SUCCESS)
     throw UserError(
         fmt::format("no Vulkan loader/ICD found (vkCreateInstance failed: {}); install "

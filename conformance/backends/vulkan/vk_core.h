@@ -34,8 +34,7 @@ class Owned {
  public:
   Owned() = default;
   Owned(VkDevice device, T handle) : device_(device), handle_(handle) {}
-  Owned(Owned&& o) noexcept
-      : device_(o.device_), handle_(std::exchange(o.handle_, VK_NULL_HANDLE)) {}
+  Owned(Owned&& o) noexcept : device_(o.device_), handle_(std::exchange(o.handle_, VK_NULL_HANDLE)) {}
   Owned& operator=(Owned&& o) noexcept {
     if (this != &o) {
       reset();
@@ -81,8 +80,7 @@ Unique make(VkDevice device, Create create, const Info& info, const char* call) 
 class Instance {
  public:
   Instance();
-  Instance(Instance&& o) noexcept
-      : handle_(std::exchange(o.handle_, VK_NULL_HANDLE)), apiVersion_(o.apiVersion_) {}
+  Instance(Instance&& o) noexcept : handle_(std::exchange(o.handle_, VK_NULL_HANDLE)), apiVersion_(o.apiVersion_) {}
   Instance& operator=(Instance&&) = delete;
   ~Instance();
 
