@@ -261,11 +261,7 @@ class VulkanProgram final : public Program {
   }
 
   void submitAndWait() {
-    if (abandoned())
-      throw DeviceFailure(
-          fmt::format("device '{}' did not finish an earlier kernel in time or was lost; the run of "
-                      "kernel '{}' failed",
-                      ctx_->probe.info.name, label_));
+    failIfAbandoned(ctx_->probe.info.name, label_);
     check(vkEndCommandBuffer(commands_), "vkEndCommandBuffer", label_);
     VkDevice dev = ctx_->device.get();
     const VkFence fence = fence_.get();
@@ -276,19 +272,7 @@ class VulkanProgram final : public Program {
       std::lock_guard lock(ctx_->queueMutex);
       check(vkQueueSubmit(ctx_->queue, 1, &submit, fence), "vkQueueSubmit", label_);
     }
-    // The watchdog: a kernel that does not end (a GPU driver need not cut loops, as
-    // llvmpipe does at 65 535 iterations) fails the run after deviceTimeout() seconds. The
-    // device may still be using the buffers, so it is abandoned (nothing destroyed).
-    const double seconds = deviceTimeout();
-    const VkResult r = vkWaitForFences(dev, 1, &fence, VK_TRUE, static_cast<uint64_t>(seconds * 1e9));
-    if (r == VK_TIMEOUT) {
-      abandon();
-      throw DeviceFailure(
-          fmt::format("device did not finish in {:g} s running kernel '{}' on '{}'; the run failed "
-                      "(a kernel that does not end? raise --timeout for a slow device)",
-                      seconds, label_, ctx_->probe.info.name));
-    }
-    check(r, "vkWaitForFences", label_);
+    waitWithWatchdog(dev, fence, label_, ctx_->probe.info.name);
   }
 
   std::vector<double> readTimes(uint32_t pairs) {

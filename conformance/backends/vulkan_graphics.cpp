@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "conformance/backends/vulkan/vk_core.h"
 #include "conformance/backends/vulkan_device.h"
 #include "model/error.h"
 
@@ -22,37 +23,8 @@ namespace {
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkDeviceSize kPixelBytes = 16;
 
-void check(VkResult r, const char* call, const std::string& label) {
-  if (r != VK_SUCCESS)
-    throw std::runtime_error(fmt::format("{} failed for '{}': VkResult {}", call, label, static_cast<int>(r)));
-}
-
-// One device child, destroyed with its device's function.
-template <typename T, auto Destroy>
-class Owned {
- public:
-  Owned() = default;
-  Owned(VkDevice d, T h) : device_(d), handle_(h) {}
-  Owned(Owned&& o) noexcept : device_(o.device_), handle_(std::exchange(o.handle_, VK_NULL_HANDLE)) {}
-  Owned& operator=(Owned&& o) noexcept {
-    if (this != &o) {
-      reset();
-      device_ = o.device_;
-      handle_ = std::exchange(o.handle_, VK_NULL_HANDLE);
-    }
-    return *this;
-  }
-  ~Owned() { reset(); }
-  void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
-    handle_ = VK_NULL_HANDLE;
-  }
-  T get() const { return handle_; }
-
- private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  T handle_ = VK_NULL_HANDLE;
-};
+using vk::check;
+using vk::Owned;
 
 using UBuffer = Owned<VkBuffer, vkDestroyBuffer>;
 using UMemory = Owned<VkDeviceMemory, vkFreeMemory>;
@@ -68,6 +40,7 @@ using UFramebuffer = Owned<VkFramebuffer, vkDestroyFramebuffer>;
 using UCommandPool = Owned<VkCommandPool, vkDestroyCommandPool>;
 using UFence = Owned<VkFence, vkDestroyFence>;
 
+// As vk::make, with the program's label in errors.
 template <typename Unique, typename Info, typename Create>
 Unique make(VkDevice device, Create create, const Info& info, const char* call, const std::string& label) {
   decltype(Unique().get()) handle = VK_NULL_HANDLE;
@@ -237,8 +210,10 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
   }
 
   ~VulkanGraphicsProgram() override {
-    // Buffers and images are destroyed after this; the device must be done with them.
-    if (submitted_) vkWaitForFences(v_.device, 1, &fenceHandle_, VK_TRUE, UINT64_MAX);
+    // Buffers and images are destroyed after this; the device must be done with them (an
+    // abandoned device destroys nothing, so it is not waited for; nor longer than the watchdog).
+    if (submitted_ && !vk::abandoned())
+      vkWaitForFences(v_.device, 1, &fenceHandle_, VK_TRUE, static_cast<uint64_t>(deviceTimeout() * 1e9));
   }
 
   const DeviceInfo& device() const override { return *v_.info; }
@@ -447,6 +422,7 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
   }
 
   void submitAndWait() {
+    vk::failIfAbandoned(v_.info->name, label_);
     fenceHandle_ = fence_.get();
     check(vkResetFences(v_.device, 1, &fenceHandle_), "vkResetFences", label_);
     const VkSubmitInfo submit{
@@ -456,8 +432,8 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
       check(vkQueueSubmit(v_.queue, 1, &submit, fenceHandle_), "vkQueueSubmit", label_);
     }
     submitted_ = true;
-    // As in the compute backend: no timeout, the buffers stay in use until the device is done.
-    check(vkWaitForFences(v_.device, 1, &fenceHandle_, VK_TRUE, UINT64_MAX), "vkWaitForFences", label_);
+    // The compute backend's watchdog: a fragment shader that does not end fails the run.
+    vk::waitWithWatchdog(v_.device, fenceHandle_, label_, v_.info->name);
     submitted_ = false;
   }
 

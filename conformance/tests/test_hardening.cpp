@@ -334,10 +334,9 @@ TEST_F(Hardening, ASignalFromOutsideDuringTheRenamesIsDeferredToo) {
 
 // --- The device watchdog ---------------------------------------------------------------------
 
-TEST_F(Hardening, AKernelThatDoesNotEndFailsAfterTheTimeout) {
-  // Loops whose bounds the compiler cannot know; llvmpipe cuts each at 65 535 iterations,
-  // sixteen of them over 100 000 invocations still take minutes.
-  write("spin.glsl", R"(#ifndef BRDF_SPIN
+// Loops whose bounds the compiler cannot know; llvmpipe cuts each at 65 535 iterations,
+// sixteen of them over 100 000 invocations still take minutes.
+constexpr const char* kSpinningInclude = R"(#ifndef BRDF_SPIN
 #define BRDF_SPIN
 #define BRDF_SPIN_LOOP for (int i = 0; i < n0; ++i) acc = sin(acc * 1.7 + float(i));
 vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float metalness, vec3 f0) {
@@ -348,12 +347,31 @@ vec3 brdf_direct(vec3 n, vec3 v, vec3 l, vec3 albedo, float roughness, float met
   return vec3(acc) * 1e-30;
 }
 #endif
-)");
+)";
+
+TEST_F(Hardening, AKernelThatDoesNotEndFailsAfterTheTimeout) {
+  write("spin.glsl", kSpinningInclude);
 
   const auto start = std::chrono::steady_clock::now();
   const auto r = runCli(
       "check --preset lecture --lang glsl --precision fp32 --vectors 100000 --category random "
       "--timeout 2 --include " +
+          path("spin.glsl"),
+      "timeout 120");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.status == 2 && r.err.find("mesa-vulkan-drivers") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("device did not finish in 2 s"), std::string::npos) << r.err;
+  EXPECT_LT(seconds, 60) << "the watchdog did not fire";
+}
+
+// The graphics path (check --stage fragment, vulkan_graphics.cpp) waits under the same watchdog.
+TEST_F(Hardening, AFragmentShaderThatDoesNotEndFailsAfterTheTimeout) {
+  write("spin.glsl", kSpinningInclude);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = runCli(
+      "check --preset lecture --lang glsl --precision fp32 --vectors 100000 --category random "
+      "--stage fragment --timeout 2 --include " +
           path("spin.glsl"),
       "timeout 120");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -60,6 +60,26 @@ void check(VkResult r, const char* call, std::string_view label) {
   throw std::runtime_error(fmt::format("{} failed for kernel '{}': {}", call, label, resultString(r)));
 }
 
+void failIfAbandoned(std::string_view device, std::string_view label) {
+  if (abandoned())
+    throw DeviceFailure(
+        fmt::format("device '{}' did not finish an earlier kernel in time or was lost; the run of kernel '{}' failed",
+                    device, label));
+}
+
+void waitWithWatchdog(VkDevice device, VkFence fence, std::string_view label, std::string_view deviceName) {
+  const double seconds = deviceTimeout();
+  const VkResult r = vkWaitForFences(device, 1, &fence, VK_TRUE, static_cast<uint64_t>(seconds * 1e9));
+  if (r == VK_TIMEOUT) {
+    abandon();
+    throw DeviceFailure(
+        fmt::format("device did not finish in {:g} s running kernel '{}' on '{}'; the run failed "
+                    "(a kernel that does not end? raise --timeout for a slow device)",
+                    seconds, label, deviceName));
+  }
+  check(r, "vkWaitForFences", label);
+}
+
 std::string versionString(uint32_t v) {
   return fmt::format("{}.{}.{}", VK_API_VERSION_MAJOR(v), VK_API_VERSION_MINOR(v), VK_API_VERSION_PATCH(v));
 }

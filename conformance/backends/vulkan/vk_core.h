@@ -23,6 +23,17 @@ void abandon();
 // "device lost (VK_ERROR_DEVICE_LOST from CALL) running kernel 'LABEL'; the run failed".
 [[noreturn]] void deviceLost(std::string_view call, std::string_view label);
 
+// Throws DeviceFailure when the device was abandoned: "device 'DEVICE' did not finish an earlier
+// kernel in time or was lost; the run of kernel 'LABEL' failed".
+void failIfAbandoned(std::string_view device, std::string_view label);
+
+// The watchdog (backend.h): waits for `fence` at most deviceTimeout() seconds. A kernel that does
+// not end (a GPU driver need not cut loops, as llvmpipe does at 65 535 iterations) fails the run:
+// the device is abandoned (it may still be using the buffers, so nothing is destroyed) and
+// DeviceFailure thrown, "device did not finish in S s running kernel 'LABEL' on 'DEVICE'; ...".
+// VK_ERROR_DEVICE_LOST is deviceLost().
+void waitWithWatchdog(VkDevice device, VkFence fence, std::string_view label, std::string_view deviceName);
+
 // Failures after a successful load (lost device, out of memory) are not the user's doing:
 // VK_ERROR_DEVICE_LOST is deviceLost(), any other error a std::runtime_error naming the call.
 void check(VkResult r, const char* call, std::string_view label = {});
