@@ -75,6 +75,15 @@ bool glslangFrame(const char* fn) {
   return false;
 }
 
+// brdfgen's code and this target's own: a crash whose innermost decided frame is one of these
+// is brdfgen's, and fails the run.
+bool ownFrame(const char* fn) {
+  for (const char* p : {"brdfgen::", "(anonymous namespace)::compile", "(anonymous namespace)::serve",
+                        "LLVMFuzzerTestOneInput", "fuzzer::", "main"})
+    if (startsWith(fn, p)) return true;
+  return false;
+}
+
 alignas(16) char altStack[1 << 20];  // the handler runs here (a stack overflow has no stack left)
 
 void onCrash(int sig, siginfo_t*, void* ucontext) {
@@ -95,7 +104,10 @@ void onCrash(int sig, siginfo_t*, void* ucontext) {
     __sanitizer_symbolize_pc(at, "%f", fn, sizeof fn);
     if (neutral(module, fn)) continue;
     if (glslangFrame(fn)) _exit(kGlslangCrash);
-    break;  // brdfgen's (or another library's) frame: not glslang's crash
+    if (ownFrame(fn)) break;  // brdfgen's frame (or this target's): not glslang's crash
+    // Anything else (a libc function the sanitizer runtime intercepts inside this binary, such
+    // as vsnprintf's printf_common where glslang's recursion ran out of stack; fmt; libm) is
+    // not who crashed: the next frame out decides.
   }
   // Not glslang's: die of the signal the ordinary way; the parent then reproduces it in-process.
   signal(sig, SIG_DFL);
