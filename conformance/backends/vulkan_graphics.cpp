@@ -40,13 +40,7 @@ using UFramebuffer = Owned<VkFramebuffer, vkDestroyFramebuffer>;
 using UCommandPool = Owned<VkCommandPool, vkDestroyCommandPool>;
 using UFence = Owned<VkFence, vkDestroyFence>;
 
-// As vk::make, with the program's label in errors.
-template <typename Unique, typename Info, typename Create>
-Unique make(VkDevice device, Create create, const Info& info, const char* call, const std::string& label) {
-  decltype(Unique().get()) handle = VK_NULL_HANDLE;
-  check(create(device, &info, nullptr, &handle), call, label);
-  return Unique(device, handle);
-}
+using vk::make;
 
 VulkanDeviceView viewOf(Backend& backend) {
   auto view = vulkanDeviceOf(backend);

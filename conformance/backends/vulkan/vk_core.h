@@ -78,11 +78,12 @@ using UniqueCommandPool = Owned<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = Owned<VkFence, vkDestroyFence>;
 using UniqueQueryPool = Owned<VkQueryPool, vkDestroyQueryPool>;
 
-// Creates a device child with `create` and wraps it, so each object is one statement.
+// Creates a device child with `create` and wraps it, so each object is one statement; `label`
+// names the kernel or program in an error.
 template <typename Unique, typename Info, typename Create>
-Unique make(VkDevice device, Create create, const Info& info, const char* call) {
+Unique make(VkDevice device, Create create, const Info& info, const char* call, std::string_view label = {}) {
   decltype(Unique().get()) handle = VK_NULL_HANDLE;
-  check(create(device, &info, nullptr, &handle), call);
+  check(create(device, &info, nullptr, &handle), call, label);
   return Unique(device, handle);
 }
 
