@@ -238,9 +238,13 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   s.inContract.resize(n);
   const auto judgeStart = std::chrono::steady_clock::now();
   const double judgeCpuStart = processCpuSeconds();
-  parallelFor(n, [&](size_t i) {
-    s.judgements[i] = judge(s.setup, inputs[i], &outputs[i * vectors::kOutputFloats]);
-    s.inContract[i] = inContract(inputs[i], s.format);
+  // in blocks, so that judgeBatch can take four vectors at a time
+  constexpr size_t kBlock = 64;
+  parallelFor((n + kBlock - 1) / kBlock, [&](size_t b) {
+    const size_t first = b * kBlock, count = std::min(kBlock, n - first);
+    judgeBatch(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats], vectors::kOutputFloats,
+               &s.judgements[first]);
+    for (size_t i = first; i < first + count; ++i) s.inContract[i] = inContract(inputs[i], s.format);
   });
   s.result.judgeSeconds += secondsSince(judgeStart);
   s.result.judgeCpuSeconds += processCpuSeconds() - judgeCpuStart;

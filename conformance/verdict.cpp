@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "conformance/judge_lanes.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"
 #include "model/interval.h"
@@ -99,12 +100,12 @@ struct SetupView {
   const std::vector<Spelling>* alternatives;
 };
 
+// The judgement given the key's own interval `iv` of this input (intervalOf, or the lanes').
 template <ref::Format F>
-Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float d[3]) {
+Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv) {
   Judgement j;
   const auto model = evaluate<double>(s.what, s.plan, s.key, in, {}, s.workflowF0);
   j.reference = {model.x, model.y, model.z};
-  const auto iv = intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0);
   double mag = 0;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -162,6 +163,28 @@ Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float 
   }
   j.verdict = Verdict::fail;
   return j;
+}
+
+template <ref::Format F>
+Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float d[3]) {
+  return judgeGiven<F>(s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0));
+}
+
+// n inputs, four at a time on the lanes where the CPU has them (the same intervals, bit for
+// bit: judge_lanes.h), the rest one at a time.
+template <ref::Format F>
+void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* device, size_t stride, size_t n,
+                Judgement* out) {
+  size_t i = 0;
+  if (judge_lanes::available() && ref::tLooseness == 0) {
+    constexpr size_t k = judge_lanes::kLanes;
+    Iv3<F> iv[k];
+    for (; i + k <= n; i += k) {
+      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv);
+      for (size_t c = 0; c < k; ++c) out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c]);
+    }
+  }
+  for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
 }
 
 template <ref::Format F>
@@ -232,6 +255,15 @@ Judgement judge(const JudgeSetup& s, const vectors::BrdfInput& input, const floa
   const SetupView view{Output::direct, s.plan, s.key, s.workflowF0, &s.alternatives};
   return s.format == ref::Format::fp32 ? judgeIn<ref::Format::fp32>(view, input, device)
                                        : judgeIn<ref::Format::fp16>(view, input, device);
+}
+
+void judgeBatch(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride,
+                Judgement* out) {
+  const SetupView view{Output::direct, s.plan, s.key, s.workflowF0, &s.alternatives};
+  if (s.format == ref::Format::fp32)
+    judgeAllIn<ref::Format::fp32>(view, inputs.data(), device, stride, inputs.size(), out);
+  else
+    judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out);
 }
 
 std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input) {

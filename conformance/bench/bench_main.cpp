@@ -25,6 +25,7 @@
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
 #include "conformance/vectors/vectors.h"
+#include "conformance/judge_lanes.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
@@ -221,7 +222,8 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     const auto m = conformance::referenceValue(plan, key, in[i]);
     for (int c = 0; c < 3; ++c) device[3 * i + c] = static_cast<float>(ref::roundNearest(m[c], format));
   }
-  double modelSeconds = 0, judgeSeconds = 0;
+  std::vector<conformance::Judgement> judged(in.size());
+  double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0;
   size_t passed = 0;
   for (auto _ : state) {
     const double t0 = threadCpuSeconds();
@@ -230,14 +232,22 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     for (size_t i = 0; i < in.size(); ++i)
       passed += conformance::judge(setup, in[i], &device[3 * i]).verdict == conformance::Verdict::pass;
     const double t2 = threadCpuSeconds();
+    // as check judges: judgeBatch, four vectors at a time on the lanes where the CPU has AVX2
+    conformance::judgeBatch(setup, in, device.data(), 3, judged.data());
+    const double t3 = threadCpuSeconds();
+    for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
     modelSeconds += t1 - t0;
     judgeSeconds += t2 - t1;
+    batchSeconds += t3 - t2;
   }
   benchmark::DoNotOptimize(passed);
   const double n = double(in.size()) * double(state.iterations());
   state.counters["model_ns"] = modelSeconds / n * 1e9;
   state.counters["judge_ns"] = judgeSeconds / n * 1e9;
   state.counters["judge_over_model"] = judgeSeconds / modelSeconds;
+  state.counters["batch_ns"] = batchSeconds / n * 1e9;
+  state.counters["batch_over_model"] = batchSeconds / modelSeconds;
+  state.counters["lanes"] = conformance::judge_lanes::available() ? 4 : 1;
 }
 
 // ---- harness -----------------------------------------------------------------------------------

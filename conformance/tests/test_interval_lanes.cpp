@@ -1,0 +1,305 @@
+// The lanes judge (model/interval_lanes.h, conformance/judge_lanes.cpp) against Interval<F>
+// one vector at a time: every operation lane by lane on awkward operands, the error signs the
+// lanes compute in place of the scalar TwoSum and remainder, and judgeBatch against judge()
+// field by field over every preset, format and vector category, with the include mode's
+// spellings, the workflow inputs, device values that pass, warn and fail, and a count that is
+// not a multiple of four. Bit for bit: Interval<F> is in turn the frozen oracle's
+// (test_bound_identity.cpp), so the lanes are too.
+//
+// The lanes run only where the CPU has AVX2 (judge_lanes::available()); elsewhere these tests
+// skip, and say so, because the judge never uses the lanes there.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "conformance/judge_lanes.h"
+#include "conformance/vectors/vectors.h"
+#include "conformance/verdict.h"
+#include "model/brdf_direct.h"
+#include "model/equivalence.h"
+#include "model/interval.h"
+#include "model/presets.h"
+
+namespace brdfgen {
+namespace {
+
+using conformance::judge_lanes::TestOp;
+using ref::Format;
+
+#define SKIP_WITHOUT_LANES()                                                                          \
+  if (!conformance::judge_lanes::available())                                                         \
+  GTEST_SKIP() << "this CPU has no AVX2, so the judge evaluates one vector at a time and the lanes " \
+                  "are never used here"
+
+bool same(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+template <Format F>
+bool same(const ref::Interval<F>& a, const ref::Interval<F>& b) {
+  return same(a.lo, b.lo) && same(a.hi, b.hi) && a.nan == b.nan;
+}
+template <Format F>
+std::string show(const ref::Interval<F>& x) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%a, %a]%s", x.lo, x.hi, x.nan ? " nan" : "");
+  return buf;
+}
+
+// An awkward bound for format F: signed zeros, subnormals, the format's edges, infinities,
+// values of every binade, values near 1, doubles between format values.
+double awkward(uint64_t i, uint64_t stream, Format f) {
+  const uint64_t h = vectors::hash64(29, i, stream);
+  const double mx = ref::traits(f).maxFinite, mn = ref::traits(f).minNormal(), ms = ref::traits(f).minSubnormal();
+  const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 2.0, mx, -mx, mn, -mn, ms, -ms, ref::kInf, -ref::kInf, 3.0, 0.04};
+  const double sign = (h >> 63) ? -1.0 : 1.0;
+  switch (h % 6) {
+    case 0: return special[(h >> 8) % std::size(special)];
+    case 1: return ref::roundNearest(sign * std::ldexp(1.0 + ((h >> 10) & 0xfffff) * 0x1p-20, int((h >> 40) % 60) - 30), f);
+    case 2: return ref::roundNearest(sign * (1.0 + (double((h >> 8) & 0xffff) - 32768) * 0x1p-16), f);
+    case 3: return sign * std::ldexp(1.0 + ((h >> 8) & 0xfffffffffff) * 0x1p-44, int((h >> 52) % 40) - 20);
+    case 4: return sign * ms * double((h >> 8) % 4096);
+    default: return ref::roundNearest(double((h >> 8) & 0xffff) * 0x1p-14, f);  // non-negative: the common path
+  }
+}
+template <Format F>
+ref::Interval<F> awkwardInterval(uint64_t i, uint64_t stream) {
+  const double x = awkward(i, 2 * stream, F), y = awkward(i, 2 * stream + 1, F);
+  const uint64_t h = vectors::hash64(31, i, stream);
+  if (h % 4 == 0) return ref::Interval<F>(x);  // a literal
+  ref::Interval<F> r = ref::Interval<F>::exact(std::fmin(x, y), std::fmax(x, y), h % 13 == 0);
+  if (h % 4 == 1) r = ref::Interval<F>(r.lo) + ref::Interval<F>(r.hi) * ref::Interval<F>(0.25);  // rounded bounds
+  return r;
+}
+
+template <Format F>
+ref::Interval<F> scalarOf(TestOp op, const ref::Interval<F>& a, const ref::Interval<F>& b) {
+  using I = ref::Interval<F>;
+  switch (op) {
+    case TestOp::add: return a + b;
+    case TestOp::sub: return a - b;
+    case TestOp::mul: return a * b;
+    case TestOp::div: return a / b;
+    case TestOp::neg: return -a;
+    case TestOp::max: return max(a, b);
+    case TestOp::min: return min(a, b);
+    case TestOp::saturate: return saturate(a);
+    case TestOp::abs: return abs(a);
+    case TestOp::rsqrt: return rsqrt(a);
+    case TestOp::sqrt: return sqrt(a);
+    case TestOp::exp2: return exp2(a);
+    case TestOp::log2: return log2(a);
+    case TestOp::pow: return pow(a, b);
+    case TestOp::mix: return mix(a, b, a);
+    case TestOp::hull: return hull(a, b);
+    case TestOp::dot: return dot(ref::Vec3<I>(a, b, a), ref::Vec3<I>(b, b, a));
+    case TestOp::length: return length(ref::Vec3<I>(a, b, a));
+    case TestOp::normalize: return normalize(ref::Vec3<I>(a, b, a)).y;
+    default: return I();
+  }
+}
+
+template <Format F>
+void compareOperations(uint64_t rounds) {
+  const std::pair<TestOp, const char*> ops[] = {
+      {TestOp::add, "+"},         {TestOp::sub, "-"},      {TestOp::mul, "*"},       {TestOp::div, "/"},
+      {TestOp::neg, "unary -"},   {TestOp::max, "max"},    {TestOp::min, "min"},     {TestOp::saturate, "saturate"},
+      {TestOp::abs, "abs"},       {TestOp::rsqrt, "rsqrt"}, {TestOp::sqrt, "sqrt"},   {TestOp::exp2, "exp2"},
+      {TestOp::log2, "log2"},     {TestOp::pow, "pow"},    {TestOp::mix, "mix"},     {TestOp::hull, "hull"},
+      {TestOp::dot, "dot"},       {TestOp::length, "length"}, {TestOp::normalize, "normalize"}};
+  for (const auto& [op, name] : ops) {
+    uint64_t checked = 0, mismatches = 0;
+    std::string first;
+    for (uint64_t i = 0; i < rounds; ++i) {
+      ref::Interval<F> a[4], b[4], out[4];
+      for (int k = 0; k < 4; ++k) {
+        a[k] = awkwardInterval<F>(4 * i + k, 0);
+        b[k] = awkwardInterval<F>(4 * i + k, 1);
+      }
+      conformance::judge_lanes::operationForTest<F>(op, a, b, out);
+      for (int k = 0; k < 4; ++k) {
+        const ref::Interval<F> s = scalarOf<F>(op, a[k], b[k]);
+        ++checked;
+        if (same(s, out[k])) continue;
+        if (mismatches++ == 0)
+          first = show(a[k]) + " " + name + " " + show(b[k]) + ": Interval " + show(s) + ", lanes " + show(out[k]);
+      }
+    }
+    EXPECT_EQ(mismatches, 0u) << (F == Format::fp32 ? "fp32 " : "fp16 ") << name << ", first: " << first;
+    EXPECT_EQ(checked, 4 * rounds);
+  }
+}
+
+TEST(IntervalLanes, EveryOperationIsIntervalsLaneByLane) {
+  SKIP_WITHOUT_LANES();
+  compareOperations<Format::fp32>(20000);
+  compareOperations<Format::fp16>(20000);
+}
+
+// Literals (one value in every lane) and inputs (four values): the format's rounding, NaN and
+// the flush of subnormals, as Interval<F>(double) does them.
+template <Format F>
+void compareRoundings() {
+  uint64_t mismatches = 0;
+  std::string first;
+  for (uint64_t i = 0; i < 50000; ++i) {
+    ref::Interval<F> a[4], b[4], out[4];
+    for (int k = 0; k < 4; ++k) {
+      const uint64_t h = vectors::hash64(37, i, k);
+      double v = awkward(i, k, F);
+      if (h % 5 == 0) v = std::ldexp(double(h >> 11) * 0x1p-53, int(h % 300) - 150);  // any double
+      if (h % 61 == 0) v = std::nan("");
+      a[k] = ref::Interval<F>::exact(v, v);
+    }
+    conformance::judge_lanes::operationForTest<F>(TestOp::of, a, b, out);
+    for (int k = 0; k < 4; ++k)
+      if (!same(out[k], ref::Interval<F>(a[k].lo)) && mismatches++ == 0)
+        first = "of " + show(a[k]) + ": " + show(out[k]) + " vs " + show(ref::Interval<F>(a[k].lo));
+    conformance::judge_lanes::operationForTest<F>(TestOp::literal, a, b, out);
+    for (int k = 0; k < 4; ++k)
+      if (!same(out[k], ref::Interval<F>(a[0].lo)) && mismatches++ == 0)
+        first = "literal " + show(a[0]) + ": " + show(out[k]);
+  }
+  EXPECT_EQ(mismatches, 0u) << first;
+}
+
+TEST(IntervalLanes, RoundingsOfLiteralsAndInputsAreIntervals) {
+  SKIP_WITHOUT_LANES();
+  compareRoundings<Format::fp32>();
+  compareRoundings<Format::fp16>();
+}
+
+// The signs of the double roundings' errors, on arbitrary doubles (where they are often not 0):
+// the operations above see them only where a nudge moves a bound across a format value, which
+// random operands rarely reach.
+TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
+  SKIP_WITHOUT_LANES();
+  uint64_t sums = 0, nonZeroSums = 0, quotients = 0, nonZeroQuotients = 0, mismatches = 0;
+  std::string first;
+  for (uint64_t i = 0; i < 50000; ++i) {
+    ref::Interval32 a[4], b[4], out[4];
+    double x[4], y[4];
+    for (int k = 0; k < 4; ++k) {
+      const uint64_t h = vectors::hash64(41, i, k), g = vectors::hash64(43, i, k);
+      x[k] = ((h >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(h >> 12) * 0x1p-52, int(h % 80) - 40);
+      // a short divisor (a format value, as the judge's are) of either sign
+      y[k] = static_cast<float>(((g >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(g >> 12) * 0x1p-52, int(g % 40) - 20));
+      if (h % 23 == 0) x[k] = 0;
+      a[k] = ref::Interval32::exact(x[k], x[k]);
+      b[k] = ref::Interval32::exact(y[k], y[k]);
+    }
+    conformance::judge_lanes::operationForTest<Format::fp32>(TestOp::sumError, a, b, out);
+    for (int k = 0; k < 4; ++k) {
+      const int s = ref::interval_detail::sumError(x[k], y[k], x[k] + y[k]);
+      ++sums;
+      nonZeroSums += s != 0;
+      if (out[k].lo != s && mismatches++ == 0) first = "sumError(" + std::to_string(x[k]) + ", " + std::to_string(y[k]) + ")";
+    }
+    conformance::judge_lanes::operationForTest<Format::fp32>(TestOp::quotientError, a, b, out);
+    for (int k = 0; k < 4; ++k) {
+      if (out[k].hi != 0) continue;  // left to the scalar path
+      const int s = ref::interval_detail::quotientError(x[k], y[k], x[k] / y[k]);
+      ++quotients;
+      nonZeroQuotients += s != 0;
+      if (out[k].lo != s && mismatches++ == 0)
+        first = "quotientError(" + std::to_string(x[k]) + ", " + std::to_string(y[k]) + ")";
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << first;
+  // both signs occur, and the lanes decide nearly every quotient themselves
+  EXPECT_GT(nonZeroSums, sums / 2);
+  EXPECT_GT(nonZeroQuotients, quotients / 2);
+  EXPECT_GT(quotients, 190000u);
+}
+
+// judgeBatch against judge(), every field.
+void expectSameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, const std::string& where) {
+  auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
+  bool ok = a.verdict == b.verdict && a.spelling == b.spelling && a.deviceNonFinite == b.deviceNonFinite &&
+            a.modelNonFinite == b.modelNonFinite && a.unbounded == b.unbounded && sameOrBothNan(a.relError, b.relError) &&
+            sameOrBothNan(a.ulpError, b.ulpError) && sameOrBothNan(a.margin, b.margin) &&
+            sameOrBothNan(a.resolution, b.resolution);
+  for (int c = 0; c < 3; ++c)
+    ok = ok && same(a.lo[c], b.lo[c]) && same(a.hi[c], b.hi[c]) && a.admitsNan[c] == b.admitsNan[c] &&
+         sameOrBothNan(a.reference[c], b.reference[c]) && sameOrBothNan(a.device[c], b.device[c]);
+  ASSERT_TRUE(ok) << where << ": judgeBatch [" << a.lo[0] << ", " << a.hi[0] << "] verdict " << int(a.verdict)
+                  << ", judge [" << b.lo[0] << ", " << b.hi[0] << "] verdict " << int(b.verdict);
+}
+
+TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
+  SKIP_WITHOUT_LANES();
+  uint64_t judged = 0, verdicts[3] = {};
+  for (const auto& p : presets())
+    for (Precision precision : {Precision::fp32, Precision::fp16})
+      for (int mode = 0; mode < 3; ++mode) {  // the key alone; include mode (spellings); workflow inputs
+        const ref::Format format = ref::formatOf(precision);
+        const VariantKey key = resolvedFor(presetKey(p.name), precision);
+        const conformance::JudgeSetup setup = conformance::judgeSetup(key, format, mode == 1, mode == 2);
+        std::vector<vectors::BrdfInput> in;
+        for (const auto& c : vectors::categories()) {
+          const uint64_t n = c.fixedCount ? std::min<uint64_t>(c.fixedCount, 61) : 61;
+          for (uint64_t i = 0; i < n; ++i) in.push_back(conformance::roundInput(c.make(3 + mode, i), format));
+        }
+        in.resize(in.size() / 4 * 4 + 3);  // not a multiple of four: the tail is judged one at a time
+        // device values: the model's, rounded (pass), nudged a few spacings (warn or fail), NaN
+        std::vector<float> device(3 * in.size());
+        for (size_t i = 0; i < in.size(); ++i) {
+          const auto m = conformance::referenceValue(setup.plan, setup.key, in[i]);
+          for (int c = 0; c < 3; ++c) {
+            float d = static_cast<float>(ref::roundNearest(m[c], format));
+            const uint64_t h = vectors::hash64(47, i, c);
+            if (h % 5 == 1) d *= 1.0f + float(h % 7) * 0x1p-10f;
+            if (h % 5 == 2) d += float(h % 3) * 0x1p-12f;
+            if (h % 97 == 3) d = std::nanf("");
+            device[3 * i + c] = d;
+          }
+        }
+        std::vector<conformance::Judgement> batch(in.size());
+        conformance::judgeBatch(setup, in, device.data(), 3, batch.data());
+        for (size_t i = 0; i < in.size(); ++i) {
+          const conformance::Judgement one = conformance::judge(setup, in[i], &device[3 * i]);
+          expectSameJudgement(batch[i], one,
+                              std::string(p.name) + " " + std::string(name(precision)) + " mode " +
+                                  std::to_string(mode) + " vector " + std::to_string(i));
+          ++judged;
+          ++verdicts[int(one.verdict)];
+        }
+      }
+  std::printf("judgeBatch = judge on %llu vectors (%llu pass, %llu warn, %llu fail)\n", (unsigned long long)judged,
+              (unsigned long long)verdicts[0], (unsigned long long)verdicts[1], (unsigned long long)verdicts[2]);
+  // the test saw every tier
+  EXPECT_GT(verdicts[0], 0u);
+  EXPECT_GT(verdicts[1], 0u);
+  EXPECT_GT(verdicts[2], 0u);
+}
+
+// The term probe's output on the lanes (judge_lanes::intervals with terms), against
+// brdf_terms on Interval<F>.
+TEST(IntervalLanes, TermProbeIntervalsAreIntervals) {
+  SKIP_WITHOUT_LANES();
+  for (const auto& p : presets()) {
+    const VariantKey key = resolvedFor(presetKey(p.name), Precision::fp32);
+    const TermPlan plan = planFor(key);
+    std::vector<vectors::BrdfInput> in;
+    for (const auto& c : vectors::categories())
+      for (uint64_t i = 0; i < 8 && (!c.fixedCount || i < c.fixedCount); ++i) in.push_back(c.make(9, i));
+    in.resize(in.size() / 4 * 4);
+    for (size_t i = 0; i < in.size(); i += 4) {
+      std::array<ref::Interval32, 3> out[4];
+      conformance::judge_lanes::intervals<Format::fp32>(plan, key, &in[i], true, {}, false, out);
+      for (int k = 0; k < 4; ++k) {
+        const vectors::BrdfInput& v = in[i + k];
+        auto v3 = [](const float* f) { return ref::Vec3<ref::Interval32>(f[0], f[1], f[2]); };
+        ref::Inputs<ref::Interval32> x{v3(v.n), v3(v.v), v3(v.l), v3(v.albedo), v.roughness, v.metalness, v3(v.f0)};
+        const auto s = ref::brdf_terms(plan, key, x);
+        EXPECT_TRUE(same(s.x, out[k][0]) && same(s.y, out[k][1]) && same(s.z, out[k][2]))
+            << p.name << " vector " << i + k << ": D " << show(s.x) << " vs " << show(out[k][0]);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace brdfgen
