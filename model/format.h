@@ -32,6 +32,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The interval model's innermost operations: forced inline (a call per rounding cost more
 // than the rounding) and branch-free on the common path.
 #define BRDFGEN_INLINE [[gnu::always_inline]] inline
+// The same for a lambda inside such a function: a lambda's call operator is otherwise an inline
+// function of its own, which the compiler may emit out of line (conformance/judge_lanes.cpp
+// compiles the model for AVX2 and must emit no code another unit may share).
+#define BRDFGEN_LAMBDA_INLINE __attribute__((always_inline))
 
 // 2^k for the k of normal doubles, built from its exponent field.
 BRDFGEN_INLINE double pow2(int k) { return std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52); }

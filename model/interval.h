@@ -492,7 +492,7 @@ BRDFGEN_INLINE Interval<F> inversesqrtSpec(const Interval<F>& x) {
   if (x.hi < 0) [[unlikely]]
     return Interval<F>::unbounded(true);
   const bool nan = x.nan || x.lo < 0;
-  auto at = [](double t, int& err) {
+  auto at = [](double t, int& err) BRDFGEN_LAMBDA_INLINE {
     err = (t <= 0 || std::isinf(t)) ? 0 : 1;  // 1: two double roundings, direction unknown
     return t <= 0 ? kInf : std::isinf(t) ? 0.0 : 1.0 / std::sqrt(t);
   };
@@ -525,9 +525,9 @@ BRDFGEN_INLINE Interval<F> expSpec(const Interval<F>& x, Exp f) {
   constexpr Allowance p = precision(Op::exp, F);
   const double mx = traits(F).maxFinite;
   // Both bounds of the allowance around f(t): withinUlps decides flushing on the pair.
-  auto at = [&](double t) { return withinUlpsAt<F>(f(t), p.ulps + p.ulpsPerAbsX * std::fabs(t)); };
-  auto lowerAt = [&](double t, const Interval<F>& w) { return t == -kInf ? 0.0 : t == kInf ? kInf : w.lo; };
-  auto upperAt = [&](double t, const Interval<F>& w) { return t == -kInf ? 0.0 : t == kInf ? kInf : w.hi; };
+  auto at = [&](double t) BRDFGEN_LAMBDA_INLINE { return withinUlpsAt<F>(f(t), p.ulps + p.ulpsPerAbsX * std::fabs(t)); };
+  auto lowerAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE { return t == -kInf ? 0.0 : t == kInf ? kInf : w.lo; };
+  auto upperAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE { return t == -kInf ? 0.0 : t == kInf ? kInf : w.hi; };
   // (a NaN bound, which no operation makes, is evaluated as the straightforward form did)
   const bool loFinite = x.lo != -kInf && x.lo != kInf, hiFinite = x.hi != -kInf && x.hi != kInf;
   const Interval<F> wlo = loFinite ? at(x.lo) : Interval<F>();
@@ -548,11 +548,11 @@ BRDFGEN_INLINE Interval<F> expSpec(const Interval<F>& x, Exp f) {
 
 template <Format F>
 BRDFGEN_INLINE Interval<F> exp2(const Interval<F>& x) {
-  return interval_detail::expSpec(x, [](double t) { return std::exp2(t); });
+  return interval_detail::expSpec(x, [](double t) BRDFGEN_LAMBDA_INLINE { return std::exp2(t); });
 }
 template <Format F>
 BRDFGEN_INLINE Interval<F> exp(const Interval<F>& x) {
-  return interval_detail::expSpec(x, [](double t) { return std::exp(t); });
+  return interval_detail::expSpec(x, [](double t) BRDFGEN_LAMBDA_INLINE { return std::exp(t); });
 }
 
 namespace interval_detail {
@@ -569,20 +569,20 @@ BRDFGEN_INLINE Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
   const bool nan = x.nan || x.lo < 0;
   const double L = tLooseness;
   const double absErr = p.absolute() * scale * (1.0 + L);
-  auto inside = [&](double t) { return t >= p.absoluteFrom && t <= p.absoluteTo; };
+  auto inside = [&](double t) BRDFGEN_LAMBDA_INLINE { return t >= p.absoluteFrom && t <= p.absoluteTo; };
   // f(ft) at a t > 0 finite: the lower bound of its allowance
-  auto lowerOf = [&](double t, double ft) {
+  auto lowerOf = [&](double t, double ft) BRDFGEN_LAMBDA_INLINE {
     if (!inside(t)) return withinUlpsAt<F>(ft, p.ulps).lo;
     const double y = nextDownTimes(ft, 2) - absErr;
     return roundUp(L > 0 ? y - L * quantum(y, F) : y, F);
   };
-  auto upperOf = [&](double t, double ft) {
+  auto upperOf = [&](double t, double ft) BRDFGEN_LAMBDA_INLINE {
     if (!inside(t)) return withinUlpsAt<F>(ft, p.ulps).hi;
     const double y = nextUpTimes(ft, 2) + absErr;
     return roundDown(L > 0 ? y + L * quantum(y, F) : y, F);
   };
-  auto lowerAt = [&](double t) { return t <= 0 ? -kInf : std::isinf(t) ? kInf : lowerOf(t, f(t)); };
-  auto upperAt = [&](double t) { return t <= 0 ? -kInf : std::isinf(t) ? kInf : upperOf(t, f(t)); };
+  auto lowerAt = [&](double t) BRDFGEN_LAMBDA_INLINE { return t <= 0 ? -kInf : std::isinf(t) ? kInf : lowerOf(t, f(t)); };
+  auto upperAt = [&](double t) BRDFGEN_LAMBDA_INLINE { return t <= 0 ? -kInf : std::isinf(t) ? kInf : upperOf(t, f(t)); };
   const double a = std::max(x.lo, 0.0), b = x.hi;
   Interval<F> r;
   r.nan = nan;
@@ -604,12 +604,12 @@ BRDFGEN_INLINE Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
 template <Format F>
 BRDFGEN_INLINE Interval<F> log2(const Interval<F>& x) {
   return interval_detail::logSpec(
-      x, [](double v) { return std::log2(v); }, 1.0);
+      x, [](double v) BRDFGEN_LAMBDA_INLINE { return std::log2(v); }, 1.0);
 }
 template <Format F>
 BRDFGEN_INLINE Interval<F> log(const Interval<F>& x) {
   return interval_detail::logSpec(
-      x, [](double v) { return std::log(v); }, 1.0);
+      x, [](double v) BRDFGEN_LAMBDA_INLINE { return std::log(v); }, 1.0);
 }
 // pow: inherited from exp2(y * log2(x)); undefined for x < 0, and for x = 0 with y <= 0.
 template <Format F>
@@ -678,7 +678,7 @@ BRDFGEN_INLINE Interval<F> dot(const Vec3<Interval<F>>& a, const Vec3<Interval<F
     return Interval<F>::unbounded(true);
   // a value in [l, h] that may be flushed loses at most min(mn, its magnitude)
   const double mn = traits(F).minNormal();
-  auto flushLoss = [mn](double l, double h) {
+  auto flushLoss = [mn](double l, double h) BRDFGEN_LAMBDA_INLINE {
     return l < mn && h > -mn ? std::min(mn, std::max(std::fabs(l), std::fabs(h))) : 0.0;
   };
   double flush = 0, pair = 0;

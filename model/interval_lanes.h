@@ -543,12 +543,41 @@ BRDFGEN_INLINE Lanes<F> sqrt(const Lanes<F>& x) {
 }
 
 // The library transcendentals are called once per lane: the scalar operation, lane by lane.
-#define BRDFGEN_LANES_BY_LANE(fn)                                  \
-  template <Format F>                                              \
-  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                  \
-    Lanes<F> r;                                                    \
-    for (int k = 0; k < lanes::N; ++k) r.set(k, fn(x.lane(k)));    \
-    return r;                                                      \
+// The same operand gives the same result (the functions are deterministic), so each keeps,
+// per thread, its last operand and result in every lane and computes only the lanes whose
+// operand changed: a term that takes pow of the same value twice (G_SchlickGGX's k, once for
+// n.v and once for n.l) calls the library once. (Plain arrays: a thread_local of class type
+// could need an initializer, which would not be compiled for the lanes' target.)
+namespace lanes {
+struct Memo {
+  uint64_t lo[N], hi[N];
+  bool nan[N], valid[N];
+  double rlo[N], rhi[N];
+  bool rnan[N];
+};
+template <Format F, class Fn>
+BRDFGEN_INLINE Lanes<F> byLane(const Lanes<F>& x, Memo& m, Fn fn) {
+  Lanes<F> r;
+  for (int k = 0; k < N; ++k) {
+    const uint64_t lo = std::bit_cast<uint64_t>(x.lo[k]), hi = std::bit_cast<uint64_t>(x.hi[k]);
+    const bool nan = x.nan[k] != 0;
+    if (!(m.valid[k] && m.lo[k] == lo && m.hi[k] == hi && m.nan[k] == nan)) {
+      const Interval<F> y = fn(x.lane(k));
+      m.lo[k] = lo, m.hi[k] = hi, m.nan[k] = nan, m.valid[k] = true;
+      m.rlo[k] = y.lo, m.rhi[k] = y.hi, m.rnan[k] = y.nan;
+    }
+    r.lo[k] = m.rlo[k];
+    r.hi[k] = m.rhi[k];
+    r.nan[k] = m.rnan[k] ? -1 : 0;
+  }
+  return r;
+}
+}  // namespace lanes
+#define BRDFGEN_LANES_BY_LANE(fn)                                                   \
+  template <Format F>                                                               \
+  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                                   \
+    static thread_local lanes::Memo memo;                                           \
+    return lanes::byLane(x, memo, [](const Interval<F>& t) { return fn(t); });      \
   }
 BRDFGEN_LANES_BY_LANE(exp2)
 BRDFGEN_LANES_BY_LANE(exp)

@@ -91,3 +91,8 @@ add_test(NAME Layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P 
 add_test(NAME LayeringCatchesAnUpwardInclude
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_upward.cmake)
+
+# The lanes judge's object defines no code another object may define (cmake/check_lanes_object.cmake).
+add_test(NAME LanesObjectIsSelfContained
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:brdfgen_conformance>"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_lanes_object.cmake)
