@@ -1,6 +1,7 @@
 #include "conformance/identify.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -30,11 +31,24 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
   const JudgeSetup setup = judgeSetup(resolved, format, /*equivalentSpellings=*/true);
   std::vector<uint8_t> verdict(which.size());
   std::vector<double> distance(which.size());
-  parallelFor(which.size(), [&](size_t k) {
-    const size_t i = which[k];
-    const Judgement j = judge(setup, cap.inputs[i], &cap.outputs[i * 3]);
-    verdict[k] = static_cast<uint8_t>(j.verdict);
-    distance[k] = std::isfinite(j.relError) ? std::min(j.relError, 1.0) : (j.modelNonFinite ? 0.0 : 1.0);
+  // in blocks gathered from `which`, so that judgeBatch can take four vectors at a time
+  constexpr size_t kBlock = 64;
+  parallelFor((which.size() + kBlock - 1) / kBlock, [&](size_t b) {
+    const size_t first = b * kBlock, count = std::min(kBlock, which.size() - first);
+    std::array<vectors::BrdfInput, kBlock> in;
+    std::array<float, 3 * kBlock> out;
+    std::array<Judgement, kBlock> judged;
+    for (size_t c = 0; c < count; ++c) {
+      const size_t i = which[first + c];
+      in[c] = cap.inputs[i];
+      std::copy_n(&cap.outputs[i * 3], 3, &out[3 * c]);
+    }
+    judgeBatch(setup, {in.data(), count}, out.data(), 3, judged.data());
+    for (size_t c = 0; c < count; ++c) {
+      const Judgement& j = judged[c];
+      verdict[first + c] = static_cast<uint8_t>(j.verdict);
+      distance[first + c] = std::isfinite(j.relError) ? std::min(j.relError, 1.0) : (j.modelNonFinite ? 0.0 : 1.0);
+    }
   });
   KeyScore s;
   s.key = key;
