@@ -34,8 +34,10 @@ ref::Inputs<ref::Lanes<F>> inputsOf(const vectors::BrdfInput* in, bool workflowF
   auto s = [&](float vectors::BrdfInput::*field) {
     return L::of(ref::lanes::D{in[0].*field, in[1].*field, in[2].*field, in[3].*field});
   };
-  auto v3 = [&](float (vectors::BrdfInput::*field)[3]) {
-    auto c = [&](int i) { return L::of(ref::lanes::D{(in[0].*field)[i], (in[1].*field)[i], (in[2].*field)[i], (in[3].*field)[i]}); };
+  auto v3 = [&](float(vectors::BrdfInput::*field)[3]) {
+    auto c = [&](int i) {
+      return L::of(ref::lanes::D{(in[0].*field)[i], (in[1].*field)[i], (in[2].*field)[i], (in[3].*field)[i]});
+    };
     return ref::Vec3<L>(c(0), c(1), c(2));
   };
   ref::Inputs<L> r;

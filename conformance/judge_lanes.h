@@ -38,8 +38,29 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
 // give for the double operands a[k].lo, b[k].lo (with sum or quotient a.lo + b.lo, a.lo / b.lo)
 // and out[k].hi = 1 where the lanes leave that sign to the scalar path.
 enum class TestOp {
-  add, sub, mul, div, neg, max, min, saturate, abs, rsqrt, sqrt, exp2, log2, pow, mix, hull, dot, length, normalize,
-  literal, of, sumError, quotientError
+  add,
+  sub,
+  mul,
+  div,
+  neg,
+  max,
+  min,
+  saturate,
+  abs,
+  rsqrt,
+  sqrt,
+  exp2,
+  log2,
+  pow,
+  mix,
+  hull,
+  dot,
+  length,
+  normalize,
+  literal,
+  of,
+  sumError,
+  quotientError
 };
 template <ref::Format F>
 void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out);

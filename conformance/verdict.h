@@ -71,8 +71,8 @@ Judgement judge(const JudgeSetup& setup, const vectors::BrdfInput& input, const 
 // out[0, inputs.size()): the same judgements, four vectors at a time where the CPU has AVX2
 // (conformance/judge_lanes.h: the intervals are the same, bit for bit), which is how check
 // judges.
-void judgeBatch(const JudgeSetup& setup, std::span<const vectors::BrdfInput> inputs, const float* device,
-                size_t stride, Judgement* out);
+void judgeBatch(const JudgeSetup& setup, std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride,
+                Judgement* out);
 
 // The contract's domain: unit n, v, l (|x| within 2 ULPs of 1 in the format: what a
 // shader's normalize may return), roughness and metalness in [0, 1], albedo and f0 in

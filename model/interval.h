@@ -525,9 +525,14 @@ BRDFGEN_INLINE Interval<F> expSpec(const Interval<F>& x, Exp f) {
   constexpr Allowance p = precision(Op::exp, F);
   const double mx = traits(F).maxFinite;
   // Both bounds of the allowance around f(t): withinUlps decides flushing on the pair.
-  auto at = [&](double t) BRDFGEN_LAMBDA_INLINE { return withinUlpsAt<F>(f(t), p.ulps + p.ulpsPerAbsX * std::fabs(t)); };
-  auto lowerAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE { return t == -kInf ? 0.0 : t == kInf ? kInf : w.lo; };
-  auto upperAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE { return t == -kInf ? 0.0 : t == kInf ? kInf : w.hi; };
+  auto at = [&](double t)
+                BRDFGEN_LAMBDA_INLINE { return withinUlpsAt<F>(f(t), p.ulps + p.ulpsPerAbsX * std::fabs(t)); };
+  auto lowerAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE {
+    return t == -kInf ? 0.0 : t == kInf ? kInf : w.lo;
+  };
+  auto upperAt = [&](double t, const Interval<F>& w) BRDFGEN_LAMBDA_INLINE {
+    return t == -kInf ? 0.0 : t == kInf ? kInf : w.hi;
+  };
   // (a NaN bound, which no operation makes, is evaluated as the straightforward form did)
   const bool loFinite = x.lo != -kInf && x.lo != kInf, hiFinite = x.hi != -kInf && x.hi != kInf;
   const Interval<F> wlo = loFinite ? at(x.lo) : Interval<F>();
@@ -581,8 +586,12 @@ BRDFGEN_INLINE Interval<F> logSpec(const Interval<F>& x, Log f, double scale) {
     const double y = nextUpTimes(ft, 2) + absErr;
     return roundDown(L > 0 ? y + L * quantum(y, F) : y, F);
   };
-  auto lowerAt = [&](double t) BRDFGEN_LAMBDA_INLINE { return t <= 0 ? -kInf : std::isinf(t) ? kInf : lowerOf(t, f(t)); };
-  auto upperAt = [&](double t) BRDFGEN_LAMBDA_INLINE { return t <= 0 ? -kInf : std::isinf(t) ? kInf : upperOf(t, f(t)); };
+  auto lowerAt = [&](double t) BRDFGEN_LAMBDA_INLINE {
+    return t <= 0 ? -kInf : std::isinf(t) ? kInf : lowerOf(t, f(t));
+  };
+  auto upperAt = [&](double t) BRDFGEN_LAMBDA_INLINE {
+    return t <= 0 ? -kInf : std::isinf(t) ? kInf : upperOf(t, f(t));
+  };
   const double a = std::max(x.lo, 0.0), b = x.hi;
   Interval<F> r;
   r.nan = nan;

@@ -316,7 +316,8 @@ BRDFGEN_INLINE M productError(D x, D y, D p, M& slow) {
 #if defined(__FMA__)
   slow |= finite;  // the fma's sign: the scalar path
 #else
-  const M exact = shortSignificand(x) & shortSignificand(y) & ((fabs(p) > splat(0x1p-1022)) | (x == zero) | (y == zero));
+  const M exact =
+      shortSignificand(x) & shortSignificand(y) & ((fabs(p) > splat(0x1p-1022)) | (x == zero) | (y == zero));
   slow |= finite & ~exact;
 #endif
   return splatM(0);
@@ -573,11 +574,11 @@ BRDFGEN_INLINE Lanes<F> byLane(const Lanes<F>& x, Memo& m, Fn fn) {
   return r;
 }
 }  // namespace lanes
-#define BRDFGEN_LANES_BY_LANE(fn)                                                   \
-  template <Format F>                                                               \
-  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                                   \
-    static thread_local lanes::Memo memo;                                           \
-    return lanes::byLane(x, memo, [](const Interval<F>& t) { return fn(t); });      \
+#define BRDFGEN_LANES_BY_LANE(fn)                                              \
+  template <Format F>                                                          \
+  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                              \
+    static thread_local lanes::Memo memo;                                      \
+    return lanes::byLane(x, memo, [](const Interval<F>& t) { return fn(t); }); \
   }
 BRDFGEN_LANES_BY_LANE(exp2)
 BRDFGEN_LANES_BY_LANE(exp)

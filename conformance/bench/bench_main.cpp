@@ -23,9 +23,9 @@
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/compare/timing_kernel.h"
+#include "conformance/judge_lanes.h"
 #include "conformance/kernel.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/judge_lanes.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"

@@ -31,8 +31,8 @@ namespace {
 using conformance::judge_lanes::TestOp;
 using ref::Format;
 
-#define SKIP_WITHOUT_LANES()                                                                          \
-  if (!conformance::judge_lanes::available())                                                         \
+#define SKIP_WITHOUT_LANES()                                                                         \
+  if (!conformance::judge_lanes::available())                                                        \
   GTEST_SKIP() << "this CPU has no AVX2, so the judge evaluates one vector at a time and the lanes " \
                   "are never used here"
 
@@ -53,11 +53,13 @@ std::string show(const ref::Interval<F>& x) {
 double awkward(uint64_t i, uint64_t stream, Format f) {
   const uint64_t h = vectors::hash64(29, i, stream);
   const double mx = ref::traits(f).maxFinite, mn = ref::traits(f).minNormal(), ms = ref::traits(f).minSubnormal();
-  const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 2.0, mx, -mx, mn, -mn, ms, -ms, ref::kInf, -ref::kInf, 3.0, 0.04};
+  const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5,       2.0,        mx,  -mx,
+                            mn,  -mn,  ms,  -ms,  ref::kInf, -ref::kInf, 3.0, 0.04};
   const double sign = (h >> 63) ? -1.0 : 1.0;
   switch (h % 6) {
     case 0: return special[(h >> 8) % std::size(special)];
-    case 1: return ref::roundNearest(sign * std::ldexp(1.0 + ((h >> 10) & 0xfffff) * 0x1p-20, int((h >> 40) % 60) - 30), f);
+    case 1:
+      return ref::roundNearest(sign * std::ldexp(1.0 + ((h >> 10) & 0xfffff) * 0x1p-20, int((h >> 40) % 60) - 30), f);
     case 2: return ref::roundNearest(sign * (1.0 + (double((h >> 8) & 0xffff) - 32768) * 0x1p-16), f);
     case 3: return sign * std::ldexp(1.0 + ((h >> 8) & 0xfffffffffff) * 0x1p-44, int((h >> 52) % 40) - 20);
     case 4: return sign * ms * double((h >> 8) % 4096);
@@ -103,12 +105,25 @@ ref::Interval<F> scalarOf(TestOp op, const ref::Interval<F>& a, const ref::Inter
 
 template <Format F>
 void compareOperations(uint64_t rounds) {
-  const std::pair<TestOp, const char*> ops[] = {
-      {TestOp::add, "+"},         {TestOp::sub, "-"},      {TestOp::mul, "*"},       {TestOp::div, "/"},
-      {TestOp::neg, "unary -"},   {TestOp::max, "max"},    {TestOp::min, "min"},     {TestOp::saturate, "saturate"},
-      {TestOp::abs, "abs"},       {TestOp::rsqrt, "rsqrt"}, {TestOp::sqrt, "sqrt"},   {TestOp::exp2, "exp2"},
-      {TestOp::log2, "log2"},     {TestOp::pow, "pow"},    {TestOp::mix, "mix"},     {TestOp::hull, "hull"},
-      {TestOp::dot, "dot"},       {TestOp::length, "length"}, {TestOp::normalize, "normalize"}};
+  const std::pair<TestOp, const char*> ops[] = {{TestOp::add, "+"},
+                                                {TestOp::sub, "-"},
+                                                {TestOp::mul, "*"},
+                                                {TestOp::div, "/"},
+                                                {TestOp::neg, "unary -"},
+                                                {TestOp::max, "max"},
+                                                {TestOp::min, "min"},
+                                                {TestOp::saturate, "saturate"},
+                                                {TestOp::abs, "abs"},
+                                                {TestOp::rsqrt, "rsqrt"},
+                                                {TestOp::sqrt, "sqrt"},
+                                                {TestOp::exp2, "exp2"},
+                                                {TestOp::log2, "log2"},
+                                                {TestOp::pow, "pow"},
+                                                {TestOp::mix, "mix"},
+                                                {TestOp::hull, "hull"},
+                                                {TestOp::dot, "dot"},
+                                                {TestOp::length, "length"},
+                                                {TestOp::normalize, "normalize"}};
   for (const auto& [op, name] : ops) {
     uint64_t checked = 0, mismatches = 0;
     std::string first;
@@ -185,7 +200,8 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
       const uint64_t h = vectors::hash64(41, i, k), g = vectors::hash64(43, i, k);
       x[k] = ((h >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(h >> 12) * 0x1p-52, int(h % 80) - 40);
       // a short divisor (a format value, as the judge's are) of either sign
-      y[k] = static_cast<float>(((g >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(g >> 12) * 0x1p-52, int(g % 40) - 20));
+      y[k] =
+          static_cast<float>(((g >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(g >> 12) * 0x1p-52, int(g % 40) - 20));
       if (h % 23 == 0) x[k] = 0;
       a[k] = ref::Interval32::exact(x[k], x[k]);
       b[k] = ref::Interval32::exact(y[k], y[k]);
@@ -195,7 +211,8 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
       const int s = ref::interval_detail::sumError(x[k], y[k], x[k] + y[k]);
       ++sums;
       nonZeroSums += s != 0;
-      if (out[k].lo != s && mismatches++ == 0) first = "sumError(" + std::to_string(x[k]) + ", " + std::to_string(y[k]) + ")";
+      if (out[k].lo != s && mismatches++ == 0)
+        first = "sumError(" + std::to_string(x[k]) + ", " + std::to_string(y[k]) + ")";
     }
     conformance::judge_lanes::operationForTest<Format::fp32>(TestOp::quotientError, a, b, out);
     for (int k = 0; k < 4; ++k) {
@@ -218,9 +235,9 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
 void expectSameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, const std::string& where) {
   auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
   bool ok = a.verdict == b.verdict && a.spelling == b.spelling && a.deviceNonFinite == b.deviceNonFinite &&
-            a.modelNonFinite == b.modelNonFinite && a.unbounded == b.unbounded && sameOrBothNan(a.relError, b.relError) &&
-            sameOrBothNan(a.ulpError, b.ulpError) && sameOrBothNan(a.margin, b.margin) &&
-            sameOrBothNan(a.resolution, b.resolution);
+            a.modelNonFinite == b.modelNonFinite && a.unbounded == b.unbounded &&
+            sameOrBothNan(a.relError, b.relError) && sameOrBothNan(a.ulpError, b.ulpError) &&
+            sameOrBothNan(a.margin, b.margin) && sameOrBothNan(a.resolution, b.resolution);
   for (int c = 0; c < 3; ++c)
     ok = ok && same(a.lo[c], b.lo[c]) && same(a.hi[c], b.hi[c]) && a.admitsNan[c] == b.admitsNan[c] &&
          sameOrBothNan(a.reference[c], b.reference[c]) && sameOrBothNan(a.device[c], b.device[c]);
