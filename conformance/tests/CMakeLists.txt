@@ -35,6 +35,10 @@ endif()
 add_test(NAME BoundIdentity1e6
          COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=BoundIdentityFull.*)
 set_tests_properties(BoundIdentity1e6 PROPERTIES LABELS full TIMEOUT 7200)
+# The lanes judge against judge() at full size (test_interval_lanes.cpp: > 10^6 vectors).
+add_test(NAME IntervalLanes1e6
+         COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=IntervalLanesFull.*)
+set_tests_properties(IntervalLanes1e6 PROPERTIES LABELS full TIMEOUT 7200)
 
 # Opt-in: the suite over the whole key space (`check --full`), or a seeded sample of N keys,
 # as one CTest test labelled "full" (`cmake -DBRDFGEN_FULL_CHECK=ALL` or `=2000`, then

@@ -232,7 +232,7 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
 }
 
 // judgeBatch against judge(), every field.
-void expectSameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, const std::string& where) {
+bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, std::string* why) {
   auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
   bool ok = a.verdict == b.verdict && a.spelling == b.spelling && a.deviceNonFinite == b.deviceNonFinite &&
             a.modelNonFinite == b.modelNonFinite && a.unbounded == b.unbounded &&
@@ -241,13 +241,18 @@ void expectSameJudgement(const conformance::Judgement& a, const conformance::Jud
   for (int c = 0; c < 3; ++c)
     ok = ok && same(a.lo[c], b.lo[c]) && same(a.hi[c], b.hi[c]) && a.admitsNan[c] == b.admitsNan[c] &&
          sameOrBothNan(a.reference[c], b.reference[c]) && sameOrBothNan(a.device[c], b.device[c]);
-  ASSERT_TRUE(ok) << where << ": judgeBatch [" << a.lo[0] << ", " << a.hi[0] << "] verdict " << int(a.verdict)
-                  << ", judge [" << b.lo[0] << ", " << b.hi[0] << "] verdict " << int(b.verdict);
+  if (!ok)
+    *why = "judgeBatch [" + std::to_string(a.lo[0]) + ", " + std::to_string(a.hi[0]) + "] verdict " +
+           std::to_string(int(a.verdict)) + ", judge [" + std::to_string(b.lo[0]) + ", " + std::to_string(b.hi[0]) +
+           "] verdict " + std::to_string(int(b.verdict));
+  return ok;
 }
 
-TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
-  SKIP_WITHOUT_LANES();
-  uint64_t judged = 0, verdicts[3] = {};
+// `perCategory` vectors of each category (the fixed ones up to their size) for every preset,
+// format and mode; returns how many were judged.
+uint64_t judgeBatchCase(uint64_t perCategory) {
+  uint64_t judged = 0, verdicts[3] = {}, mismatches = 0;
+  std::string first;
   for (const auto& p : presets())
     for (Precision precision : {Precision::fp32, Precision::fp16})
       for (int mode = 0; mode < 3; ++mode) {  // the key alone; include mode (spellings); workflow inputs
@@ -256,7 +261,7 @@ TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
         const conformance::JudgeSetup setup = conformance::judgeSetup(key, format, mode == 1, mode == 2);
         std::vector<vectors::BrdfInput> in;
         for (const auto& c : vectors::categories()) {
-          const uint64_t n = c.fixedCount ? std::min<uint64_t>(c.fixedCount, 61) : 61;
+          const uint64_t n = c.fixedCount ? std::min<uint64_t>(c.fixedCount, perCategory) : perCategory;
           for (uint64_t i = 0; i < n; ++i) in.push_back(conformance::roundInput(c.make(3 + mode, i), format));
         }
         in.resize(in.size() / 4 * 4 + 3);  // not a multiple of four: the tail is judged one at a time
@@ -277,19 +282,33 @@ TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
         conformance::judgeBatch(setup, in, device.data(), 3, batch.data());
         for (size_t i = 0; i < in.size(); ++i) {
           const conformance::Judgement one = conformance::judge(setup, in[i], &device[3 * i]);
-          expectSameJudgement(batch[i], one,
-                              std::string(p.name) + " " + std::string(name(precision)) + " mode " +
-                                  std::to_string(mode) + " vector " + std::to_string(i));
+          std::string why;
+          if (!sameJudgement(batch[i], one, &why) && mismatches++ == 0)
+            first = std::string(p.name) + " " + std::string(name(precision)) + " mode " + std::to_string(mode) +
+                    " vector " + std::to_string(i) + ": " + why;
           ++judged;
           ++verdicts[int(one.verdict)];
         }
       }
   std::printf("judgeBatch = judge on %llu vectors (%llu pass, %llu warn, %llu fail)\n", (unsigned long long)judged,
               (unsigned long long)verdicts[0], (unsigned long long)verdicts[1], (unsigned long long)verdicts[2]);
+  EXPECT_EQ(mismatches, 0u) << "first: " << first;
   // the test saw every tier
   EXPECT_GT(verdicts[0], 0u);
   EXPECT_GT(verdicts[1], 0u);
   EXPECT_GT(verdicts[2], 0u);
+  return judged;
+}
+
+TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
+  SKIP_WITHOUT_LANES();
+  EXPECT_GE(judgeBatchCase(61), 35000u);
+}
+
+// At full size (CTest IntervalLanes1e6, label full): more than 10^6 vectors.
+TEST(IntervalLanesFull, DISABLED_JudgeBatchIsJudgeOn1e6Vectors) {
+  SKIP_WITHOUT_LANES();
+  EXPECT_GE(judgeBatchCase(16000), 1000000u);
 }
 
 // The term probe's output on the lanes (judge_lanes::intervals with terms), against
