@@ -340,6 +340,38 @@ BRDFGEN_INLINE M quotientError(D x, D y, D q, M& slow) {
 #endif
   return select(finite, -rs * sign(y), splatM(0));
 }
+// productCorners / quotientCorners on four lanes: the corners xs under op with their error
+// signs (error(x, y, result, slow)). Where `monotone` holds the bounds are the corners loCorner
+// and hiCorner (the scalar common path); elsewhere the extremes taken as Bounds::take does. Both
+// are computed where the lanes differ, and each lane takes its own, as the scalar branch would.
+template <class Op, class Err>
+BRDFGEN_INLINE Bounds cornerBounds(const D (&xs)[4][2], int loCorner, int hiCorner, M monotone, Op op, Err error,
+                                   M& slow) {
+  Bounds m = Bounds::none();
+  M monotoneSlow = splatM(0);
+  m.lo = op(xs[loCorner][0], xs[loCorner][1]);
+  m.hi = op(xs[hiCorner][0], xs[hiCorner][1]);
+  m.loErr = error(xs[loCorner][0], xs[loCorner][1], m.lo, monotoneSlow);
+  m.hiErr = error(xs[hiCorner][0], xs[hiCorner][1], m.hi, monotoneSlow);
+  if (all(monotone)) [[likely]] {
+    slow |= monotoneSlow;
+    return m;
+  }
+  Bounds p = Bounds::none();
+  M cornerSlow = splatM(0);
+  for (const auto& xy : xs) {
+    const D c = op(xy[0], xy[1]);
+    p.take(c, error(xy[0], xy[1], c, cornerSlow));
+  }
+  p.finish();
+  p.lo = select(monotone, m.lo, p.lo);
+  p.hi = select(monotone, m.hi, p.hi);
+  p.loErr = select(monotone, m.loErr, p.loErr);
+  p.hiErr = select(monotone, m.hiErr, p.hiErr);
+  p.nan = select(monotone, splatM(0), p.nan);
+  slow |= select(monotone, monotoneSlow, cornerSlow);
+  return p;
+}
 }  // namespace lanes
 
 template <Format F>
@@ -351,33 +383,10 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   const D zero = splat(0.0), inf = splat(kInf);
   M slow = splatM(0);
   const M monotone = (a.lo >= zero) & (b.lo >= zero) & (a.hi < inf) & (b.hi < inf);
-  Bounds p = Bounds::none();
-  if (all(monotone)) [[likely]] {
-    p.lo = a.lo * b.lo;
-    p.hi = a.hi * b.hi;
-    p.loErr = productError(a.lo, b.lo, p.lo, slow);
-    p.hiErr = productError(a.hi, b.hi, p.hi, slow);
-  } else {
-    const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
-    M cornerSlow = splatM(0);
-    for (const auto& xy : xs) {
-      const D q = xy[0] * xy[1];
-      p.take(q, productError(xy[0], xy[1], q, cornerSlow));
-    }
-    p.finish();
-    Bounds m = Bounds::none();
-    m.lo = a.lo * b.lo;
-    m.hi = a.hi * b.hi;
-    M monotoneSlow = splatM(0);
-    m.loErr = productError(a.lo, b.lo, m.lo, monotoneSlow);
-    m.hiErr = productError(a.hi, b.hi, m.hi, monotoneSlow);
-    p.lo = select(monotone, m.lo, p.lo);
-    p.hi = select(monotone, m.hi, p.hi);
-    p.loErr = select(monotone, m.loErr, p.loErr);
-    p.hiErr = select(monotone, m.hiErr, p.hiErr);
-    p.nan = select(monotone, splatM(0), p.nan);
-    slow = select(monotone, monotoneSlow, cornerSlow);
-  }
+  const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
+  const Bounds p = cornerBounds(
+      xs, 0, 3, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x * y; },
+      [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return productError(x, y, r, s); }, slow);
   const M nan = a.nan | b.nan | p.nan | (containsZero(a) & (isinf(b.lo) | isinf(b.hi))) |
                 (containsZero(b) & (isinf(a.lo) | isinf(a.hi)));
   Lanes<F> r = Lanes<F>::roundedSigned(p.lo, p.loErr, p.hi, p.hiErr, nan);
@@ -394,33 +403,10 @@ BRDFGEN_INLINE Lanes<F> operator/(const Lanes<F>& a, const Lanes<F>& b) {
   const D zero = splat(0.0), inf = splat(kInf);
   M slow = (b.lo <= zero) & (b.hi >= zero);
   const M monotone = (a.lo >= zero) & (b.lo > zero) & (b.hi < inf);
-  Bounds q = Bounds::none();
-  if (all(monotone)) [[likely]] {
-    q.lo = a.lo / b.hi;
-    q.hi = a.hi / b.lo;
-    q.loErr = quotientError(a.lo, b.hi, q.lo, slow);
-    q.hiErr = quotientError(a.hi, b.lo, q.hi, slow);
-  } else {
-    const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
-    M cornerSlow = splatM(0);
-    for (const auto& xy : xs) {
-      const D c = xy[0] / xy[1];
-      q.take(c, quotientError(xy[0], xy[1], c, cornerSlow));
-    }
-    q.finish();
-    Bounds m = Bounds::none();
-    m.lo = a.lo / b.hi;
-    m.hi = a.hi / b.lo;
-    M monotoneSlow = splatM(0);
-    m.loErr = quotientError(a.lo, b.hi, m.lo, monotoneSlow);
-    m.hiErr = quotientError(a.hi, b.lo, m.hi, monotoneSlow);
-    q.lo = select(monotone, m.lo, q.lo);
-    q.hi = select(monotone, m.hi, q.hi);
-    q.loErr = select(monotone, m.loErr, q.loErr);
-    q.hiErr = select(monotone, m.hiErr, q.hiErr);
-    q.nan = select(monotone, splatM(0), q.nan);
-    slow |= select(monotone, monotoneSlow, cornerSlow);
-  }
+  const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
+  const Bounds q = cornerBounds(
+      xs, 1, 2, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x / y; },
+      [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return quotientError(x, y, r, s); }, slow);
   const M nan = a.nan | b.nan | q.nan;
   // the ULP bound inside the divisor's specified range; outside it the spec gives no bound
   constexpr Allowance p = precision(Op::division, F);
