@@ -86,7 +86,9 @@ void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<
     case TestOp::rsqrt: r = rsqrt(x); break;
     case TestOp::sqrt: r = sqrt(x); break;
     case TestOp::exp2: r = exp2(x); break;
+    case TestOp::exp: r = exp(x); break;
     case TestOp::log2: r = log2(x); break;
+    case TestOp::log: r = log(x); break;
     case TestOp::pow: r = pow(x, y); break;
     case TestOp::mix: r = mix(x, y, x); break;
     case TestOp::hull: r = hull(x, y); break;

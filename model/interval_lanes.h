@@ -206,7 +206,8 @@ struct Lanes {
   // Interval<F>::withinUlps's lowerWithin/upperWithin where the nudge stays away from the
   // ends of the double range (interval_detail::nextDownTimes' bit step); `far` marks the
   // lanes where it does not, for the caller to compute with the scalar operation.
-  BRDFGEN_INLINE static lanes::D lowerWithin(lanes::D x, lanes::M nudge, double k, lanes::M& far) {
+  template <class K>
+  BRDFGEN_INLINE static lanes::D lowerWithin(lanes::D x, lanes::M nudge, K k, lanes::M& far) {
     const double mx = traits(F).maxFinite;
     const lanes::D ax = lanes::fabs(x);
     far |= nudge & ~((ax >= lanes::splat(0x1p-1000)) & (ax <= lanes::splat(0x1p1000)));
@@ -218,7 +219,8 @@ struct Lanes {
     return lanes::select(inf, lanes::select(nudge, lanes::asD(lanes::select(b < lanes::splatM(0), b + 4, b - 4)), x),
                          lanes::select(above, lanes::splat(mx), r));
   }
-  BRDFGEN_INLINE static lanes::D upperWithin(lanes::D x, lanes::M nudge, double k, lanes::M& far) {
+  template <class K>
+  BRDFGEN_INLINE static lanes::D upperWithin(lanes::D x, lanes::M nudge, K k, lanes::M& far) {
     const double mx = traits(F).maxFinite;
     const lanes::D ax = lanes::fabs(x);
     far |= nudge & ~((ax >= lanes::splat(0x1p-1000)) & (ax <= lanes::splat(0x1p1000)));
@@ -232,8 +234,9 @@ struct Lanes {
     const lanes::D r = lanes::select(y > lanes::splat(mx), lanes::splat(kInf), lanes::roundDown<F>(y));
     return lanes::select(inf, yInf, lanes::select(below, lanes::splat(-mx), r));
   }
-  BRDFGEN_INLINE static Lanes withinUlps(lanes::D a, lanes::M aErr, lanes::D b, lanes::M bErr, double k,
-                                         lanes::M maybeNan, lanes::M& far) {
+  template <class K>
+  BRDFGEN_INLINE static Lanes withinUlps(lanes::D a, lanes::M aErr, lanes::D b, lanes::M bErr, K k, lanes::M maybeNan,
+                                         lanes::M& far) {
     Lanes r;
     r.nan = maybeNan;
     r.lo = lowerWithin(a, aErr < 0, k, far);
@@ -529,48 +532,121 @@ BRDFGEN_INLINE Lanes<F> sqrt(const Lanes<F>& x) {
   return r;
 }
 
-// The library transcendentals are called once per lane: the scalar operation, lane by lane.
-// The same operand gives the same result (the functions are deterministic), so each keeps,
-// per thread, its last operand and result in every lane and computes only the lanes whose
-// operand changed: a term that takes pow of the same value twice (G_SchlickGGX's k, once for
-// n.v and once for n.l) calls the library once. (Plain arrays: a thread_local of class type
-// could need an initializer, which would not be compiled for the lanes' target.)
+// The transcendentals: expSpec and logSpec (interval.h) on four lanes, around the library's
+// function, which is called lane by lane (the scalar one: the same bits) at each bound. The
+// same operand gives the same result (the functions are deterministic), so each call site of
+// the library keeps, per thread, its last operand and result in every lane and calls it only
+// where the operand changed: a term that takes pow of the same value twice (G_SchlickGGX's k,
+// once for n.v and once for n.l) calls the library once. (Plain arrays: a thread_local of
+// class type could need an initializer, which would not be compiled for the lanes' target.)
+// A lane the common path does not cover (a NaN bound, a -inf lower bound under a finite upper
+// one for exp, a negative interval for log, a nudge near the ends of the double range) is
+// computed by the scalar operation.
 namespace lanes {
 struct Memo {
-  uint64_t lo[N], hi[N];
-  bool nan[N], valid[N];
-  double rlo[N], rhi[N];
-  bool rnan[N];
+  uint64_t t[N];
+  double ft[N];
+  bool valid[N];
 };
-template <Format F, class Fn>
-BRDFGEN_INLINE Lanes<F> byLane(const Lanes<F>& x, Memo& m, Fn fn) {
-  Lanes<F> r;
+// f at the lanes in `use` (1 elsewhere: a value that takes no slow path below)
+template <class Fn>
+BRDFGEN_INLINE D byLane(D t, M use, Memo& m, Fn f) {
+  D r = splat(1.0);
   for (int k = 0; k < N; ++k) {
-    const uint64_t lo = std::bit_cast<uint64_t>(x.lo[k]), hi = std::bit_cast<uint64_t>(x.hi[k]);
-    const bool nan = x.nan[k] != 0;
-    if (!(m.valid[k] && m.lo[k] == lo && m.hi[k] == hi && m.nan[k] == nan)) {
-      const Interval<F> y = fn(x.lane(k));
-      m.lo[k] = lo, m.hi[k] = hi, m.nan[k] = nan, m.valid[k] = true;
-      m.rlo[k] = y.lo, m.rhi[k] = y.hi, m.rnan[k] = y.nan;
+    if (!use[k]) continue;
+    const uint64_t b = std::bit_cast<uint64_t>(t[k]);
+    if (!(m.valid[k] && m.t[k] == b)) {
+      m.t[k] = b;
+      m.ft[k] = f(t[k]);
+      m.valid[k] = true;
     }
-    r.lo[k] = m.rlo[k];
-    r.hi[k] = m.rhi[k];
-    r.nan[k] = m.rnan[k] ? -1 : 0;
+    r[k] = m.ft[k];
   }
   return r;
 }
+// interval_detail::withinUlpsAt: the format values within k ULPs of ft, both bounds
+template <Format F, class K>
+BRDFGEN_INLINE Lanes<F> withinUlpsAt(D ft, K k, M& far) {
+  return Lanes<F>::withinUlps(ft, splatM(-1), ft, splatM(1), k, splatM(0), far);
+}
+
+// interval_detail::expSpec (looseness 0)
+template <Format F, class Fn>
+BRDFGEN_INLINE Lanes<F> expSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f) {
+  constexpr Allowance p = precision(Op::exp, F);
+  const D inf = splat(kInf), zero = splat(0.0);
+  const M loFinite = (x.lo != -inf) & (x.lo != inf), hiFinite = (x.hi != -inf) & (x.hi != inf);
+  const M point = x.hi == x.lo;
+  const D flo = byLane(x.lo, loFinite, atLo, f);
+  const D fhi = select(point, flo, byLane(x.hi, hiFinite & ~point, atHi, f));
+  M far = splatM(0);
+  const Lanes<F> wlo = withinUlpsAt<F>(flo, splat(p.ulps) + splat(p.ulpsPerAbsX) * fabs(x.lo), far);
+  const Lanes<F> whi = withinUlpsAt<F>(fhi, splat(p.ulps) + splat(p.ulpsPerAbsX) * fabs(x.hi), far);
+  auto end = [&](D t, D w) BRDFGEN_LAMBDA_INLINE { return select(t == -inf, zero, select(t == inf, inf, w)); };
+  Lanes<F> r;
+  r.nan = x.nan;
+  r.lo = stdMax(end(x.lo, wlo.lo), zero);
+  r.hi = stdMax(end(x.hi, whi.hi), end(x.lo, wlo.hi));
+  r.flushable();
+  const M slow = far | isnan(x.lo) | isnan(x.hi) | ((x.lo == -inf) & (x.hi > -inf));
+  scalarIn(slow, r, [&](int k) { return interval_detail::expSpec(x.lane(k), f); });
+  return r;
+}
+
+// interval_detail::logSpec (looseness 0); f(0.5) and f(2), where the allowance changes, are
+// taken once per call.
+template <Format F, class Fn>
+BRDFGEN_INLINE Lanes<F> logSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f, double scale) {
+  constexpr Allowance p = precision(Op::log, F);
+  const D inf = splat(kInf), zero = splat(0.0), from = splat(p.absoluteFrom), to = splat(p.absoluteTo);
+  const D absErr = splat(p.absolute() * scale);
+  M far = splatM(0);
+  auto inside = [&](D t) BRDFGEN_LAMBDA_INLINE { return (t >= from) & (t <= to); };
+  // nextDownTimes(ft, 2) is nextDown twice, wherever ft lies
+  // (the ULP allowance's far nudges matter only where it applies, outside [from, to])
+  auto lowerOf = [&](D t, D ft) BRDFGEN_LAMBDA_INLINE {
+    const D near = roundUp<F>(nextDown(nextDown(ft)) - absErr);
+    M ulpFar = splatM(0);
+    const D ulp = withinUlpsAt<F>(ft, p.ulps, ulpFar).lo;
+    far |= ulpFar & ~inside(t);
+    return select(inside(t), near, ulp);
+  };
+  auto upperOf = [&](D t, D ft) BRDFGEN_LAMBDA_INLINE {
+    const D near = roundDown<F>(nextUp(nextUp(ft)) + absErr);
+    M ulpFar = splatM(0);
+    const D ulp = withinUlpsAt<F>(ft, p.ulps, ulpFar).hi;
+    far |= ulpFar & ~inside(t);
+    return select(inside(t), near, ulp);
+  };
+  auto end = [&](D t, D w) BRDFGEN_LAMBDA_INLINE { return select(t <= zero, -inf, select(isinf(t), inf, w)); };
+  const D a = stdMax(x.lo, zero), b = x.hi;
+  const M aCalled = (a > zero) & ~isinf(a), bCalled = (b > zero) & ~isinf(b), point = a == b;
+  const D fa = byLane(a, aCalled, atLo, f);
+  const D fb = select(point, fa, byLane(b, bCalled & ~point, atHi, f));
+  const D fFrom = splat(f(p.absoluteFrom)), fTo = splat(f(p.absoluteTo));
+  Lanes<F> r;
+  r.nan = x.nan | (x.lo < zero);
+  r.lo = end(a, lowerOf(a, fa));
+  r.lo = select((a < from) & (b >= from), stdMin(r.lo, lowerOf(from, fFrom)), r.lo);
+  r.hi = end(b, upperOf(b, fb));
+  r.hi = select((a <= to) & (b > to), stdMax(r.hi, upperOf(to, fTo)), r.hi);
+  r.flushable();
+  const M slow = far | (x.hi < zero) | isnan(x.lo) | isnan(x.hi);
+  scalarIn(slow, r, [&](int k) { return interval_detail::logSpec(x.lane(k), f, scale); });
+  return r;
+}
 }  // namespace lanes
-#define BRDFGEN_LANES_BY_LANE(fn)                                              \
-  template <Format F>                                                          \
-  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                              \
-    static thread_local lanes::Memo memo;                                      \
-    return lanes::byLane(x, memo, [](const Interval<F>& t) { return fn(t); }); \
+#define BRDFGEN_LANES_TRANSCENDENTAL(fn, spec, ...)                                                           \
+  template <Format F>                                                                                         \
+  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                                                             \
+    static thread_local lanes::Memo atLo, atHi;                                                               \
+    return lanes::spec(x, atLo, atHi, [](double t) BRDFGEN_LAMBDA_INLINE { return std::fn(t); } __VA_ARGS__); \
   }
-BRDFGEN_LANES_BY_LANE(exp2)
-BRDFGEN_LANES_BY_LANE(exp)
-BRDFGEN_LANES_BY_LANE(log2)
-BRDFGEN_LANES_BY_LANE(log)
-#undef BRDFGEN_LANES_BY_LANE
+BRDFGEN_LANES_TRANSCENDENTAL(exp2, expSpec)
+BRDFGEN_LANES_TRANSCENDENTAL(exp, expSpec)
+BRDFGEN_LANES_TRANSCENDENTAL(log2, logSpec, , 1.0)
+BRDFGEN_LANES_TRANSCENDENTAL(log, logSpec, , 1.0)
+#undef BRDFGEN_LANES_TRANSCENDENTAL
 template <Format F>
 BRDFGEN_INLINE Lanes<F> pow(const Lanes<F>& x, const Lanes<F>& y) {
   return exp2(y * log2(x));

@@ -92,7 +92,9 @@ ref::Interval<F> scalarOf(TestOp op, const ref::Interval<F>& a, const ref::Inter
     case TestOp::rsqrt: return rsqrt(a);
     case TestOp::sqrt: return sqrt(a);
     case TestOp::exp2: return exp2(a);
+    case TestOp::exp: return exp(a);
     case TestOp::log2: return log2(a);
+    case TestOp::log: return log(a);
     case TestOp::pow: return pow(a, b);
     case TestOp::mix: return mix(a, b, a);
     case TestOp::hull: return hull(a, b);
@@ -117,7 +119,9 @@ void compareOperations(uint64_t rounds) {
                                                 {TestOp::rsqrt, "rsqrt"},
                                                 {TestOp::sqrt, "sqrt"},
                                                 {TestOp::exp2, "exp2"},
+                                                {TestOp::exp, "exp"},
                                                 {TestOp::log2, "log2"},
+                                                {TestOp::log, "log"},
                                                 {TestOp::pow, "pow"},
                                                 {TestOp::mix, "mix"},
                                                 {TestOp::hull, "hull"},
