@@ -1,129 +1,90 @@
-// The lanes judge (judge_lanes.h). Everything the model defines is compiled for AVX2 in this
-// unit: the target pragma below comes before the first inclusion of the model's headers, so
-// the interval operations, the vocabulary's vector templates and Terms<Lanes<F>> (the term
-// templates on four lanes) are all AVX2 functions, and the lanes live in 256-bit registers.
-// The unit's only entry points check nothing themselves: judge_lanes::available() says
-// whether the CPU may call them. So that no AVX2 code can stand in for a baseline function
-// elsewhere (an inline function emitted here and kept by the linker for every unit), this
-// unit must define no symbol another unit may define: CTest `LanesObjectIsSelfContained`
-// lists its symbols and fails on any shared one (cmake/check_lanes_object.cmake).
+// The lanes judge's dispatch (judge_lanes.h): compiled for any x86-64, it asks the CPU once
+// which width it runs and calls that width's unit (judge_lanes_avx512.cpp, judge_lanes_avx2.cpp,
+// both compiled from judge_lanes_impl.h for their instruction sets).
 #include "conformance/judge_lanes.h"
 
-#include <algorithm>
 #include <array>
-#include <bit>
-#include <cfenv>
-#include <cmath>
-#include <concepts>
-#include <cstdint>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
-#include <limits>
-#include <optional>
 
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#include "model/brdf_direct.h"
-#include "model/interval_lanes.h"
+#include "model/format.h"
 
 namespace brdfgen::conformance::judge_lanes {
+
+// The two units' entry points (declared as they define them).
+#define BRDFGEN_DECLARE_WIDTH(ns)                                                                                \
+  namespace ns {                                                                                                 \
+  template <ref::Format F>                                                                                       \
+  void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,          \
+                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out);          \
+  template <ref::Format F>                                                                                       \
+  void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out); \
+  }
+BRDFGEN_DECLARE_WIDTH(w4)
+BRDFGEN_DECLARE_WIDTH(w8)
+#undef BRDFGEN_DECLARE_WIDTH
+
 namespace {
-
-template <ref::Format F>
-ref::Inputs<ref::Lanes<F>> inputsOf(const vectors::BrdfInput* in, bool workflowF0) {
-  using L = ref::Lanes<F>;
-  auto s = [&](float vectors::BrdfInput::*field) {
-    return L::of(ref::lanes::D{in[0].*field, in[1].*field, in[2].*field, in[3].*field});
-  };
-  auto v3 = [&](float(vectors::BrdfInput::*field)[3]) {
-    auto c = [&](int i) {
-      return L::of(ref::lanes::D{(in[0].*field)[i], (in[1].*field)[i], (in[2].*field)[i], (in[3].*field)[i]});
-    };
-    return ref::Vec3<L>(c(0), c(1), c(2));
-  };
-  ref::Inputs<L> r;
-  r.n = v3(&vectors::BrdfInput::n);
-  r.v = v3(&vectors::BrdfInput::v);
-  r.l = v3(&vectors::BrdfInput::l);
-  r.albedo = v3(&vectors::BrdfInput::albedo);
-  r.roughness = s(&vectors::BrdfInput::roughness);
-  r.metalness = s(&vectors::BrdfInput::metalness);
-  r.f0 = v3(&vectors::BrdfInput::f0);
-  // as verdict.cpp's toInputs: the include derives f0 itself, in its precision
-  if (workflowF0) r.f0 = mix(ref::Vec3<L>(L(0.04), L(0.04), L(0.04)), r.albedo, r.metalness);
-  return r;
+// The widest width this CPU runs (AVX-512's F, DQ, VL and BW: the instructions the eight-lane
+// unit is compiled for).
+int widest() {
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512bw"))
+    return 8;
+  return __builtin_cpu_supports("avx2") ? 4 : 0;
 }
-
+// lanes(): the widest, capped by BRDFGEN_LANES (4 or 0; anything else is ignored)
+int initial() {
+  const int w = widest();
+  const char* cap = std::getenv("BRDFGEN_LANES");
+  if (cap && std::strcmp(cap, "0") == 0) return 0;
+  if (cap && std::strcmp(cap, "4") == 0 && w >= 4) return 4;
+  return w;
+}
+std::atomic<int>& current() {
+  static std::atomic<int> width{initial()};
+  return width;
+}
 }  // namespace
+
+int lanes() { return current().load(std::memory_order_relaxed); }
+bool available() { return lanes() > 0; }
+std::array<int, 2> widthsForTest() {
+  const int w = widest();
+  return {w, w == 8 ? 4 : 0};
+}
+int useLanesForTest(int width) { return current().exchange(width); }
 
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
-  const auto inputs = inputsOf<F>(in, workflowF0);
-  const auto r = terms ? ref::brdf_terms(plan, key, inputs, spelling) : ref::brdf_direct(plan, key, inputs, spelling);
-  for (int k = 0; k < kLanes; ++k) out[k] = {r.x.lane(k), r.y.lane(k), r.z.lane(k)};
+  if (lanes() == 8)
+    w8::intervals<F>(plan, key, in, terms, spelling, workflowF0, out);
+  else
+    w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out);
 }
 
 template <ref::Format F>
-void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out) {
-  using L = ref::Lanes<F>;
-  L x, y, r;
-  for (int k = 0; k < kLanes; ++k) {
-    x.set(k, a[k]);
-    y.set(k, b[k]);
-  }
-  const ref::lanes::D xl = x.lo, yl = y.lo;
-  ref::lanes::M slow = ref::lanes::splatM(0), sign = ref::lanes::splatM(0);
-  switch (op) {
-    case TestOp::add: r = x + y; break;
-    case TestOp::sub: r = x - y; break;
-    case TestOp::mul: r = x * y; break;
-    case TestOp::div: r = x / y; break;
-    case TestOp::neg: r = -x; break;
-    case TestOp::max: r = max(x, y); break;
-    case TestOp::min: r = min(x, y); break;
-    case TestOp::saturate: r = saturate(x); break;
-    case TestOp::abs: r = abs(x); break;
-    case TestOp::rsqrt: r = rsqrt(x); break;
-    case TestOp::sqrt: r = sqrt(x); break;
-    case TestOp::exp2: r = exp2(x); break;
-    case TestOp::exp: r = exp(x); break;
-    case TestOp::log2: r = log2(x); break;
-    case TestOp::log: r = log(x); break;
-    case TestOp::pow: r = pow(x, y); break;
-    case TestOp::mix: r = mix(x, y, x); break;
-    case TestOp::hull: r = hull(x, y); break;
-    case TestOp::dot: r = dot(ref::Vec3<L>(x, y, x), ref::Vec3<L>(y, y, x)); break;
-    case TestOp::length: r = length(ref::Vec3<L>(x, y, x)); break;
-    case TestOp::normalize: r = normalize(ref::Vec3<L>(x, y, x)).y; break;
-    case TestOp::literal: r = L(a[0].lo); break;
-    case TestOp::of: r = L::of(xl); break;
-    case TestOp::sumError: sign = ref::lanes::sumError(xl, yl, xl + yl); break;
-    case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
-  }
-  if (op == TestOp::sumError || op == TestOp::quotientError) {
-    for (int k = 0; k < kLanes; ++k) out[k] = ref::Interval<F>::exact(double(sign[k]), slow[k] ? 1.0 : 0.0);
-    return;
-  }
-  for (int k = 0; k < kLanes; ++k) out[k] = r.lane(k);
+void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
+                      ref::Interval<F>* out) {
+  if (width == 8)
+    w8::operationForTest<F>(op, a, b, out);
+  else
+    w4::operationForTest<F>(op, a, b, out);
 }
-
-template void operationForTest<ref::Format::fp32>(TestOp, const ref::Interval32*, const ref::Interval32*,
-                                                  ref::Interval32*);
-template void operationForTest<ref::Format::fp16>(TestOp, const ref::Interval16*, const ref::Interval16*,
-                                                  ref::Interval16*);
 
 template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                           const ref::Spelling&, bool, std::array<ref::Interval32, 3>*);
+                                           const ref::Spelling&, bool,
+                                           std::array<ref::Interval<ref::Format::fp32>, 3>*);
 template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                           const ref::Spelling&, bool, std::array<ref::Interval16, 3>*);
+                                           const ref::Spelling&, bool,
+                                           std::array<ref::Interval<ref::Format::fp16>, 3>*);
+template void operationForTest<ref::Format::fp32>(int, TestOp, const ref::Interval<ref::Format::fp32>*,
+                                                  const ref::Interval<ref::Format::fp32>*,
+                                                  ref::Interval<ref::Format::fp32>*);
+template void operationForTest<ref::Format::fp16>(int, TestOp, const ref::Interval<ref::Format::fp16>*,
+                                                  const ref::Interval<ref::Format::fp16>*,
+                                                  ref::Interval<ref::Format::fp16>*);
 
-}  // namespace brdfgen::conformance::judge_lanes
-#pragma GCC pop_options
-
-namespace brdfgen::conformance::judge_lanes {
-// (after the pop: callable on any CPU)
-bool available() {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2;
-}
 }  // namespace brdfgen::conformance::judge_lanes

@@ -1,6 +1,8 @@
-// The judge's interval evaluation four vectors at a time (model/interval_lanes.h), compiled
-// for AVX2 and chosen at run time: the bounds are those of Interval<F> one vector at a time,
-// bit for bit (test_interval_lanes.cpp), only sooner. verdict.cpp's judgeBatch is the caller.
+// The judge's interval evaluation several vectors at a time (model/interval_lanes.h): eight
+// where the CPU has AVX-512 (judge_lanes_avx512.cpp), four where it has AVX2
+// (judge_lanes_avx2.cpp), chosen at run time (judge_lanes.cpp): the bounds are those of
+// Interval<F> one vector at a time, bit for bit (test_interval_lanes.cpp), only sooner.
+// verdict.cpp's judgeBatch is the caller.
 #pragma once
 #include <array>
 
@@ -8,8 +10,8 @@
 #include "model/terms.h"
 #include "model/variant_key.h"
 
-// Declared here rather than included: judge_lanes.cpp must be the first to define the model's
-// templates in its unit, so that they are compiled for AVX2 there (see the file).
+// Declared here rather than included: judge_lanes_impl.h must be the first to define the
+// model's templates in its units, so that they are compiled for their instruction set there.
 namespace brdfgen::ref {
 enum class Format;
 template <Format F>
@@ -19,20 +21,30 @@ struct Spelling;
 
 namespace brdfgen::conformance::judge_lanes {
 
-constexpr int kLanes = 4;
+// The widest batch any build evaluates.
+constexpr int kMaxLanes = 8;
 
-// Whether this CPU runs the lanes (AVX2); the judge evaluates one vector at a time elsewhere.
+// How many vectors at a time this CPU evaluates: 8 (AVX-512: F, DQ, VL, BW), 4 (AVX2), or 0
+// (neither: the judge evaluates one vector at a time). BRDFGEN_LANES=4 or 0 in the environment
+// caps it (to compare the widths, or to judge one at a time), read once.
+int lanes();
+// Whether this CPU runs any lanes: lanes() > 0.
 bool available();
+// The widths this CPU can run, widest first (for the tests, which compare each with Interval<F>).
+std::array<int, 2> widthsForTest();
+// Sets lanes() for this process (a width this CPU runs, or 0) and returns the previous one: for
+// tests that compare each width with the scalar judge.
+int useLanesForTest(int width);
 
 // brdf_direct's result (terms = false) or the term probe's (D, G|V, F.x) as intervals, for
-// in[0..3], with the key's own spelling or another (model/equivalence.h), in the spec tier.
+// in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier.
 // Requires available() and interval.h's looseness at 0.
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out);
 
-// For the tests (test_interval_lanes.cpp): one operation of model/interval_lanes.h on four lanes,
-// as compiled here, so that the tests check the code the judge runs. Binary operations take a
+// For the tests (test_interval_lanes.cpp): one operation of model/interval_lanes.h on `width` lanes
+// (one of widthsForTest()), as compiled there, so that the tests check the code the judge runs. Binary operations take a
 // and b, unary ones a; dot, length and normalize take the vectors (a, b, a) and (b, b, a) and
 // normalize returns its y; sumError and quotientError return, in out[k].lo, the sign the lanes
 // give for the double operands a[k].lo, b[k].lo (with sum or quotient a.lo + b.lo, a.lo / b.lo)
@@ -65,6 +77,7 @@ enum class TestOp {
   quotientError
 };
 template <ref::Format F>
-void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out);
+void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
+                      ref::Interval<F>* out);
 
 }  // namespace brdfgen::conformance::judge_lanes

@@ -170,15 +170,15 @@ Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float 
   return judgeGiven<F>(s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0));
 }
 
-// n inputs, four at a time on the lanes where the CPU has them (the same intervals, bit for
+// n inputs, judge_lanes::lanes() at a time where the CPU has lanes (the same intervals, bit for
 // bit: judge_lanes.h), the rest one at a time.
 template <ref::Format F>
 void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* device, size_t stride, size_t n,
                 Judgement* out) {
   size_t i = 0;
-  if (judge_lanes::available() && ref::tLooseness == 0) {
-    constexpr size_t k = judge_lanes::kLanes;
-    Iv3<F> iv[k];
+  const size_t k = static_cast<size_t>(judge_lanes::lanes());
+  if (k > 0 && ref::tLooseness == 0) {
+    Iv3<F> iv[judge_lanes::kMaxLanes];
     for (; i + k <= n; i += k) {
       judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv);
       for (size_t c = 0; c < k; ++c) out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c]);

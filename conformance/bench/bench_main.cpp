@@ -232,7 +232,7 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     for (size_t i = 0; i < in.size(); ++i)
       passed += conformance::judge(setup, in[i], &device[3 * i]).verdict == conformance::Verdict::pass;
     const double t2 = threadCpuSeconds();
-    // as check judges: judgeBatch, four vectors at a time on the lanes where the CPU has AVX2
+    // as check judges: judgeBatch, judge_lanes::lanes() vectors at a time (8 with AVX-512, 4 with AVX2)
     conformance::judgeBatch(setup, in, device.data(), 3, judged.data());
     const double t3 = threadCpuSeconds();
     for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
@@ -247,7 +247,7 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
   state.counters["judge_over_model"] = judgeSeconds / modelSeconds;
   state.counters["batch_ns"] = batchSeconds / n * 1e9;
   state.counters["batch_over_model"] = batchSeconds / modelSeconds;
-  state.counters["lanes"] = conformance::judge_lanes::available() ? 4 : 1;
+  state.counters["lanes"] = std::max(conformance::judge_lanes::lanes(), 1);
 }
 
 // ---- harness -----------------------------------------------------------------------------------

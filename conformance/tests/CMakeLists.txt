@@ -98,5 +98,5 @@ add_test(NAME LayeringCatchesAnUpwardInclude
 
 # The lanes judge's object defines no code another object may define (cmake/check_lanes_object.cmake).
 add_test(NAME LanesObjectIsSelfContained
-         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:brdfgen_conformance>"
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=$<TARGET_OBJECTS:brdfgen_conformance>"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_lanes_object.cmake)

@@ -6,8 +6,9 @@
 // not a multiple of four. Bit for bit: Interval<F> is in turn the frozen oracle's
 // (test_bound_identity.cpp), so the lanes are too.
 //
-// The lanes run only where the CPU has AVX2 (judge_lanes::available()); elsewhere these tests
-// skip, and say so, because the judge never uses the lanes there.
+// Each width the CPU runs is checked (eight lanes where it has AVX-512, four where it has AVX2:
+// judge_lanes::widthsForTest()); on a CPU with neither these tests skip, and say so, because
+// the judge never uses the lanes there.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -35,6 +36,19 @@ using ref::Format;
   if (!conformance::judge_lanes::available())                                                        \
   GTEST_SKIP() << "this CPU has no AVX2, so the judge evaluates one vector at a time and the lanes " \
                   "are never used here"
+
+// fn(width) for each width this CPU runs, with judge_lanes::lanes() set to it.
+template <class Fn>
+void forEachWidth(Fn fn) {
+  for (int width : conformance::judge_lanes::widthsForTest()) {
+    if (width == 0) continue;
+    SCOPED_TRACE(std::to_string(width) + " lanes");
+    const int saved = conformance::judge_lanes::useLanesForTest(width);
+    fn(width);
+    conformance::judge_lanes::useLanesForTest(saved);
+  }
+}
+constexpr int kMax = conformance::judge_lanes::kMaxLanes;
 
 bool same(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
 template <Format F>
@@ -106,7 +120,7 @@ ref::Interval<F> scalarOf(TestOp op, const ref::Interval<F>& a, const ref::Inter
 }
 
 template <Format F>
-void compareOperations(uint64_t rounds) {
+void compareOperations(int width, uint64_t rounds) {
   const std::pair<TestOp, const char*> ops[] = {{TestOp::add, "+"},
                                                 {TestOp::sub, "-"},
                                                 {TestOp::mul, "*"},
@@ -132,13 +146,13 @@ void compareOperations(uint64_t rounds) {
     uint64_t checked = 0, mismatches = 0;
     std::string first;
     for (uint64_t i = 0; i < rounds; ++i) {
-      ref::Interval<F> a[4], b[4], out[4];
-      for (int k = 0; k < 4; ++k) {
-        a[k] = awkwardInterval<F>(4 * i + k, 0);
-        b[k] = awkwardInterval<F>(4 * i + k, 1);
+      ref::Interval<F> a[kMax], b[kMax], out[kMax];
+      for (int k = 0; k < width; ++k) {
+        a[k] = awkwardInterval<F>(width * i + k, 0);
+        b[k] = awkwardInterval<F>(width * i + k, 1);
       }
-      conformance::judge_lanes::operationForTest<F>(op, a, b, out);
-      for (int k = 0; k < 4; ++k) {
+      conformance::judge_lanes::operationForTest<F>(width, op, a, b, out);
+      for (int k = 0; k < width; ++k) {
         const ref::Interval<F> s = scalarOf<F>(op, a[k], b[k]);
         ++checked;
         if (same(s, out[k])) continue;
@@ -147,37 +161,39 @@ void compareOperations(uint64_t rounds) {
       }
     }
     EXPECT_EQ(mismatches, 0u) << (F == Format::fp32 ? "fp32 " : "fp16 ") << name << ", first: " << first;
-    EXPECT_EQ(checked, 4 * rounds);
+    EXPECT_EQ(checked, width * rounds);
   }
 }
 
 TEST(IntervalLanes, EveryOperationIsIntervalsLaneByLane) {
   SKIP_WITHOUT_LANES();
-  compareOperations<Format::fp32>(20000);
-  compareOperations<Format::fp16>(20000);
+  forEachWidth([](int width) {
+    compareOperations<Format::fp32>(width, 80000 / width);
+    compareOperations<Format::fp16>(width, 80000 / width);
+  });
 }
 
 // Literals (one value in every lane) and inputs (four values): the format's rounding, NaN and
 // the flush of subnormals, as Interval<F>(double) does them.
 template <Format F>
-void compareRoundings() {
+void compareRoundings(int width) {
   uint64_t mismatches = 0;
   std::string first;
   for (uint64_t i = 0; i < 50000; ++i) {
-    ref::Interval<F> a[4], b[4], out[4];
-    for (int k = 0; k < 4; ++k) {
+    ref::Interval<F> a[kMax], b[kMax], out[kMax];
+    for (int k = 0; k < width; ++k) {
       const uint64_t h = vectors::hash64(37, i, k);
       double v = awkward(i, k, F);
       if (h % 5 == 0) v = std::ldexp(double(h >> 11) * 0x1p-53, int(h % 300) - 150);  // any double
       if (h % 61 == 0) v = std::nan("");
       a[k] = ref::Interval<F>::exact(v, v);
     }
-    conformance::judge_lanes::operationForTest<F>(TestOp::of, a, b, out);
-    for (int k = 0; k < 4; ++k)
+    conformance::judge_lanes::operationForTest<F>(width, TestOp::of, a, b, out);
+    for (int k = 0; k < width; ++k)
       if (!same(out[k], ref::Interval<F>(a[k].lo)) && mismatches++ == 0)
         first = "of " + show(a[k]) + ": " + show(out[k]) + " vs " + show(ref::Interval<F>(a[k].lo));
-    conformance::judge_lanes::operationForTest<F>(TestOp::literal, a, b, out);
-    for (int k = 0; k < 4; ++k)
+    conformance::judge_lanes::operationForTest<F>(width, TestOp::literal, a, b, out);
+    for (int k = 0; k < width; ++k)
       if (!same(out[k], ref::Interval<F>(a[0].lo)) && mismatches++ == 0)
         first = "literal " + show(a[0]) + ": " + show(out[k]);
   }
@@ -186,22 +202,23 @@ void compareRoundings() {
 
 TEST(IntervalLanes, RoundingsOfLiteralsAndInputsAreIntervals) {
   SKIP_WITHOUT_LANES();
-  compareRoundings<Format::fp32>();
-  compareRoundings<Format::fp16>();
+  forEachWidth([](int width) {
+    compareRoundings<Format::fp32>(width);
+    compareRoundings<Format::fp16>(width);
+  });
 }
 
 // The signs of the double roundings' errors, on arbitrary doubles (where they are often not 0):
 // the operations above see them only where a nudge moves a bound across a format value, which
 // random operands rarely reach.
-TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
-  SKIP_WITHOUT_LANES();
+void errorSignsCase(int width) {
   uint64_t sums = 0, nonZeroSums = 0, quotients = 0, nonZeroQuotients = 0, mismatches = 0;
   std::string first;
-  for (uint64_t i = 0; i < 50000; ++i) {
-    ref::Interval32 a[4], b[4], out[4];
-    double x[4], y[4];
-    for (int k = 0; k < 4; ++k) {
-      const uint64_t h = vectors::hash64(41, i, k), g = vectors::hash64(43, i, k);
+  for (uint64_t i = 0; i < uint64_t(200000 / width); ++i) {
+    ref::Interval32 a[kMax], b[kMax], out[kMax];
+    double x[kMax], y[kMax];
+    for (int k = 0; k < width; ++k) {
+      const uint64_t h = vectors::hash64(41, width * i + k, 0), g = vectors::hash64(43, width * i + k, 0);
       x[k] = ((h >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(h >> 12) * 0x1p-52, int(h % 80) - 40);
       // a short divisor (a format value, as the judge's are) of either sign
       y[k] =
@@ -210,16 +227,16 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
       a[k] = ref::Interval32::exact(x[k], x[k]);
       b[k] = ref::Interval32::exact(y[k], y[k]);
     }
-    conformance::judge_lanes::operationForTest<Format::fp32>(TestOp::sumError, a, b, out);
-    for (int k = 0; k < 4; ++k) {
+    conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::sumError, a, b, out);
+    for (int k = 0; k < width; ++k) {
       const int s = ref::interval_detail::sumError(x[k], y[k], x[k] + y[k]);
       ++sums;
       nonZeroSums += s != 0;
       if (out[k].lo != s && mismatches++ == 0)
         first = "sumError(" + std::to_string(x[k]) + ", " + std::to_string(y[k]) + ")";
     }
-    conformance::judge_lanes::operationForTest<Format::fp32>(TestOp::quotientError, a, b, out);
-    for (int k = 0; k < 4; ++k) {
+    conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::quotientError, a, b, out);
+    for (int k = 0; k < width; ++k) {
       if (out[k].hi != 0) continue;  // left to the scalar path
       const int s = ref::interval_detail::quotientError(x[k], y[k], x[k] / y[k]);
       ++quotients;
@@ -233,6 +250,11 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
   EXPECT_GT(nonZeroSums, sums / 2);
   EXPECT_GT(nonZeroQuotients, quotients / 2);
   EXPECT_GT(quotients, 190000u);
+}
+
+TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) { errorSignsCase(width); });
 }
 
 // judgeBatch against judge(), every field.
@@ -254,7 +276,7 @@ bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement
 
 // `perCategory` vectors of each category (the fixed ones up to their size) for every preset,
 // format and mode; returns how many were judged.
-uint64_t judgeBatchCase(uint64_t perCategory) {
+uint64_t judgeBatchCase(int width, uint64_t perCategory) {
   uint64_t judged = 0, verdicts[3] = {}, mismatches = 0;
   std::string first;
   for (const auto& p : presets())
@@ -268,7 +290,7 @@ uint64_t judgeBatchCase(uint64_t perCategory) {
           const uint64_t n = c.fixedCount ? std::min<uint64_t>(c.fixedCount, perCategory) : perCategory;
           for (uint64_t i = 0; i < n; ++i) in.push_back(conformance::roundInput(c.make(3 + mode, i), format));
         }
-        in.resize(in.size() / 4 * 4 + 3);  // not a multiple of four: the tail is judged one at a time
+        in.resize(in.size() / width * width + 3);  // not a multiple of the width: the tail is judged one at a time
         // device values: the model's, rounded (pass), nudged a few spacings (warn or fail), NaN
         std::vector<float> device(3 * in.size());
         for (size_t i = 0; i < in.size(); ++i) {
@@ -294,8 +316,9 @@ uint64_t judgeBatchCase(uint64_t perCategory) {
           ++verdicts[int(one.verdict)];
         }
       }
-  std::printf("judgeBatch = judge on %llu vectors (%llu pass, %llu warn, %llu fail)\n", (unsigned long long)judged,
-              (unsigned long long)verdicts[0], (unsigned long long)verdicts[1], (unsigned long long)verdicts[2]);
+  std::printf("%d lanes: judgeBatch = judge on %llu vectors (%llu pass, %llu warn, %llu fail)\n", width,
+              (unsigned long long)judged, (unsigned long long)verdicts[0], (unsigned long long)verdicts[1],
+              (unsigned long long)verdicts[2]);
   EXPECT_EQ(mismatches, 0u) << "first: " << first;
   // the test saw every tier
   EXPECT_GT(verdicts[0], 0u);
@@ -306,30 +329,36 @@ uint64_t judgeBatchCase(uint64_t perCategory) {
 
 TEST(IntervalLanes, JudgeBatchIsJudgeOnEveryPresetFormatAndCategory) {
   SKIP_WITHOUT_LANES();
-  EXPECT_GE(judgeBatchCase(61), 35000u);
+  forEachWidth([](int width) { EXPECT_GE(judgeBatchCase(width, 61), 35000u); });
 }
 
 // At full size (CTest IntervalLanes1e6, label full): more than 10^6 vectors.
 TEST(IntervalLanesFull, DISABLED_JudgeBatchIsJudgeOn1e6Vectors) {
   SKIP_WITHOUT_LANES();
-  EXPECT_GE(judgeBatchCase(16000), 1000000u);
+  forEachWidth([](int width) { EXPECT_GE(judgeBatchCase(width, 16000), 1000000u); });
 }
+
+void termProbeCase(int width);
 
 // The term probe's output on the lanes (judge_lanes::intervals with terms), against
 // brdf_terms on Interval<F>.
 TEST(IntervalLanes, TermProbeIntervalsAreIntervals) {
   SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) { termProbeCase(width); });
+}
+
+void termProbeCase(int width) {
   for (const auto& p : presets()) {
     const VariantKey key = resolvedFor(presetKey(p.name), Precision::fp32);
     const TermPlan plan = planFor(key);
     std::vector<vectors::BrdfInput> in;
     for (const auto& c : vectors::categories())
       for (uint64_t i = 0; i < 8 && (!c.fixedCount || i < c.fixedCount); ++i) in.push_back(c.make(9, i));
-    in.resize(in.size() / 4 * 4);
-    for (size_t i = 0; i < in.size(); i += 4) {
-      std::array<ref::Interval32, 3> out[4];
+    in.resize(in.size() / width * width);
+    for (size_t i = 0; i < in.size(); i += width) {
+      std::array<ref::Interval32, 3> out[kMax];
       conformance::judge_lanes::intervals<Format::fp32>(plan, key, &in[i], true, {}, false, out);
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < width; ++k) {
         const vectors::BrdfInput& v = in[i + k];
         auto v3 = [](const float* f) { return ref::Vec3<ref::Interval32>(f[0], f[1], f[2]); };
         ref::Inputs<ref::Interval32> x{v3(v.n), v3(v.v), v3(v.l), v3(v.albedo), v.roughness, v.metalness, v3(v.f0)};

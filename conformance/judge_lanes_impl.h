@@ -1,0 +1,138 @@
+// The lanes judge's body (judge_lanes.h), compiled once per width: judge_lanes_avx2.cpp (four
+// lanes, AVX2) and judge_lanes_avx512.cpp (eight, AVX-512) define BRDFGEN_LANES and
+// BRDFGEN_LANES_TARGET and include this file first. Everything the model defines is compiled
+// for that instruction set there: the target pragma below comes before the first inclusion of
+// the model's headers, so the interval operations, the vocabulary's vector templates and
+// Terms<Lanes<F>> (the term templates on the lanes) are all compiled for it, and the lanes live
+// in its registers. The units' only entry points check nothing themselves: judge_lanes.cpp
+// calls them where the CPU has the instructions. So that no such code can stand in for a
+// baseline function elsewhere (an inline function emitted here and kept by the linker for
+// every unit), these units must define no symbol another unit may define: CTest
+// `LanesObjectIsSelfContained` lists their symbols and fails on any shared one
+// (cmake/check_lanes_object.cmake). -ffp-contract=off is not needed: neither target has FMA.
+#pragma once
+#if !defined(BRDFGEN_LANES) || !defined(BRDFGEN_LANES_TARGET)
+#error "define BRDFGEN_LANES and BRDFGEN_LANES_TARGET before including judge_lanes_impl.h"
+#endif
+#include "conformance/judge_lanes.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cfenv>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+
+// (a #pragma's argument is not macro-expanded: _Pragma of the expanded string is)
+#define BRDFGEN_PRAGMA_(x) _Pragma(#x)
+#define BRDFGEN_PRAGMA(x) BRDFGEN_PRAGMA_(x)
+#pragma GCC push_options
+BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
+// (GCC defines no __AVX2__ for a pragma's target: CTest LanesObjectIsSelfContained checks that
+// the units' code uses the target's registers)
+#include "model/brdf_direct.h"
+#include "model/interval_lanes.h"
+
+namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
+  namespace {
+
+  template <ref::Format F>
+  ref::Inputs<ref::Lanes<F>> inputsOf(const vectors::BrdfInput* in, bool workflowF0) {
+    using L = ref::Lanes<F>;
+    constexpr int N = ref::lanes::N;
+    auto s = [&](float vectors::BrdfInput::*field) {
+      ref::lanes::D x;
+      for (int k = 0; k < N; ++k) x[k] = in[k].*field;
+      return L::of(x);
+    };
+    auto v3 = [&](float(vectors::BrdfInput::*field)[3]) {
+      auto c = [&](int i) {
+        ref::lanes::D x;
+        for (int k = 0; k < N; ++k) x[k] = (in[k].*field)[i];
+        return L::of(x);
+      };
+      return ref::Vec3<L>(c(0), c(1), c(2));
+    };
+    ref::Inputs<L> r;
+    r.n = v3(&vectors::BrdfInput::n);
+    r.v = v3(&vectors::BrdfInput::v);
+    r.l = v3(&vectors::BrdfInput::l);
+    r.albedo = v3(&vectors::BrdfInput::albedo);
+    r.roughness = s(&vectors::BrdfInput::roughness);
+    r.metalness = s(&vectors::BrdfInput::metalness);
+    r.f0 = v3(&vectors::BrdfInput::f0);
+    // as verdict.cpp's toInputs: the include derives f0 itself, in its precision
+    if (workflowF0) r.f0 = mix(ref::Vec3<L>(L(0.04), L(0.04), L(0.04)), r.albedo, r.metalness);
+    return r;
+  }
+
+  }  // namespace
+
+  template <ref::Format F>
+  void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
+                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
+    const auto inputs = inputsOf<F>(in, workflowF0);
+    const auto r = terms ? ref::brdf_terms(plan, key, inputs, spelling) : ref::brdf_direct(plan, key, inputs, spelling);
+    for (int k = 0; k < ref::lanes::N; ++k) out[k] = {r.x.lane(k), r.y.lane(k), r.z.lane(k)};
+  }
+
+  template <ref::Format F>
+  void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out) {
+    using L = ref::Lanes<F>;
+    L x, y, r;
+    for (int k = 0; k < ref::lanes::N; ++k) {
+      x.set(k, a[k]);
+      y.set(k, b[k]);
+    }
+    const ref::lanes::D xl = x.lo, yl = y.lo;
+    ref::lanes::M slow = ref::lanes::splatM(0), sign = ref::lanes::splatM(0);
+    switch (op) {
+      case TestOp::add: r = x + y; break;
+      case TestOp::sub: r = x - y; break;
+      case TestOp::mul: r = x * y; break;
+      case TestOp::div: r = x / y; break;
+      case TestOp::neg: r = -x; break;
+      case TestOp::max: r = max(x, y); break;
+      case TestOp::min: r = min(x, y); break;
+      case TestOp::saturate: r = saturate(x); break;
+      case TestOp::abs: r = abs(x); break;
+      case TestOp::rsqrt: r = rsqrt(x); break;
+      case TestOp::sqrt: r = sqrt(x); break;
+      case TestOp::exp2: r = exp2(x); break;
+      case TestOp::exp: r = exp(x); break;
+      case TestOp::log2: r = log2(x); break;
+      case TestOp::log: r = log(x); break;
+      case TestOp::pow: r = pow(x, y); break;
+      case TestOp::mix: r = mix(x, y, x); break;
+      case TestOp::hull: r = hull(x, y); break;
+      case TestOp::dot: r = dot(ref::Vec3<L>(x, y, x), ref::Vec3<L>(y, y, x)); break;
+      case TestOp::length: r = length(ref::Vec3<L>(x, y, x)); break;
+      case TestOp::normalize: r = normalize(ref::Vec3<L>(x, y, x)).y; break;
+      case TestOp::literal: r = L(a[0].lo); break;
+      case TestOp::of: r = L::of(xl); break;
+      case TestOp::sumError: sign = ref::lanes::sumError(xl, yl, xl + yl); break;
+      case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
+    }
+    if (op == TestOp::sumError || op == TestOp::quotientError) {
+      for (int k = 0; k < ref::lanes::N; ++k) out[k] = ref::Interval<F>::exact(double(sign[k]), slow[k] ? 1.0 : 0.0);
+      return;
+    }
+    for (int k = 0; k < ref::lanes::N; ++k) out[k] = r.lane(k);
+  }
+
+  template void operationForTest<ref::Format::fp32>(TestOp, const ref::Interval32*, const ref::Interval32*,
+                                                    ref::Interval32*);
+  template void operationForTest<ref::Format::fp16>(TestOp, const ref::Interval16*, const ref::Interval16*,
+                                                    ref::Interval16*);
+
+  template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                             const ref::Spelling&, bool, std::array<ref::Interval32, 3>*);
+  template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                             const ref::Spelling&, bool, std::array<ref::Interval16, 3>*);
+
+}  // namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES)
+#pragma GCC pop_options
