@@ -16,6 +16,7 @@
 #endif
 #include "conformance/judge_lanes.h"
 
+#include <immintrin.h>
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -44,27 +45,25 @@ namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NAMESPACE(BRDFGEN_LAN
   ref::Inputs<ref::Lanes<F>> inputsOf(const vectors::BrdfInput* in, bool workflowF0) {
     using L = ref::Lanes<F>;
     constexpr int N = ref::lanes::N;
-    auto s = [&](float vectors::BrdfInput::*field) {
-      ref::lanes::D x;
-      for (int k = 0; k < N; ++k) x[k] = in[k].*field;
-      return L::of(x);
-    };
-    auto v3 = [&](float(vectors::BrdfInput::*field)[3]) {
-      auto c = [&](int i) {
-        ref::lanes::D x;
-        for (int k = 0; k < N; ++k) x[k] = (in[k].*field)[i];
-        return L::of(x);
-      };
-      return ref::Vec3<L>(c(0), c(1), c(2));
-    };
+    // the batch transposed: field j of every vector in one register (BrdfInput is 17 floats)
+    ref::lanes::D t[vectors::kInputFloats];
+    for (int k = 0; k < N; ++k) {
+      float f[vectors::kInputFloats];
+      std::memcpy(f, &in[k], sizeof f);
+      for (uint32_t j = 0; j < vectors::kInputFloats; ++j) t[j][k] = f[j];
+    }
+    // a field of in[0] names its row
+    auto at = [&](const float& field) BRDFGEN_LAMBDA_INLINE { return L::of(t[&field - &in[0].n[0]]); };
+    auto v3 = [&](const float(&field)[3])
+                  BRDFGEN_LAMBDA_INLINE { return ref::Vec3<L>(at(field[0]), at(field[1]), at(field[2])); };
     ref::Inputs<L> r;
-    r.n = v3(&vectors::BrdfInput::n);
-    r.v = v3(&vectors::BrdfInput::v);
-    r.l = v3(&vectors::BrdfInput::l);
-    r.albedo = v3(&vectors::BrdfInput::albedo);
-    r.roughness = s(&vectors::BrdfInput::roughness);
-    r.metalness = s(&vectors::BrdfInput::metalness);
-    r.f0 = v3(&vectors::BrdfInput::f0);
+    r.n = v3(in[0].n);
+    r.v = v3(in[0].v);
+    r.l = v3(in[0].l);
+    r.albedo = v3(in[0].albedo);
+    r.roughness = at(in[0].roughness);
+    r.metalness = at(in[0].metalness);
+    r.f0 = v3(in[0].f0);
     // as verdict.cpp's toInputs: the include derives f0 itself, in its precision
     if (workflowF0) r.f0 = mix(ref::Vec3<L>(L(0.04), L(0.04), L(0.04)), r.albedo, r.metalness);
     return r;

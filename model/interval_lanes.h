@@ -13,6 +13,8 @@
 // Interval<F> one vector at a time. These operations assume the spec tier (looseness 0,
 // interval.h's tLooseness): the caller checks it.
 #pragma once
+#include <immintrin.h>
+
 #include <cstdint>
 #include <cstring>
 
@@ -39,6 +41,8 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
   using Fl = float __attribute__((vector_size(4 * N)));
   using W = int32_t __attribute__((vector_size(4 * N)));
 
+  // (The AVX-512 intrinsics below are the zero-masking forms with every lane selected: GCC 12's
+  // unmasked ones pass an uninitialized operand and trip -Wuninitialized.)
   BRDFGEN_INLINE D splat(double x) {
     D r;
     for (int k = 0; k < N; ++k) r[k] = x;
@@ -115,8 +119,18 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
     return select(inRange, pow2(quantumExponent<F>(ax)), splat(kInf));
   }
 
-  // roundFloat (format.h) on the lanes: the conversions round as the scalar ones do.
+  // roundFloat (format.h) on the lanes: the conversions round as the scalar ones do. On eight
+  // lanes AVX-512's conversion takes its rounding direction in the instruction: toward -inf
+  // (+inf) it gives the largest float <= x (smallest >= x), which is what the scalar's
+  // nearest-and-step computes, for every double x (infinities, overflow to the float range's
+  // edge or past it, subnormals, NaN); + 0.0 makes a -0 +0, as there.
   BRDFGEN_INLINE D roundFloat(D x, bool up) {
+#if BRDFGEN_LANES == 8
+    const __m256 f =
+        up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+           : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), f) + 0.0;
+#else
     const Fl f = __builtin_convertvector(x, Fl);
     const D d = __builtin_convertvector(f, D);
     const M wrong = up ? (d < x) : (d > x);
@@ -130,6 +144,7 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
     Fl g;
     std::memcpy(&g, &chosen, sizeof g);
     return __builtin_convertvector(g, D) + 0.0;
+#endif
   }
   // floorSmall/ceilSmall (format.h) for |y| < 2^52, without an integer conversion (AVX2 has
   // none for doubles): t = (y + c) - c with c = +-2^52 is y rounded to an integer, then
@@ -139,13 +154,23 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
     const D c = asD((asM(y) & splatM(INT64_MIN)) | asM(splat(0x1p52)));
     return (y + c) - c;
   }
+  // (On eight lanes AVX-512's round-to-integer takes the direction in the instruction; + 0.0
+  // makes its -0, for y in (-1, 0] rounded up or y = -0, the scalar's +0.)
   BRDFGEN_INLINE D floorV(D y) {
+#if BRDFGEN_LANES == 8
+    return (D)_mm512_maskz_roundscale_pd(__mmask8(0xff), (__m512d)y, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC) + 0.0;
+#else
     const D t = roundToInteger(y);
     return select(t > y, t - 1.0, t);
+#endif
   }
   BRDFGEN_INLINE D ceilV(D y) {
+#if BRDFGEN_LANES == 8
+    return (D)_mm512_maskz_roundscale_pd(__mmask8(0xff), (__m512d)y, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC) + 0.0;
+#else
     const D t = roundToInteger(y);
     return select(t < y, t + 1.0, t);
+#endif
   }
   // roundDown/roundUp (format.h) on the lanes.
   template <Format F>
@@ -178,12 +203,15 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
     const D bb = s - a;
     return select(isfinite(s), sign((a - (s - bb)) + (b - bb)), splatM(0));
   }
-  // std::sqrt lane by lane (a vector square root needs an instruction set the baseline lacks;
-  // inside the AVX2 judge the compiler may use one: the results are the same, correctly rounded)
+  // std::sqrt on every lane: the vector square root (AVX's vsqrtpd, AVX-512's on eight) is
+  // IEEE's correctly rounded one, as the scalar sqrtsd behind std::sqrt. (Only the lanes'
+  // units include this header, inside their target region: judge_lanes_impl.h.)
   BRDFGEN_INLINE D sqrtByLane(D t) {
-    D r;
-    for (int k = 0; k < N; ++k) r[k] = std::sqrt(t[k]);
-    return r;
+#if BRDFGEN_LANES == 8
+    return (D)_mm512_maskz_sqrt_pd(__mmask8(0xff), (__m512d)t);
+#else
+    return (D)_mm256_sqrt_pd((__m256d)t);
+#endif
   }
   // shortSignificand (interval.h)
   BRDFGEN_INLINE M shortSignificand(D x) { return (asM(x) & splatM((int64_t{1} << 27) - 1)) == 0; }
@@ -284,13 +312,17 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
   };
 
   namespace lanes {
-  // The lanes in `slow` computed by the scalar operation instead.
+  // The lanes in `slow` computed by the scalar operation instead: out of line and cold, so that
+  // the common path of every operation (inlined into the terms) stays small.
   template <Format F, class Op>
-  BRDFGEN_INLINE void scalarIn(M slow, Lanes<F>& r, Op op) {
-    if (!any(slow)) [[likely]]
-      return;
+  [[gnu::noinline, gnu::cold]] void scalarLanes(M slow, Lanes<F>& r, const Op& op) {
     for (int k = 0; k < N; ++k)
       if (slow[k]) r.set(k, op(k));
+  }
+  template <Format F, class Op>
+  BRDFGEN_INLINE void scalarIn(M slow, Lanes<F>& r, const Op& op) {
+    if (any(slow)) [[unlikely]]
+      scalarLanes(slow, r, op);
   }
   template <Format F>
   BRDFGEN_INLINE M containsZero(const Lanes<F>& a) {
@@ -673,11 +705,43 @@ inline namespace BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
     return r;
   }
   }  // namespace lanes
-#define BRDFGEN_LANES_TRANSCENDENTAL(fn, spec, ...)                                                           \
-  template <Format F>                                                                                         \
-  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                                                             \
-    static thread_local lanes::Memo atLo, atHi;                                                               \
-    return lanes::spec(x, atLo, atHi, [](double t) BRDFGEN_LAMBDA_INLINE { return std::fn(t); } __VA_ARGS__); \
+  // The last call's operand and result, all lanes (raw arrays: see Memo): the same operand again
+  // (pow(x, 2) for n.v and then n.l, or the same x in every vector) gives the same result.
+  namespace lanes {
+  struct LastCall {
+    double lo[N], hi[N], rlo[N], rhi[N];
+    int64_t nan[N], rnan[N];
+    bool valid;
+  };
+  template <Format F, class Fn>
+  BRDFGEN_INLINE Lanes<F> remembered(const Lanes<F>& x, LastCall& last, Fn compute) {
+    Lanes<F> r;
+    if (last.valid && std::memcmp(last.lo, &x.lo, sizeof last.lo) == 0 &&
+        std::memcmp(last.hi, &x.hi, sizeof last.hi) == 0 && std::memcmp(last.nan, &x.nan, sizeof last.nan) == 0) {
+      std::memcpy(&r.lo, last.rlo, sizeof last.rlo);
+      std::memcpy(&r.hi, last.rhi, sizeof last.rhi);
+      std::memcpy(&r.nan, last.rnan, sizeof last.rnan);
+      return r;
+    }
+    r = compute();
+    std::memcpy(last.lo, &x.lo, sizeof last.lo);
+    std::memcpy(last.hi, &x.hi, sizeof last.hi);
+    std::memcpy(last.nan, &x.nan, sizeof last.nan);
+    std::memcpy(last.rlo, &r.lo, sizeof last.rlo);
+    std::memcpy(last.rhi, &r.hi, sizeof last.rhi);
+    std::memcpy(last.rnan, &r.nan, sizeof last.rnan);
+    last.valid = true;
+    return r;
+  }
+  }  // namespace lanes
+#define BRDFGEN_LANES_TRANSCENDENTAL(fn, spec, ...)                                                             \
+  template <Format F>                                                                                           \
+  BRDFGEN_INLINE Lanes<F> fn(const Lanes<F>& x) {                                                               \
+    static thread_local lanes::Memo atLo, atHi;                                                                 \
+    static thread_local lanes::LastCall last;                                                                   \
+    return lanes::remembered(x, last, [&]() BRDFGEN_LAMBDA_INLINE {                                             \
+      return lanes::spec(x, atLo, atHi, [](double t) BRDFGEN_LAMBDA_INLINE { return std::fn(t); } __VA_ARGS__); \
+    });                                                                                                         \
   }
   BRDFGEN_LANES_TRANSCENDENTAL(exp2, expSpec)
   BRDFGEN_LANES_TRANSCENDENTAL(exp, expSpec)

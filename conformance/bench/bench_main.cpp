@@ -12,6 +12,7 @@
 // Every per-variant benchmark runs once per preset (presets() at run time).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -223,7 +224,8 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     for (int c = 0; c < 3; ++c) device[3 * i + c] = static_cast<float>(ref::roundNearest(m[c], format));
   }
   std::vector<conformance::Judgement> judged(in.size());
-  double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0;
+  double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0, batch4Seconds = 0;
+  const auto widths = conformance::judge_lanes::widthsForTest();
   size_t passed = 0;
   for (auto _ : state) {
     const double t0 = threadCpuSeconds();
@@ -236,9 +238,20 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     conformance::judgeBatch(setup, in, device.data(), 3, judged.data());
     const double t3 = threadCpuSeconds();
     for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
+    // and, where the CPU has AVX-512, four at a time too (what an AVX2-only CPU runs)
+    double t4 = t3, t5 = t3;
+    if (widths[1] == 4) {
+      const int saved = conformance::judge_lanes::useLanesForTest(4);
+      t4 = threadCpuSeconds();
+      conformance::judgeBatch(setup, in, device.data(), 3, judged.data());
+      t5 = threadCpuSeconds();
+      conformance::judge_lanes::useLanesForTest(saved);
+      for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
+    }
     modelSeconds += t1 - t0;
     judgeSeconds += t2 - t1;
     batchSeconds += t3 - t2;
+    batch4Seconds += t5 - t4;
   }
   benchmark::DoNotOptimize(passed);
   const double n = double(in.size()) * double(state.iterations());
@@ -248,6 +261,10 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
   state.counters["batch_ns"] = batchSeconds / n * 1e9;
   state.counters["batch_over_model"] = batchSeconds / modelSeconds;
   state.counters["lanes"] = std::max(conformance::judge_lanes::lanes(), 1);
+  if (widths[1] == 4 && conformance::judge_lanes::lanes() == 8) {
+    state.counters["batch4_ns"] = batch4Seconds / n * 1e9;
+    state.counters["batch4_over_model"] = batch4Seconds / modelSeconds;
+  }
 }
 
 // ---- harness -----------------------------------------------------------------------------------
