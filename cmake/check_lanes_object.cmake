@@ -3,8 +3,9 @@
 # and each must define no code that another object may also define. An inline function emitted
 # there (weak, shared by name) could be the copy the linker keeps for every unit, and a CPU
 # without those instructions would then run them far from the judge. Every global or weak code
-# symbol each defines must therefore be its own: an instantiation on its width's Lanes<F> (in
-# namespace w4 or w8) or a function of its judge_lanes::w4 / w8. The two must share none either.
+# symbol each defines must therefore be its own: one that names its width's namespace (w4 or w8:
+# an instantiation on its Lanes<F> or RealLanes, or a function of its judge_lanes::w4 / w8). The
+# two must share none either.
 # Data symbols (interval.h's tLooseness) carry no code.
 #   cmake -DNM=nm -DOBJDUMP=objdump -DOBJECTS=<objects of brdfgen_conformance> -P check_lanes_object.cmake
 set(all_names "")
@@ -36,7 +37,7 @@ foreach(unit avx2 avx512)
     if(line MATCHES "^[0-9a-fA-F]+ ([TW]) (.*)$")
       math(EXPR code "${code} + 1")
       set(name "${CMAKE_MATCH_2}")
-      if(NOT name MATCHES "::${ns}::Lanes<" AND NOT name MATCHES "judge_lanes::${ns}::")
+      if(NOT name MATCHES "::${ns}::")
         list(APPEND shared "${name}")
       endif()
       list(APPEND all_names "${name}")
@@ -57,8 +58,15 @@ foreach(unit avx2 avx512)
     if(NOT rc EQUAL 0 OR at EQUAL -1)
       message(FATAL_ERROR "judge_lanes_${unit}.cpp's code uses no ${register} register: its target pragma did not apply")
     endif()
+    # no packed fused multiply-add: a contracted a * b + c on the lanes rounds once where the scalar
+    # judge rounds twice. (Scalar ones are std::fma itself, which the fallbacks call for exact error
+    # signs, and which the AVX-512 target compiles to one instruction.)
+    if(code_listing MATCHES "vfn?m(add|sub)[0-9]*pd")
+      message(FATAL_ERROR "judge_lanes_${unit}.cpp's code has packed fused multiply-adds (${CMAKE_MATCH_0}): "
+                          "compile it with -ffp-contract=off (conformance/CMakeLists.txt)")
+    endif()
   endif()
-  message(STATUS "judge_lanes_${unit}.cpp: ${code} code symbols, all its own (${ns}), ${register} registers used")
+  message(STATUS "judge_lanes_${unit}.cpp: ${code} code symbols, all its own (${ns}), ${register} registers, no packed fma")
 endforeach()
 list(LENGTH all_names n)
 set(unique ${all_names})

@@ -36,7 +36,7 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
   parallelFor((which.size() + kBlock - 1) / kBlock, [&](size_t b) {
     const size_t first = b * kBlock, count = std::min(kBlock, which.size() - first);
     std::array<vectors::BrdfInput, kBlock> in;
-    std::array<float, 3 * kBlock> out;
+    std::array<float, 3 * kBlock> out{};
     std::array<Judgement, kBlock> judged;
     for (size_t c = 0; c < count; ++c) {
       const size_t i = which[first + c];

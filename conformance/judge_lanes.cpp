@@ -17,7 +17,8 @@ namespace brdfgen::conformance::judge_lanes {
   namespace ns {                                                                                                 \
   template <ref::Format F>                                                                                       \
   void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,          \
-                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out);          \
+                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,           \
+                 std::array<double, 3>* model);                                                                  \
   template <ref::Format F>                                                                                       \
   void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out); \
   }
@@ -58,11 +59,12 @@ int useLanesForTest(int width) { return current().exchange(width); }
 
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
-               const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
+               const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
+               std::array<double, 3>* model) {
   if (lanes() == 8)
-    w8::intervals<F>(plan, key, in, terms, spelling, workflowF0, out);
+    w8::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model);
   else
-    w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out);
+    w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model);
 }
 
 template <ref::Format F>
@@ -75,11 +77,11 @@ void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref
 }
 
 template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                           const ref::Spelling&, bool,
-                                           std::array<ref::Interval<ref::Format::fp32>, 3>*);
+                                           const ref::Spelling&, bool, std::array<ref::Interval<ref::Format::fp32>, 3>*,
+                                           std::array<double, 3>*);
 template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                           const ref::Spelling&, bool,
-                                           std::array<ref::Interval<ref::Format::fp16>, 3>*);
+                                           const ref::Spelling&, bool, std::array<ref::Interval<ref::Format::fp16>, 3>*,
+                                           std::array<double, 3>*);
 template void operationForTest<ref::Format::fp32>(int, TestOp, const ref::Interval<ref::Format::fp32>*,
                                                   const ref::Interval<ref::Format::fp32>*,
                                                   ref::Interval<ref::Format::fp32>*);

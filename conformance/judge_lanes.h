@@ -37,11 +37,13 @@ std::array<int, 2> widthsForTest();
 int useLanesForTest(int width);
 
 // brdf_direct's result (terms = false) or the term probe's (D, G|V, F.x) as intervals, for
-// in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier.
-// Requires available() and interval.h's looseness at 0.
+// in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier;
+// and, where model is not null, the double model's value of each (the key's own spelling, as
+// verdict.cpp evaluates it), bit for bit. Requires available() and interval.h's looseness at 0.
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
-               const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out);
+               const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
+               std::array<double, 3>* model = nullptr);
 
 // For the tests (test_interval_lanes.cpp): one operation of model/interval_lanes.h on `width` lanes
 // (one of widthsForTest()), as compiled there, so that the tests check the code the judge runs. Binary operations take a

@@ -9,7 +9,8 @@
 // baseline function elsewhere (an inline function emitted here and kept by the linker for
 // every unit), these units must define no symbol another unit may define: CTest
 // `LanesObjectIsSelfContained` lists their symbols and fails on any shared one
-// (cmake/check_lanes_object.cmake). -ffp-contract=off is not needed: neither target has FMA.
+// (cmake/check_lanes_object.cmake). The units are compiled with -ffp-contract=off: GCC's AVX-512
+// target brings FMA, and a contracted a * b + c would round once where the scalar code rounds twice.
 #pragma once
 #if !defined(BRDFGEN_LANES) || !defined(BRDFGEN_LANES_TARGET)
 #error "define BRDFGEN_LANES and BRDFGEN_LANES_TARGET before including judge_lanes_impl.h"
@@ -38,100 +39,111 @@ BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
 #include "model/brdf_direct.h"
 #include "model/interval_lanes.h"
 
-namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES) {
-  namespace {
+namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS {
+namespace {
 
-  template <ref::Format F>
-  ref::Inputs<ref::Lanes<F>> inputsOf(const vectors::BrdfInput* in, bool workflowF0) {
-    using L = ref::Lanes<F>;
-    constexpr int N = ref::lanes::N;
-    // the batch transposed: field j of every vector in one register (BrdfInput is 17 floats)
-    ref::lanes::D t[vectors::kInputFloats];
-    for (int k = 0; k < N; ++k) {
-      float f[vectors::kInputFloats];
-      std::memcpy(f, &in[k], sizeof f);
-      for (uint32_t j = 0; j < vectors::kInputFloats; ++j) t[j][k] = f[j];
-    }
-    // a field of in[0] names its row
-    auto at = [&](const float& field) BRDFGEN_LAMBDA_INLINE { return L::of(t[&field - &in[0].n[0]]); };
-    auto v3 = [&](const float(&field)[3])
-                  BRDFGEN_LAMBDA_INLINE { return ref::Vec3<L>(at(field[0]), at(field[1]), at(field[2])); };
-    ref::Inputs<L> r;
-    r.n = v3(in[0].n);
-    r.v = v3(in[0].v);
-    r.l = v3(in[0].l);
-    r.albedo = v3(in[0].albedo);
-    r.roughness = at(in[0].roughness);
-    r.metalness = at(in[0].metalness);
-    r.f0 = v3(in[0].f0);
-    // as verdict.cpp's toInputs: the include derives f0 itself, in its precision
-    if (workflowF0) r.f0 = mix(ref::Vec3<L>(L(0.04), L(0.04), L(0.04)), r.albedo, r.metalness);
-    return r;
+// brdf_direct's inputs for the batch, each field made by of(lanes): Lanes<F>::of (rounded to the
+// format as Interval<F>(double) rounds it) or RealLanes::of (the double model's, exact).
+template <class L, class Of>
+ref::Inputs<L> inputsOf(const vectors::BrdfInput* in, bool workflowF0, Of of) {
+  constexpr int N = ref::lanes::N;
+  // the batch transposed: field j of every vector in one register (BrdfInput is 17 floats)
+  ref::lanes::D t[vectors::kInputFloats];
+  for (int k = 0; k < N; ++k) {
+    float f[vectors::kInputFloats];
+    std::memcpy(f, &in[k], sizeof f);
+    for (uint32_t j = 0; j < vectors::kInputFloats; ++j) t[j][k] = f[j];
   }
+  // a field of in[0] names its row
+  auto at = [&](const float& field) BRDFGEN_LAMBDA_INLINE { return L::of(t[&field - &in[0].n[0]]); };
+  auto v3 = [&](const float(&field)[3])
+                BRDFGEN_LAMBDA_INLINE { return ref::Vec3<L>(at(field[0]), at(field[1]), at(field[2])); };
+  ref::Inputs<L> r;
+  r.n = v3(in[0].n);
+  r.v = v3(in[0].v);
+  r.l = v3(in[0].l);
+  r.albedo = v3(in[0].albedo);
+  r.roughness = at(in[0].roughness);
+  r.metalness = at(in[0].metalness);
+  r.f0 = v3(in[0].f0);
+  // as verdict.cpp's toInputs: the include derives f0 itself, in its precision (the model in double)
+  if (workflowF0) r.f0 = mix(ref::Vec3<L>(L(0.04), L(0.04), L(0.04)), r.albedo, r.metalness);
+  return r;
+}
 
-  }  // namespace
+}  // namespace
 
-  template <ref::Format F>
-  void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
-                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
-    const auto inputs = inputsOf<F>(in, workflowF0);
-    const auto r = terms ? ref::brdf_terms(plan, key, inputs, spelling) : ref::brdf_direct(plan, key, inputs, spelling);
-    for (int k = 0; k < ref::lanes::N; ++k) out[k] = {r.x.lane(k), r.y.lane(k), r.z.lane(k)};
+template <ref::Format F>
+void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
+               const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
+               std::array<double, 3>* model) {
+  const auto inputs = inputsOf<ref::Lanes<F>>(
+      in, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Lanes<F>::of(x); });
+  const auto r = terms ? ref::brdf_terms(plan, key, inputs, spelling) : ref::brdf_direct(plan, key, inputs, spelling);
+  for (int k = 0; k < ref::lanes::N; ++k) out[k] = {r.x.lane(k), r.y.lane(k), r.z.lane(k)};
+  if (!model) return;
+  // the double model, as verdict.cpp's judgeGiven evaluates it (the key's own spelling)
+  const auto real = inputsOf<ref::RealLanes>(
+      in, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::RealLanes::of(x); });
+  const auto m = terms ? ref::brdf_terms(plan, key, real) : ref::brdf_direct(plan, key, real);
+  for (int k = 0; k < ref::lanes::N; ++k) model[k] = {m.x.v[k], m.y.v[k], m.z.v[k]};
+}
+
+template <ref::Format F>
+void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out) {
+  using L = ref::Lanes<F>;
+  L x, y, r;
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    x.set(k, a[k]);
+    y.set(k, b[k]);
   }
-
-  template <ref::Format F>
-  void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out) {
-    using L = ref::Lanes<F>;
-    L x, y, r;
-    for (int k = 0; k < ref::lanes::N; ++k) {
-      x.set(k, a[k]);
-      y.set(k, b[k]);
-    }
-    const ref::lanes::D xl = x.lo, yl = y.lo;
-    ref::lanes::M slow = ref::lanes::splatM(0), sign = ref::lanes::splatM(0);
-    switch (op) {
-      case TestOp::add: r = x + y; break;
-      case TestOp::sub: r = x - y; break;
-      case TestOp::mul: r = x * y; break;
-      case TestOp::div: r = x / y; break;
-      case TestOp::neg: r = -x; break;
-      case TestOp::max: r = max(x, y); break;
-      case TestOp::min: r = min(x, y); break;
-      case TestOp::saturate: r = saturate(x); break;
-      case TestOp::abs: r = abs(x); break;
-      case TestOp::rsqrt: r = rsqrt(x); break;
-      case TestOp::sqrt: r = sqrt(x); break;
-      case TestOp::exp2: r = exp2(x); break;
-      case TestOp::exp: r = exp(x); break;
-      case TestOp::log2: r = log2(x); break;
-      case TestOp::log: r = log(x); break;
-      case TestOp::pow: r = pow(x, y); break;
-      case TestOp::mix: r = mix(x, y, x); break;
-      case TestOp::hull: r = hull(x, y); break;
-      case TestOp::dot: r = dot(ref::Vec3<L>(x, y, x), ref::Vec3<L>(y, y, x)); break;
-      case TestOp::length: r = length(ref::Vec3<L>(x, y, x)); break;
-      case TestOp::normalize: r = normalize(ref::Vec3<L>(x, y, x)).y; break;
-      case TestOp::literal: r = L(a[0].lo); break;
-      case TestOp::of: r = L::of(xl); break;
-      case TestOp::sumError: sign = ref::lanes::sumError(xl, yl, xl + yl); break;
-      case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
-    }
-    if (op == TestOp::sumError || op == TestOp::quotientError) {
-      for (int k = 0; k < ref::lanes::N; ++k) out[k] = ref::Interval<F>::exact(double(sign[k]), slow[k] ? 1.0 : 0.0);
-      return;
-    }
-    for (int k = 0; k < ref::lanes::N; ++k) out[k] = r.lane(k);
+  const ref::lanes::D xl = x.lo, yl = y.lo;
+  ref::lanes::M slow = ref::lanes::splatM(0), sign = ref::lanes::splatM(0);
+  switch (op) {
+    case TestOp::add: r = x + y; break;
+    case TestOp::sub: r = x - y; break;
+    case TestOp::mul: r = x * y; break;
+    case TestOp::div: r = x / y; break;
+    case TestOp::neg: r = -x; break;
+    case TestOp::max: r = max(x, y); break;
+    case TestOp::min: r = min(x, y); break;
+    case TestOp::saturate: r = saturate(x); break;
+    case TestOp::abs: r = abs(x); break;
+    case TestOp::rsqrt: r = rsqrt(x); break;
+    case TestOp::sqrt: r = sqrt(x); break;
+    case TestOp::exp2: r = exp2(x); break;
+    case TestOp::exp: r = exp(x); break;
+    case TestOp::log2: r = log2(x); break;
+    case TestOp::log: r = log(x); break;
+    case TestOp::pow: r = pow(x, y); break;
+    case TestOp::mix: r = mix(x, y, x); break;
+    case TestOp::hull: r = hull(x, y); break;
+    case TestOp::dot: r = dot(ref::Vec3<L>(x, y, x), ref::Vec3<L>(y, y, x)); break;
+    case TestOp::length: r = length(ref::Vec3<L>(x, y, x)); break;
+    case TestOp::normalize: r = normalize(ref::Vec3<L>(x, y, x)).y; break;
+    case TestOp::literal: r = L(a[0].lo); break;
+    case TestOp::of: r = L::of(xl); break;
+    case TestOp::sumError: sign = ref::lanes::sumError(xl, yl, xl + yl); break;
+    case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
   }
+  if (op == TestOp::sumError || op == TestOp::quotientError) {
+    for (int k = 0; k < ref::lanes::N; ++k) out[k] = ref::Interval<F>::exact(double(sign[k]), slow[k] ? 1.0 : 0.0);
+    return;
+  }
+  for (int k = 0; k < ref::lanes::N; ++k) out[k] = r.lane(k);
+}
 
-  template void operationForTest<ref::Format::fp32>(TestOp, const ref::Interval32*, const ref::Interval32*,
-                                                    ref::Interval32*);
-  template void operationForTest<ref::Format::fp16>(TestOp, const ref::Interval16*, const ref::Interval16*,
-                                                    ref::Interval16*);
+template void operationForTest<ref::Format::fp32>(TestOp, const ref::Interval32*, const ref::Interval32*,
+                                                  ref::Interval32*);
+template void operationForTest<ref::Format::fp16>(TestOp, const ref::Interval16*, const ref::Interval16*,
+                                                  ref::Interval16*);
 
-  template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                             const ref::Spelling&, bool, std::array<ref::Interval32, 3>*);
-  template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
-                                             const ref::Spelling&, bool, std::array<ref::Interval16, 3>*);
+template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                           const ref::Spelling&, bool, std::array<ref::Interval32, 3>*,
+                                           std::array<double, 3>*);
+template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                           const ref::Spelling&, bool, std::array<ref::Interval16, 3>*,
+                                           std::array<double, 3>*);
 
-}  // namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES)
+}  // namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS
 #pragma GCC pop_options

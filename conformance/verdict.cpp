@@ -100,12 +100,13 @@ struct SetupView {
   const std::vector<Spelling>* alternatives;
 };
 
-// The judgement given the key's own interval `iv` of this input (intervalOf, or the lanes').
+// The judgement given the key's own interval `iv` of this input and the double model's value
+// (evaluate<double>, or the lanes').
 template <ref::Format F>
-Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv) {
+Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
+                     const std::array<double, 3>& model) {
   Judgement j;
-  const auto model = evaluate<double>(s.what, s.plan, s.key, in, {}, s.workflowF0);
-  j.reference = {model.x, model.y, model.z};
+  j.reference = model;
   double mag = 0;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -167,7 +168,9 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
 
 template <ref::Format F>
 Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float d[3]) {
-  return judgeGiven<F>(s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0));
+  const auto model = evaluate<double>(s.what, s.plan, s.key, in, {}, s.workflowF0);
+  return judgeGiven<F>(s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0),
+                       {model.x, model.y, model.z});
 }
 
 // n inputs, judge_lanes::lanes() at a time where the CPU has lanes (the same intervals, bit for
@@ -179,9 +182,11 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
   const size_t k = static_cast<size_t>(judge_lanes::lanes());
   if (k > 0 && ref::tLooseness == 0) {
     Iv3<F> iv[judge_lanes::kMaxLanes];
+    std::array<double, 3> model[judge_lanes::kMaxLanes];
     for (; i + k <= n; i += k) {
-      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv);
-      for (size_t c = 0; c < k; ++c) out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c]);
+      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv, model);
+      for (size_t c = 0; c < k; ++c)
+        out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c], model[c]);
     }
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);

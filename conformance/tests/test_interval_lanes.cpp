@@ -270,7 +270,11 @@ bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement
   if (!ok)
     *why = "judgeBatch [" + std::to_string(a.lo[0]) + ", " + std::to_string(a.hi[0]) + "] verdict " +
            std::to_string(int(a.verdict)) + ", judge [" + std::to_string(b.lo[0]) + ", " + std::to_string(b.hi[0]) +
-           "] verdict " + std::to_string(int(b.verdict));
+           "] verdict " + std::to_string(int(b.verdict)) + "; model " +
+           show(ref::Interval32::exact(a.reference[0], a.reference[1])) + " " +
+           show(ref::Interval32::exact(a.reference[2], a.reference[2])) + " vs " +
+           show(ref::Interval32::exact(b.reference[0], b.reference[1])) + " " +
+           show(ref::Interval32::exact(b.reference[2], b.reference[2]));
   return ok;
 }
 
@@ -341,7 +345,7 @@ TEST(IntervalLanesFull, DISABLED_JudgeBatchIsJudgeOn1e6Vectors) {
 void termProbeCase(int width);
 
 // The term probe's output on the lanes (judge_lanes::intervals with terms), against
-// brdf_terms on Interval<F>.
+// brdf_terms on Interval<F>, and the double model's on RealLanes against brdf_terms on double.
 TEST(IntervalLanes, TermProbeIntervalsAreIntervals) {
   SKIP_WITHOUT_LANES();
   forEachWidth([](int width) { termProbeCase(width); });
@@ -357,7 +361,8 @@ void termProbeCase(int width) {
     in.resize(in.size() / width * width);
     for (size_t i = 0; i < in.size(); i += width) {
       std::array<ref::Interval32, 3> out[kMax];
-      conformance::judge_lanes::intervals<Format::fp32>(plan, key, &in[i], true, {}, false, out);
+      std::array<double, 3> model[kMax];
+      conformance::judge_lanes::intervals<Format::fp32>(plan, key, &in[i], true, {}, false, out, model);
       for (int k = 0; k < width; ++k) {
         const vectors::BrdfInput& v = in[i + k];
         auto v3 = [](const float* f) { return ref::Vec3<ref::Interval32>(f[0], f[1], f[2]); };
@@ -365,6 +370,13 @@ void termProbeCase(int width) {
         const auto s = ref::brdf_terms(plan, key, x);
         EXPECT_TRUE(same(s.x, out[k][0]) && same(s.y, out[k][1]) && same(s.z, out[k][2]))
             << p.name << " vector " << i + k << ": D " << show(s.x) << " vs " << show(out[k][0]);
+        // the double model's terms, on the lanes and one at a time
+        auto d3 = [](const float* f) { return ref::Vec3<double>(f[0], f[1], f[2]); };
+        ref::Inputs<double> y{d3(v.n), d3(v.v), d3(v.l), d3(v.albedo), v.roughness, v.metalness, d3(v.f0)};
+        const auto m = ref::brdf_terms(plan, key, y);
+        auto sameOrNan = [](double a, double b) { return same(a, b) || (std::isnan(a) && std::isnan(b)); };
+        EXPECT_TRUE(sameOrNan(m.x, model[k][0]) && sameOrNan(m.y, model[k][1]) && sameOrNan(m.z, model[k][2]))
+            << p.name << " vector " << i + k << ": model D " << m.x << " vs " << model[k][0];
       }
     }
   }
