@@ -43,21 +43,16 @@ using W = int32_t __attribute__((vector_size(4 * N)));
 
 // (The AVX-512 intrinsics below are the zero-masking forms with every lane selected: GCC 12's
 // unmasked ones pass an uninitialized operand and trip -Wuninitialized.)
-BRDFGEN_INLINE D splat(double x) {
-  D r;
+// x in every lane of a vector of type V
+template <class V, class T>
+BRDFGEN_INLINE V splatOf(T x) {
+  V r;
   for (int k = 0; k < N; ++k) r[k] = x;
   return r;
 }
-BRDFGEN_INLINE M splatM(int64_t x) {
-  M r;
-  for (int k = 0; k < N; ++k) r[k] = x;
-  return r;
-}
-BRDFGEN_INLINE W splatW(int32_t x) {
-  W r;
-  for (int k = 0; k < N; ++k) r[k] = x;
-  return r;
-}
+BRDFGEN_INLINE D splat(double x) { return splatOf<D>(x); }
+BRDFGEN_INLINE M splatM(int64_t x) { return splatOf<M>(x); }
+BRDFGEN_INLINE W splatW(int32_t x) { return splatOf<W>(x); }
 BRDFGEN_INLINE M asM(D x) {
   M r;
   std::memcpy(&r, &x, sizeof r);
