@@ -30,7 +30,8 @@
 #define BRDFGEN_LANES_NAMESPACE(n) BRDFGEN_LANES_NAMESPACE_(n)
 #define BRDFGEN_LANES_NS BRDFGEN_LANES_NAMESPACE(BRDFGEN_LANES)
 
-namespace brdfgen::ref::inline BRDFGEN_LANES_NS {
+namespace brdfgen::ref {
+inline namespace BRDFGEN_LANES_NS {
 
 namespace lanes {
 constexpr int N = BRDFGEN_LANES;
@@ -910,4 +911,5 @@ BRDFGEN_INLINE RealLanes dot(const Vec3<RealLanes>& a, const Vec3<RealLanes>& b)
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-}  // namespace brdfgen::ref::inline BRDFGEN_LANES_NS
+}  // namespace BRDFGEN_LANES_NS
+}  // namespace brdfgen::ref
