@@ -76,7 +76,13 @@ enum class TestOp {
   literal,
   of,
   sumError,
-  quotientError
+  quotientError,
+  // the outward roundings the operators use in place of the error signs (lo: rounded down,
+  // hi: up) and the quotient's error sign from them: lanes::sumDown/sumUp, productDown/productUp,
+  // quotientErrorOutward
+  sumOutward,
+  productOutward,
+  quotientErrorOutward
 };
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,

@@ -125,8 +125,13 @@ void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<
     case TestOp::of: r = L::of(xl); break;
     case TestOp::sumError: sign = ref::lanes::sumError(xl, yl, xl + yl); break;
     case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
+    case TestOp::quotientErrorOutward: sign = ref::lanes::quotientErrorOutward(xl, yl, xl / yl, slow); break;
+    case TestOp::sumOutward: r = L::exact(ref::lanes::sumDown(xl, yl), ref::lanes::sumUp(xl, yl), slow); break;
+    case TestOp::productOutward:
+      r = L::exact(ref::lanes::productDown(xl, yl), ref::lanes::productUp(xl, yl), slow);
+      break;
   }
-  if (op == TestOp::sumError || op == TestOp::quotientError) {
+  if (op == TestOp::sumError || op == TestOp::quotientError || op == TestOp::quotientErrorOutward) {
     for (int k = 0; k < ref::lanes::N; ++k) out[k] = ref::Interval<F>::exact(double(sign[k]), slow[k] ? 1.0 : 0.0);
     return;
   }

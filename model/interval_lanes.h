@@ -1,5 +1,5 @@
 // Lanes<F>: four (or eight) Interval<F> side by side, one per vector of a batch, so that the judge evaluates
-// a term's interval operations for four vectors at once (structure of arrays: the four lower
+// a term's interval operations for four (eight) vectors at once (structure of arrays: the four lower
 // bounds in one register, the four upper bounds in another). Every operation gives, lane for
 // lane, the bits Interval<F> gives (model/interval.h): the common path of each operation is
 // the scalar one written on the lanes, with the same double operations in the same order
@@ -7,10 +7,12 @@
 // path assumes none, a divisor that may be 0, an operand that needs the fma) is computed by
 // the scalar operation itself. test_interval_lanes.cpp compares the two, lane by lane.
 //
-// Speed comes only where the lanes are in vector registers: conformance/judge_lanes.cpp
-// instantiates the BRDF on Lanes inside one function compiled for AVX2 and flattened (every
-// call inlined), chosen at run time where the CPU has AVX2; elsewhere the judge uses
-// Interval<F> one vector at a time. These operations assume the spec tier (looseness 0,
+// Speed comes only where the lanes are in vector registers: judge_lanes_avx512.cpp (eight lanes)
+// and judge_lanes_avx2.cpp (four) instantiate the BRDF on Lanes in units compiled for that
+// instruction set (conformance/judge_lanes_impl.h), chosen at run time where the CPU has it;
+// elsewhere the judge uses Interval<F> one vector at a time. The operations here are forced
+// inline; the vocabulary's vector operations and the term functions are left to the compiler's
+// inlining heuristics (some stay out of line: docs/performance.md). These operations assume the spec tier (looseness 0,
 // interval.h's tLooseness): the caller checks it.
 #pragma once
 #include <immintrin.h>
@@ -183,6 +185,19 @@ template <Format F>
 BRDFGEN_INLINE D roundDirected(D x, bool up) {
   if constexpr (F == Format::fp32) {
     return roundFloat(x, up);
+#if BRDFGEN_LANES == 8
+  } else if constexpr (F == Format::fp16) {
+    // binary16 through the directed conversions: rounded down (up) to a float and then to a
+    // half is x rounded down (up) to a half (halves are floats), IEEE's overflow to the
+    // largest finite value or infinity included, as the scalar's; + 0.0 makes a -0 +0, as
+    // there, and a NaN is x itself, as there
+    const __m256 f = up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+                        : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+                         : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const D r = (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
+    return select(isnan(x), x, r);
+#endif
   } else {
     const double mx = traits(F).maxFinite;
     const M k = quantumExponent<F>(fabs(x));
@@ -220,6 +235,79 @@ BRDFGEN_INLINE D sqrtByLane(D t) {
 }
 // shortSignificand (interval.h)
 BRDFGEN_INLINE M shortSignificand(D x) { return (asM(x) & splatM((int64_t{1} << 27) - 1)) == 0; }
+
+#if BRDFGEN_LANES == 8
+// AVX-512's embedded rounding: a sum, product or quotient rounded toward -inf or +inf by the
+// instruction itself (EVEX's rounding field; MXCSR is not touched). A double rounded down (up)
+// and then rounded down (up) to the format is the exact result rounded down (up) to the
+// format: the format's values are doubles. So the rounded-down sum stands for the scalar's
+// (sum, error sign) pair: roundedSigned's nextDown where the error is negative is that sum,
+// and a quotient rounded down lies below the nearest one exactly where the remainder's sign
+// says the error is negative. Exactly where the scalar's error is exact: the callers send the
+// lanes outside withinExact to the scalar operation (format values never get there).
+#define BRDFGEN_LANES_DIRECTED 1
+#define BRDFGEN_DIRECTED_(op, dir) \
+  (D) _mm512_maskz_##op##_round_pd(__mmask8(0xff), (__m512d)a, (__m512d)b, dir | _MM_FROUND_NO_EXC)
+BRDFGEN_INLINE D addDown(D a, D b) { return BRDFGEN_DIRECTED_(add, _MM_FROUND_TO_NEG_INF); }
+BRDFGEN_INLINE D addUp(D a, D b) { return BRDFGEN_DIRECTED_(add, _MM_FROUND_TO_POS_INF); }
+BRDFGEN_INLINE D mulDown(D a, D b) { return BRDFGEN_DIRECTED_(mul, _MM_FROUND_TO_NEG_INF); }
+BRDFGEN_INLINE D mulUp(D a, D b) { return BRDFGEN_DIRECTED_(mul, _MM_FROUND_TO_POS_INF); }
+BRDFGEN_INLINE D divDown(D a, D b) { return BRDFGEN_DIRECTED_(div, _MM_FROUND_TO_NEG_INF); }
+BRDFGEN_INLINE D divUp(D a, D b) { return BRDFGEN_DIRECTED_(div, _MM_FROUND_TO_POS_INF); }
+#undef BRDFGEN_DIRECTED_
+// |x| in [2^-900, 2^900] (remainderSign's own range): a result there has an exact recovered
+// error in the scalar (TwoSum, the fma's product error, the remainder's sign), and its
+// directed roundings are finite where the nearest one is.
+BRDFGEN_INLINE M withinExact(D x) {
+  const D ax = fabs(x);
+  return (ax >= splat(0x1p-900)) & (ax <= splat(0x1p900));
+}
+// A sum's: a zero or infinite sum is exact too (TwoSum fails only near overflow).
+BRDFGEN_INLINE M sumBeyondExact(D s) {
+  const D ax = fabs(s);
+  return (ax > splat(0x1p900)) & (ax != splat(kInf));
+}
+#endif
+// x + y rounded down and up, x * y rounded down and up: the scalar's nearest result nudged
+// one double toward its error's sign (roundedSigned's nextDown/nextUp), computed by the
+// directed instructions on eight lanes (an exact zero sum rounded down is -0 there, +0 in
+// the scalar: rounded to the format both are +0) and from the error signs on four. Exact
+// where the scalar's error is: sumBeyondExact and the products' withinExact say where not.
+BRDFGEN_INLINE D sumDown(D x, D y) {
+#if BRDFGEN_LANES_DIRECTED
+  return addDown(x, y);
+#else
+  const D s = x + y;
+  return select(sumError(x, y, s) < 0, nextDown(s), s);
+#endif
+}
+BRDFGEN_INLINE D sumUp(D x, D y) {
+#if BRDFGEN_LANES_DIRECTED
+  return addUp(x, y);
+#else
+  const D s = x + y;
+  return select(sumError(x, y, s) > 0, nextUp(s), s);
+#endif
+}
+// (on four lanes products take the corners' error path: these serve the test there)
+BRDFGEN_INLINE D productDown(D x, D y) {
+#if BRDFGEN_LANES_DIRECTED
+  return mulDown(x, y);
+#else
+  D p = x * y;
+  for (int k = 0; k < N; ++k) p[k] = interval_detail::productError(x[k], y[k], p[k]) < 0 ? ::brdfgen::ref::nextDown(p[k]) : p[k];
+  return p;
+#endif
+}
+BRDFGEN_INLINE D productUp(D x, D y) {
+#if BRDFGEN_LANES_DIRECTED
+  return mulUp(x, y);
+#else
+  D p = x * y;
+  for (int k = 0; k < N; ++k) p[k] = interval_detail::productError(x[k], y[k], p[k]) > 0 ? ::brdfgen::ref::nextUp(p[k]) : p[k];
+  return p;
+#endif
+}
 }  // namespace lanes
 
 template <Format F>
@@ -270,6 +358,15 @@ struct Lanes {
     r.nan = maybeNan;
     r.lo = lanes::roundDown<F>(lanes::select(aErr < 0, lanes::nextDown(a), a));
     r.hi = lanes::roundUp<F>(lanes::select(bErr > 0, lanes::nextUp(b), b));
+    r.flushable();
+    return r;
+  }
+  // roundedSigned's result from bounds already rounded outward in double (lo down, hi up).
+  BRDFGEN_INLINE static Lanes rounded(lanes::D down, lanes::D up, lanes::M maybeNan) {
+    Lanes r;
+    r.nan = maybeNan;
+    r.lo = lanes::roundDown<F>(down);
+    r.hi = lanes::roundUp<F>(up);
     r.flushable();
     return r;
   }
@@ -345,10 +442,17 @@ BRDFGEN_INLINE Lanes<F> operator+(const Lanes<F>& a, const Lanes<F>& b) {
   using namespace lanes;
   const D inf = splat(kInf);
   const M nan = a.nan | b.nan | ((a.hi == inf) & (b.lo == -inf)) | ((a.lo == -inf) & (b.hi == inf));
+#if BRDFGEN_LANES_DIRECTED
+  const D lo = sumDown(a.lo, b.lo), hi = sumUp(a.hi, b.hi);
+  // a NaN sum (inf - inf) takes the scalar path, as a sum beyond TwoSum's exact range does
+  const M slow = isnan(lo) | isnan(hi) | sumBeyondExact(lo) | sumBeyondExact(hi);
+  Lanes<F> r = Lanes<F>::rounded(lo, hi, nan);
+#else
   const D lo = a.lo + b.lo, hi = a.hi + b.hi;
   // a NaN sum (inf - inf) takes the scalar path
   const M slow = isnan(lo) | isnan(hi);
   Lanes<F> r = Lanes<F>::roundedSigned(lo, sumError(a.lo, b.lo, lo), hi, sumError(a.hi, b.hi, hi), nan);
+#endif
   scalarIn(slow, r, [&](int k) { return a.lane(k) + b.lane(k); });
   return r;
 }
@@ -417,6 +521,21 @@ BRDFGEN_INLINE M quotientError(D x, D y, D q, M& slow) {
 #endif
   return select(finite, -rs * sign(y), splatM(0));
 }
+// The sign of quotientError where withinExact holds for x and q (x non-zero) and all are
+// finite: -1 where the exact x / y lies below q = x / y rounded, +1 above; on eight lanes from
+// the directed quotients (the quotient rounded down lies below q exactly where the exact one
+// does), on four from quotientError. `slow` marks the lanes outside that range.
+BRDFGEN_INLINE M quotientErrorOutward(D x, D y, D q, M& slow) {
+#if BRDFGEN_LANES_DIRECTED
+  const M finite = isfinite(q) & isfinite(x) & isfinite(y);
+  slow |= finite & (x != splat(0.0)) & ~(withinExact(x) & withinExact(q));
+  const M below = finite & (divDown(x, y) < q), above = finite & (divUp(x, y) > q);
+  return select(below, splatM(-1), select(above, splatM(1), splatM(0)));
+#else
+  return quotientError(x, y, q, slow);
+#endif
+}
+
 // productCorners / quotientCorners on the lanes: the corners xs under op with their error
 // signs (error(x, y, result, slow)). Where `monotone` holds the bounds are the corners loCorner
 // and hiCorner (the scalar common path); elsewhere the extremes taken as Bounds::take does. Both
@@ -460,6 +579,18 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   const D zero = splat(0.0), inf = splat(kInf);
   M slow = splatM(0);
   const M monotone = (a.lo >= zero) & (b.lo >= zero) & (a.hi < inf) & (b.hi < inf);
+#if BRDFGEN_LANES_DIRECTED
+  // productCorners' common path on every lane: a.lo b.lo rounded down, a.hi b.hi up (all
+  // finite; a zero product's sign is the same in every rounding)
+  if (all(monotone)) [[likely]] {
+    const D lo = productDown(a.lo, b.lo), hi = productUp(a.hi, b.hi);
+    // a product of non-zero factors outside withinExact (underflow): the scalar path
+    slow = ((a.lo != zero) & (b.lo != zero) & ~withinExact(lo)) | ((a.hi != zero) & (b.hi != zero) & ~withinExact(hi));
+    Lanes<F> r = Lanes<F>::rounded(lo, hi, a.nan | b.nan);
+    scalarIn(slow, r, [&](int k) { return a.lane(k) * b.lane(k); });
+    return r;
+  }
+#endif
   const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
   const Bounds p = cornerBounds(
       xs, 0, 3, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x * y; },
@@ -483,7 +614,7 @@ BRDFGEN_INLINE Lanes<F> operator/(const Lanes<F>& a, const Lanes<F>& b) {
   const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
   const Bounds q = cornerBounds(
       xs, 1, 2, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x / y; },
-      [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return quotientError(x, y, r, s); }, slow);
+      [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return quotientErrorOutward(x, y, r, s); }, slow);
   const M nan = a.nan | b.nan | q.nan;
   // the ULP bound inside the divisor's specified range; outside it the spec gives no bound
   constexpr Allowance p = precision(Op::division, F);

@@ -257,6 +257,73 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
   forEachWidth([](int width) { errorSignsCase(width); });
 }
 
+// The outward roundings the operators use (AVX-512's directed instructions on eight lanes):
+// x + y and x * y rounded down and up are the scalar's nearest result nudged one double toward
+// its error's sign, bit for bit (an exact zero sum rounded down may be -0 where the scalar's is
+// +0: both round to the format's +0), and the quotient's error sign from the directed
+// quotients is quotientError's, on full 53-bit dividends and divisors of both kinds.
+void outwardCase(int width) {
+  uint64_t sums = 0, inexactSums = 0, products = 0, inexactProducts = 0, quotients = 0, nonZeroQuotients = 0,
+           mismatches = 0;
+  std::string first;
+  auto note = [&](const std::string& what) {
+    if (mismatches++ == 0) first = what;
+  };
+  for (uint64_t i = 0; i < uint64_t(200000 / width); ++i) {
+    ref::Interval32 a[kMax], b[kMax], out[kMax];
+    double x[kMax], y[kMax];
+    for (int k = 0; k < width; ++k) {
+      const uint64_t h = vectors::hash64(53, width * i + k, 0), g = vectors::hash64(59, width * i + k, 0);
+      x[k] = ((h >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(h >> 12) * 0x1p-52, int(h % 80) - 40);
+      const double yy = ((g >> 63) ? -1.0 : 1.0) * std::ldexp(1.0 + double(g >> 12) * 0x1p-52, int(g % 40) - 20);
+      y[k] = (g % 3 == 0) ? yy : static_cast<float>(yy);  // a long divisor, or a format value
+      if (h % 23 == 0) x[k] = 0;
+      if (h % 29 == 0) x[k] = -y[k];  // an exact zero sum
+      a[k] = ref::Interval32::exact(x[k], x[k]);
+      b[k] = ref::Interval32::exact(y[k], y[k]);
+    }
+    conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::sumOutward, a, b, out);
+    for (int k = 0; k < width; ++k) {
+      const double sum = x[k] + y[k];
+      const int e = ref::interval_detail::sumError(x[k], y[k], sum);
+      const double lo = e < 0 ? ref::nextDown(sum) : sum, hi = e > 0 ? ref::nextUp(sum) : sum;
+      ++sums;
+      inexactSums += e != 0;
+      if (!(same(out[k].lo, lo) || (lo == 0 && out[k].lo == 0)) || !same(out[k].hi, hi))
+        note("sum " + show(a[k]) + " + " + show(b[k]) + ": lanes " + show(out[k]));
+    }
+    conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::productOutward, a, b, out);
+    for (int k = 0; k < width; ++k) {
+      const double p = x[k] * y[k];
+      const int e = ref::interval_detail::productError(x[k], y[k], p);
+      ++products;
+      inexactProducts += e != 0;
+      if (!same(out[k].lo, e < 0 ? ref::nextDown(p) : p) || !same(out[k].hi, e > 0 ? ref::nextUp(p) : p))
+        note("product " + show(a[k]) + " * " + show(b[k]) + ": lanes " + show(out[k]));
+    }
+    conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::quotientErrorOutward, a, b, out);
+    for (int k = 0; k < width; ++k) {
+      if (out[k].hi != 0) continue;  // left to the scalar path
+      const int e = ref::interval_detail::quotientError(x[k], y[k], x[k] / y[k]);
+      ++quotients;
+      nonZeroQuotients += e != 0;
+      if (out[k].lo != e) note("quotient error " + show(a[k]) + " / " + show(b[k]));
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << first;
+  // the cases are the hard ones: most results inexact, both signs
+  EXPECT_GT(inexactSums, sums / 2);
+  EXPECT_GT(inexactProducts, products / 2);
+  EXPECT_GT(nonZeroQuotients, quotients / 2);
+  // the lanes decide the quotients with a format divisor themselves (four lanes: those only)
+  EXPECT_GT(quotients, 120000u);
+}
+
+TEST(IntervalLanes, OutwardRoundingsAreTheScalarErrorSigns) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) { outwardCase(width); });
+}
+
 // judgeBatch against judge(), every field.
 bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, std::string* why) {
   auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
