@@ -68,6 +68,12 @@ bool admissible(const Iv3<F>& alt, const Iv3<F>& own) {
   return true;
 }
 
+// std::fmax without the library call (GCC calls libm's for its NaN rule: seven calls per
+// vector, a few per cent of the lanes judge's time): the larger of a and b, the other where
+// one is NaN. The callers' operands are magnitudes, ratios of magnitudes or NaN, never -0, so
+// the one case where fmax may return either operand (+0 against -0) does not arise.
+inline double fmaxOf(double a, double b) { return a != a ? b : (b > a ? b : a); }
+
 template <ref::Format F>
 double marginOf(const Iv3<F>& iv, const float d[3]) {
   double m = std::numeric_limits<double>::quiet_NaN();
@@ -75,7 +81,7 @@ double marginOf(const Iv3<F>& iv, const float d[3]) {
     if (!iv[c].finite() || !std::isfinite(d[c])) continue;
     const double w = 0.5 * (iv[c].hi - iv[c].lo), centre = 0.5 * (iv[c].hi + iv[c].lo);
     const double x = w > 0 ? std::fabs(d[c] - centre) / w : (d[c] == centre ? 0.0 : ref::kInf);
-    m = std::isnan(m) ? x : std::fmax(m, x);
+    m = std::isnan(m) ? x : fmaxOf(m, x);
   }
   return m;
 }
@@ -116,12 +122,12 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
     if (!std::isfinite(j.reference[c])) j.modelNonFinite = true;
     if (!std::isfinite(d[c])) j.deviceNonFinite = true;
     if (iv[c].anything()) j.unbounded = true;
-    mag = std::fmax(mag, std::fabs(j.reference[c]));
+    mag = fmaxOf(mag, std::fabs(j.reference[c]));
   }
   const double floor = ref::traits(F).minNormal();
   for (int c = 0; c < 3; ++c) {
-    j.relError = std::fmax(j.relError, std::fabs(d[c] - j.reference[c]) / std::fmax(mag, floor));
-    j.ulpError = std::fmax(j.ulpError, ref::ulpDistance(d[c], j.reference[c], F));
+    j.relError = fmaxOf(j.relError, std::fabs(d[c] - j.reference[c]) / fmaxOf(mag, floor));
+    j.ulpError = fmaxOf(j.ulpError, ref::ulpDistance(d[c], j.reference[c], F));
   }
   j.resolution = resolutionOf<F>(iv, j.reference);
   auto spellingOf = [&](size_t a) {

@@ -153,7 +153,8 @@ inline double roundNearest(double x, Format f) {
 inline double ulpDistance(double a, double b, Format f) {
   if (a == b) return 0;
   if (std::isnan(a) || std::isnan(b) || std::isinf(a) || std::isinf(b)) return kInf;
-  return std::fabs(a - b) / quantum(std::fmax(std::fabs(a), std::fabs(b)), f);
+  // (both finite: std::max is fmax here, without its library call)
+  return std::fabs(a - b) / quantum(std::max(std::fabs(a), std::fabs(b)), f);
 }
 
 }  // namespace brdfgen::ref

@@ -191,8 +191,9 @@ BRDFGEN_INLINE D roundDirected(D x, bool up) {
     // half is x rounded down (up) to a half (halves are floats), IEEE's overflow to the
     // largest finite value or infinity included, as the scalar's; + 0.0 makes a -0 +0, as
     // there, and a NaN is x itself, as there
-    const __m256 f = up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
-                        : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m256 f =
+        up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+           : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
                          : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const D r = (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
@@ -295,7 +296,8 @@ BRDFGEN_INLINE D productDown(D x, D y) {
   return mulDown(x, y);
 #else
   D p = x * y;
-  for (int k = 0; k < N; ++k) p[k] = interval_detail::productError(x[k], y[k], p[k]) < 0 ? ::brdfgen::ref::nextDown(p[k]) : p[k];
+  for (int k = 0; k < N; ++k)
+    p[k] = interval_detail::productError(x[k], y[k], p[k]) < 0 ? ::brdfgen::ref::nextDown(p[k]) : p[k];
   return p;
 #endif
 }
@@ -304,7 +306,8 @@ BRDFGEN_INLINE D productUp(D x, D y) {
   return mulUp(x, y);
 #else
   D p = x * y;
-  for (int k = 0; k < N; ++k) p[k] = interval_detail::productError(x[k], y[k], p[k]) > 0 ? ::brdfgen::ref::nextUp(p[k]) : p[k];
+  for (int k = 0; k < N; ++k)
+    p[k] = interval_detail::productError(x[k], y[k], p[k]) > 0 ? ::brdfgen::ref::nextUp(p[k]) : p[k];
   return p;
 #endif
 }
