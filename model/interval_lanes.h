@@ -274,43 +274,36 @@ BRDFGEN_INLINE M sumBeyondExact(D s) {
 // directed instructions on eight lanes (an exact zero sum rounded down is -0 there, +0 in
 // the scalar: rounded to the format both are +0) and from the error signs on four. Exact
 // where the scalar's error is: sumBeyondExact and the products' withinExact say where not.
-BRDFGEN_INLINE D sumDown(D x, D y) {
+// (Up: rounded up; the error sign's nudge where the instructions have no direction)
+template <bool Up>
+BRDFGEN_INLINE D nudged(D r, M err) {
+  return Up ? select(err > 0, nextUp(r), r) : select(err < 0, nextDown(r), r);
+}
+template <bool Up>
+BRDFGEN_INLINE D sumOutward(D x, D y) {
 #if BRDFGEN_LANES_DIRECTED
-  return addDown(x, y);
+  return Up ? addUp(x, y) : addDown(x, y);
 #else
   const D s = x + y;
-  return select(sumError(x, y, s) < 0, nextDown(s), s);
+  return nudged<Up>(s, sumError(x, y, s));
 #endif
 }
-BRDFGEN_INLINE D sumUp(D x, D y) {
+// (on four lanes products take the corners' error path: this serves the test there)
+template <bool Up>
+BRDFGEN_INLINE D productOutward(D x, D y) {
 #if BRDFGEN_LANES_DIRECTED
-  return addUp(x, y);
+  return Up ? mulUp(x, y) : mulDown(x, y);
 #else
-  const D s = x + y;
-  return select(sumError(x, y, s) > 0, nextUp(s), s);
+  const D p = x * y;
+  M err;
+  for (int k = 0; k < N; ++k) err[k] = interval_detail::productError(x[k], y[k], p[k]);
+  return nudged<Up>(p, err);
 #endif
 }
-// (on four lanes products take the corners' error path: these serve the test there)
-BRDFGEN_INLINE D productDown(D x, D y) {
-#if BRDFGEN_LANES_DIRECTED
-  return mulDown(x, y);
-#else
-  D p = x * y;
-  for (int k = 0; k < N; ++k)
-    p[k] = interval_detail::productError(x[k], y[k], p[k]) < 0 ? ::brdfgen::ref::nextDown(p[k]) : p[k];
-  return p;
-#endif
-}
-BRDFGEN_INLINE D productUp(D x, D y) {
-#if BRDFGEN_LANES_DIRECTED
-  return mulUp(x, y);
-#else
-  D p = x * y;
-  for (int k = 0; k < N; ++k)
-    p[k] = interval_detail::productError(x[k], y[k], p[k]) > 0 ? ::brdfgen::ref::nextUp(p[k]) : p[k];
-  return p;
-#endif
-}
+BRDFGEN_INLINE D sumDown(D x, D y) { return sumOutward<false>(x, y); }
+BRDFGEN_INLINE D sumUp(D x, D y) { return sumOutward<true>(x, y); }
+BRDFGEN_INLINE D productDown(D x, D y) { return productOutward<false>(x, y); }
+BRDFGEN_INLINE D productUp(D x, D y) { return productOutward<true>(x, y); }
 }  // namespace lanes
 
 template <Format F>
