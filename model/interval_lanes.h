@@ -12,8 +12,8 @@
 // instruction set (conformance/judge_lanes_impl.h), chosen at run time where the CPU has it;
 // elsewhere the judge uses Interval<F> one vector at a time. The operations here are forced
 // inline; the vocabulary's vector operations and the term functions are left to the compiler's
-// inlining heuristics (some stay out of line: docs/performance.md). These operations assume the spec tier (looseness 0,
-// interval.h's tLooseness): the caller checks it.
+// inlining heuristics (some stay out of line: docs/performance.md). These operations assume
+// the spec tier (looseness 0, interval.h's tLooseness): the caller checks it.
 #pragma once
 #include <immintrin.h>
 
@@ -191,9 +191,8 @@ BRDFGEN_INLINE D roundDirected(D x, bool up) {
     // half is x rounded down (up) to a half (halves are floats), IEEE's overflow to the
     // largest finite value or infinity included, as the scalar's; + 0.0 makes a -0 +0, as
     // there, and a NaN is x itself, as there
-    const __m256 f =
-        up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
-           : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    // (roundFloat's result is a float: its conversion back is exact)
+    const __m256 f = _mm512_maskz_cvtpd_ps(__mmask8(0xff), (__m512d)roundFloat(x, up));
     const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
                          : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const D r = (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
@@ -263,12 +262,13 @@ BRDFGEN_INLINE M withinExact(D x) {
   const D ax = fabs(x);
   return (ax >= splat(0x1p-900)) & (ax <= splat(0x1p900));
 }
-// A sum's: a zero or infinite sum is exact too (TwoSum fails only near overflow).
+#endif
+// A sum's range: a zero or infinite sum is exact too (TwoSum fails only near overflow). (Four
+// lanes, where sumDown is TwoSum's own nudge, need it not; it costs two compares there.)
 BRDFGEN_INLINE M sumBeyondExact(D s) {
   const D ax = fabs(s);
   return (ax > splat(0x1p900)) & (ax != splat(kInf));
 }
-#endif
 // x + y rounded down and up, x * y rounded down and up: the scalar's nearest result nudged
 // one double toward its error's sign (roundedSigned's nextDown/nextUp), computed by the
 // directed instructions on eight lanes (an exact zero sum rounded down is -0 there, +0 in
@@ -288,7 +288,8 @@ BRDFGEN_INLINE D sumOutward(D x, D y) {
   return nudged<Up>(s, sumError(x, y, s));
 #endif
 }
-// (on four lanes products take the corners' error path: this serves the test there)
+// (on four lanes products keep the corners' error path, whose exact shortcut needs no fma:
+// this serves the test there)
 template <bool Up>
 BRDFGEN_INLINE D productOutward(D x, D y) {
 #if BRDFGEN_LANES_DIRECTED
@@ -438,17 +439,10 @@ BRDFGEN_INLINE Lanes<F> operator+(const Lanes<F>& a, const Lanes<F>& b) {
   using namespace lanes;
   const D inf = splat(kInf);
   const M nan = a.nan | b.nan | ((a.hi == inf) & (b.lo == -inf)) | ((a.lo == -inf) & (b.hi == inf));
-#if BRDFGEN_LANES_DIRECTED
   const D lo = sumDown(a.lo, b.lo), hi = sumUp(a.hi, b.hi);
   // a NaN sum (inf - inf) takes the scalar path, as a sum beyond TwoSum's exact range does
   const M slow = isnan(lo) | isnan(hi) | sumBeyondExact(lo) | sumBeyondExact(hi);
   Lanes<F> r = Lanes<F>::rounded(lo, hi, nan);
-#else
-  const D lo = a.lo + b.lo, hi = a.hi + b.hi;
-  // a NaN sum (inf - inf) takes the scalar path
-  const M slow = isnan(lo) | isnan(hi);
-  Lanes<F> r = Lanes<F>::roundedSigned(lo, sumError(a.lo, b.lo, lo), hi, sumError(a.hi, b.hi, hi), nan);
-#endif
   scalarIn(slow, r, [&](int k) { return a.lane(k) + b.lane(k); });
   return r;
 }
