@@ -82,7 +82,10 @@ enum class TestOp {
   // quotientErrorOutward
   sumOutward,
   productOutward,
-  quotientErrorOutward
+  quotientErrorOutward,
+  // the double model's pow on the lanes (RealLanes, which keeps its last call's operands and
+  // result) at a.lo and b.lo: out's lo and hi are the double
+  realPow
 };
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,

@@ -127,6 +127,13 @@ void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<
     case TestOp::quotientError: sign = ref::lanes::quotientError(xl, yl, xl / yl, slow); break;
     case TestOp::quotientErrorOutward: sign = ref::lanes::quotientErrorOutward(xl, yl, xl / yl, slow); break;
     case TestOp::sumOutward: r = L::exact(ref::lanes::sumDown(xl, yl), ref::lanes::sumUp(xl, yl), slow); break;
+    case TestOp::realPow: {
+      ref::lanes::D al, bl;
+      for (int k = 0; k < ref::lanes::N; ++k) al[k] = a[k].lo, bl[k] = b[k].lo;
+      const ref::RealLanes p = pow(ref::RealLanes::of(al), ref::RealLanes::of(bl));
+      for (int k = 0; k < ref::lanes::N; ++k) out[k] = ref::Interval<F>::exact(p.v[k], p.v[k]);
+      return;
+    }
     case TestOp::productOutward:
       r = L::exact(ref::lanes::productDown(xl, yl), ref::lanes::productUp(xl, yl), slow);
       break;

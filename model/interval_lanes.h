@@ -66,19 +66,21 @@ BRDFGEN_INLINE D asD(M x) {
   std::memcpy(&r, &x, sizeof r);
   return r;
 }
-// m ? a : b, lane by lane (m a mask)
-BRDFGEN_INLINE D select(M m, D a, D b) { return asD((m & asM(a)) | (~m & asM(b))); }
-BRDFGEN_INLINE M select(M m, M a, M b) { return (m & a) | (~m & b); }
-BRDFGEN_INLINE bool any(M m) {
-  int64_t r = 0;
-  for (int k = 0; k < N; ++k) r |= m[k];
-  return r != 0;
+// m ? a : b, lane by lane (m a mask). (The vector conditional, which compiles to one blend;
+// the same choice written in bit operations compiled to an xor, a masked move and an xor.)
+BRDFGEN_INLINE D select(M m, D a, D b) { return m ? a : b; }
+BRDFGEN_INLINE M select(M m, M a, M b) { return m ? a : b; }
+// any(m), all(m): the masks' sign bits, taken in one instruction (a loop over the lanes
+// compiles to a horizontal reduction, some ten instructions at every operation's slow-path test)
+BRDFGEN_INLINE unsigned signBits(M m) {
+#if BRDFGEN_LANES == 8
+  return _mm512_movepi64_mask((__m512i)m);
+#else
+  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
+#endif
 }
-BRDFGEN_INLINE bool all(M m) {
-  int64_t r = -1;
-  for (int k = 0; k < N; ++k) r &= m[k];
-  return r != 0;
-}
+BRDFGEN_INLINE bool any(M m) { return signBits(m) != 0; }
+BRDFGEN_INLINE bool all(M m) { return signBits(m) == (1u << N) - 1; }
 BRDFGEN_INLINE D fabs(D x) { return asD(asM(x) & splatM(INT64_MAX)); }
 BRDFGEN_INLINE M isnan(D x) { return x != x; }
 BRDFGEN_INLINE M isinf(D x) { return fabs(x) == splat(kInf); }
@@ -130,12 +132,16 @@ BRDFGEN_INLINE D quantum(D x) {
 // (+inf) it gives the largest float <= x (smallest >= x), which is what the scalar's
 // nearest-and-step computes, for every double x (infinities, overflow to the float range's
 // edge or past it, subnormals, NaN); + 0.0 makes a -0 +0, as there.
+#if BRDFGEN_LANES == 8
+// x rounded down (up) to a float, as floats
+BRDFGEN_INLINE __m256 directedFloats(D x, bool up) {
+  return up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+            : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
+#endif
 BRDFGEN_INLINE D roundFloat(D x, bool up) {
 #if BRDFGEN_LANES == 8
-  const __m256 f =
-      up ? _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
-         : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), f) + 0.0;
+  return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), directedFloats(x, up)) + 0.0;
 #else
   const Fl f = __builtin_convertvector(x, Fl);
   const D d = __builtin_convertvector(f, D);
@@ -191,8 +197,8 @@ BRDFGEN_INLINE D roundDirected(D x, bool up) {
     // half is x rounded down (up) to a half (halves are floats), IEEE's overflow to the
     // largest finite value or infinity included, as the scalar's; + 0.0 makes a -0 +0, as
     // there, and a NaN is x itself, as there
-    // (roundFloat's result is a float: its conversion back is exact)
-    const __m256 f = _mm512_maskz_cvtpd_ps(__mmask8(0xff), (__m512d)roundFloat(x, up));
+    // (the float taken as floats, not through roundFloat's doubles: its -0 becomes +0 below)
+    const __m256 f = directedFloats(x, up);
     const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
                          : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const D r = (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
@@ -513,14 +519,19 @@ BRDFGEN_INLINE M quotientError(D x, D y, D q, M& slow) {
 }
 // The sign of quotientError where withinExact holds for x and q (x non-zero) and all are
 // finite: -1 where the exact x / y lies below q = x / y rounded, +1 above; on eight lanes from
-// the directed quotients (the quotient rounded down lies below q exactly where the exact one
-// does), on four from quotientError. `slow` marks the lanes outside that range.
+// the remainder q y - x, which the fma gives exactly there (the remainder of a quotient rounded
+// to nearest is a double when nothing underflows: with |x| and |q| in [2^-900, 2^900] its
+// quantum is at least 2^-1005), as the scalar's remainderSign; on four from quotientError.
+// `slow` marks the lanes outside that range. (The fma is written with its rounding in the
+// instruction, {rn-sae}: the exact remainder is the same in every rounding, and that form tells
+// it from a contracted a * b + c, which cmake/check_lanes_object.cmake refuses.)
 BRDFGEN_INLINE M quotientErrorOutward(D x, D y, D q, M& slow) {
 #if BRDFGEN_LANES_DIRECTED
   const M finite = isfinite(q) & isfinite(x) & isfinite(y);
   slow |= finite & (x != splat(0.0)) & ~(withinExact(x) & withinExact(q));
-  const M below = finite & (divDown(x, y) < q), above = finite & (divUp(x, y) > q);
-  return select(below, splatM(-1), select(above, splatM(1), splatM(0)));
+  const D remainder = (D)_mm512_maskz_fmsub_round_pd(__mmask8(0xff), (__m512d)q, (__m512d)y, (__m512d)x,
+                                                     _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  return select(finite, -sign(remainder) * sign(y), splatM(0));
 #else
   return quotientError(x, y, q, slow);
 #endif
@@ -1015,8 +1026,21 @@ BRDFGEN_INLINE RealLanes mix(const RealLanes& a, const RealLanes& b, const RealL
 BRDFGEN_INLINE RealLanes abs(const RealLanes& x) { return RealLanes::of(lanes::fabs(x.v)); }
 BRDFGEN_INLINE RealLanes sqrt(const RealLanes& x) { return RealLanes::of(lanes::sqrtByLane(x.v)); }
 BRDFGEN_INLINE RealLanes rsqrt(const RealLanes& x) { return 1.0 / sqrt(x); }
+// (the last call's operands, bit for bit, and result, as the intervals' transcendentals keep
+// theirs: the same operands again, G_SchlickGGX's pow(r + 1, 2) for n.l after n.v, give the same
+// result)
 BRDFGEN_INLINE RealLanes pow(const RealLanes& a, const RealLanes& b) {
-  return lanes::eachLane(a, b, [](double x, double y) BRDFGEN_LAMBDA_INLINE { return std::pow(x, y); });
+  using namespace lanes;
+  static thread_local M lastA, lastB;
+  static thread_local D lastR;
+  static thread_local bool valid;
+  if (valid && all((asM(a.v) == lastA) & (asM(b.v) == lastB))) return RealLanes::of(lastR);
+  const RealLanes r = eachLane(a, b, [](double x, double y) BRDFGEN_LAMBDA_INLINE { return std::pow(x, y); });
+  lastA = asM(a.v);
+  lastB = asM(b.v);
+  lastR = r.v;
+  valid = true;
+  return r;
 }
 #define BRDFGEN_REAL_LANES_LIBRARY(fn)                                                    \
   BRDFGEN_INLINE RealLanes fn(const RealLanes& x) {                                       \

@@ -324,6 +324,31 @@ TEST(IntervalLanes, OutwardRoundingsAreTheScalarErrorSigns) {
   forEachWidth([](int width) { outwardCase(width); });
 }
 
+// RealLanes' pow keeps its last call's operands and result: a call with either operand
+// changed (the same base to another power, another base to the same power, a -0 for a +0)
+// computes again, and every result is std::pow's bits.
+TEST(IntervalLanes, RealPowRemembersOnlyTheSameOperands) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) {
+    const double bases[] = {1.5, 1.5, 0.3, -0.0, 0.0, 0.0, 2.0, 1.5};
+    const double powers[] = {2.0, 5.0, 5.0, -1.0, -1.0, -1.0, 0.5, 2.0};
+    size_t checked = 0;
+    for (size_t c = 0; c < std::size(bases); ++c) {
+      ref::Interval32 a[8], b[8], out[8];
+      for (int k = 0; k < width; ++k) {
+        // every lane its own base (k), so a lane's stale result shows
+        a[k] = ref::Interval32::exact(bases[c] * (1 + k), bases[c] * (1 + k));
+        b[k] = ref::Interval32::exact(powers[c], powers[c]);
+      }
+      conformance::judge_lanes::operationForTest<Format::fp32>(width, TestOp::realPow, a, b, out);
+      for (int k = 0; k < width; ++k, ++checked)
+        EXPECT_TRUE(same(out[k].lo, std::pow(a[k].lo, b[k].lo)))
+            << "pow(" << a[k].lo << ", " << b[k].lo << ") call " << c << " lane " << k << ": " << out[k].lo;
+    }
+    EXPECT_EQ(checked, std::size(bases) * width);
+  });
+}
+
 // judgeBatch against judge(), every field.
 bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, std::string* why) {
   auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
