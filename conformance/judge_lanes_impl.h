@@ -42,18 +42,25 @@ BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
 namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS {
 namespace {
 
+// The batch transposed: field j of every vector in one register (BrdfInput is 17 floats).
+struct Transposed {
+  ref::lanes::D t[vectors::kInputFloats];
+};
+Transposed transposed(const vectors::BrdfInput* in) {
+  Transposed r;
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    float f[vectors::kInputFloats];
+    std::memcpy(f, &in[k], sizeof f);
+    for (uint32_t j = 0; j < vectors::kInputFloats; ++j) r.t[j][k] = f[j];
+  }
+  return r;
+}
+
 // brdf_direct's inputs for the batch, each field made by of(lanes): Lanes<F>::of (rounded to the
 // format as Interval<F>(double) rounds it) or RealLanes::of (the double model's, exact).
 template <class L, class Of>
-ref::Inputs<L> inputsOf(const vectors::BrdfInput* in, bool workflowF0, Of of) {
-  constexpr int N = ref::lanes::N;
-  // the batch transposed: field j of every vector in one register (BrdfInput is 17 floats)
-  ref::lanes::D t[vectors::kInputFloats];
-  for (int k = 0; k < N; ++k) {
-    float f[vectors::kInputFloats];
-    std::memcpy(f, &in[k], sizeof f);
-    for (uint32_t j = 0; j < vectors::kInputFloats; ++j) t[j][k] = f[j];
-  }
+ref::Inputs<L> inputsOf(const vectors::BrdfInput* in, const Transposed& batch, bool workflowF0, Of of) {
+  const auto& t = batch.t;
   // a field of in[0] names its row
   auto at = [&](const float& field) BRDFGEN_LAMBDA_INLINE { return L::of(t[&field - &in[0].n[0]]); };
   auto v3 = [&](const float(&field)[3])
@@ -77,14 +84,15 @@ template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
                std::array<double, 3>* model) {
+  const Transposed batch = transposed(in);
   const auto inputs = inputsOf<ref::Lanes<F>>(
-      in, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Lanes<F>::of(x); });
+      in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Lanes<F>::of(x); });
   const auto r = terms ? ref::brdf_terms(plan, key, inputs, spelling) : ref::brdf_direct(plan, key, inputs, spelling);
   for (int k = 0; k < ref::lanes::N; ++k) out[k] = {r.x.lane(k), r.y.lane(k), r.z.lane(k)};
   if (!model) return;
   // the double model, as verdict.cpp's judgeGiven evaluates it (the key's own spelling)
   const auto real = inputsOf<ref::RealLanes>(
-      in, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::RealLanes::of(x); });
+      in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::RealLanes::of(x); });
   const auto m = terms ? ref::brdf_terms(plan, key, real) : ref::brdf_direct(plan, key, real);
   for (int k = 0; k < ref::lanes::N; ++k) model[k] = {m.x.v[k], m.y.v[k], m.z.v[k]};
 }

@@ -731,11 +731,16 @@ template <Format F>
 BRDFGEN_INLINE Lanes<F> rsqrt(const Lanes<F>& x) {
   return inversesqrtSpec(x);
 }
+// sqrt(x) (interval.h) from x's inverse square root is = inversesqrtSpec(x)
 template <Format F>
-BRDFGEN_INLINE Lanes<F> sqrt(const Lanes<F>& x) {
-  Lanes<F> r = Lanes<F>(1.0) / inversesqrtSpec(x);
+BRDFGEN_INLINE Lanes<F> sqrtFrom(const Lanes<F>& x, const Lanes<F>& is) {
+  Lanes<F> r = Lanes<F>(1.0) / is;
   r.lo = lanes::select(lanes::containsZero(x), lanes::stdMin(r.lo, lanes::splat(0.0)), r.lo);
   return r;
+}
+template <Format F>
+BRDFGEN_INLINE Lanes<F> sqrt(const Lanes<F>& x) {
+  return sqrtFrom(x, inversesqrtSpec(x));
 }
 
 // The transcendentals: expSpec and logSpec (interval.h) on the lanes, around the library's
@@ -907,9 +912,13 @@ template <Format F>
 BRDFGEN_INLINE Lanes<F> mix(const Lanes<F>& a, const Lanes<F>& b, const Lanes<F>& t) {
   return hull(a * (1.0 - t) + b * t, a + (b - a) * t);
 }
+// (x / length(x) = x / sqrt(dot(x, x)) and x * rsqrt(dot(x, x)) share dot(x, x) and its
+// inversesqrtSpec, each computed once: the operations are deterministic, so the bits are those
+// of computing them twice)
 template <Format F>
 BRDFGEN_INLINE Vec3<Lanes<F>> normalize(const Vec3<Lanes<F>>& x) {
-  return hull(x / length(x), x * rsqrt(dot(x, x)));
+  const Lanes<F> d = dot(x, x), is = inversesqrtSpec(d);
+  return hull(x / sqrtFrom(d, is), x * is);
 }
 
 // dot (interval.h): the same corners, sums, flush allowances and rounding, in the same order.
@@ -924,17 +933,28 @@ BRDFGEN_INLINE Lanes<F> dot(const Vec3<Lanes<F>>& a, const Vec3<Lanes<F>>& b) {
   for (int i = 0; i < 3; ++i) {
     M pn = ax[i]->nan | bx[i]->nan | (containsZero(*ax[i]) & (isinf(bx[i]->lo) | isinf(bx[i]->hi))) |
            (containsZero(*bx[i]) & (isinf(ax[i]->lo) | isinf(ax[i]->hi)));
-    const D v[4] = {ax[i]->lo * bx[i]->lo, ax[i]->lo * bx[i]->hi, ax[i]->hi * bx[i]->lo, ax[i]->hi * bx[i]->hi};
-    D l = inf, h = -inf;
-    for (const D& x : v) {
-      const M isNan = lanes::isnan(x);
+    // both factors points (bit for bit: the corners of [-0, +0] differ), in every lane: the
+    // four corners are one product, and the loop below gives it (or, where it is NaN, the
+    // whole line)
+    if (all((asM(ax[i]->lo) == asM(ax[i]->hi)) & (asM(bx[i]->lo) == asM(bx[i]->hi)))) {
+      const D p = ax[i]->lo * bx[i]->lo;
+      const M isNan = lanes::isnan(p);
       pn |= isNan;
-      l = select(isNan, l, stdMin(l, x));
-      h = select(isNan, h, stdMax(h, x));
+      plo[i] = select(isNan, -inf, p);
+      phi[i] = select(isNan, inf, p);
+    } else {
+      const D v[4] = {ax[i]->lo * bx[i]->lo, ax[i]->lo * bx[i]->hi, ax[i]->hi * bx[i]->lo, ax[i]->hi * bx[i]->hi};
+      D l = inf, h = -inf;
+      for (const D& x : v) {
+        const M isNan = lanes::isnan(x);
+        pn |= isNan;
+        l = select(isNan, l, stdMin(l, x));
+        h = select(isNan, h, stdMax(h, x));
+      }
+      const M empty = l > h;
+      plo[i] = select(empty, -inf, l);
+      phi[i] = select(empty, inf, h);
     }
-    const M empty = l > h;
-    plo[i] = select(empty, -inf, l);
-    phi[i] = select(empty, inf, h);
     nan |= pn;
     lo += plo[i];
     hi += phi[i];
