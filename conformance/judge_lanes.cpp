@@ -18,9 +18,12 @@ namespace brdfgen::conformance::judge_lanes {
   template <ref::Format F>                                                                                       \
   void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,          \
                  const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,           \
-                 std::array<double, 3>* model);                                                                  \
+                 std::array<double, 3>* model, const float* device, size_t stride, Summary* summary);            \
   template <ref::Format F>                                                                                       \
   void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out); \
+  template <ref::Format F>                                                                                       \
+  void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,           \
+                        const float* device, Summary* out);                                                      \
   }
 BRDFGEN_DECLARE_WIDTH(w4)
 BRDFGEN_DECLARE_WIDTH(w8)
@@ -60,11 +63,11 @@ int useLanesForTest(int width) { return current().exchange(width); }
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
-               std::array<double, 3>* model) {
+               std::array<double, 3>* model, const float* device, size_t stride, Summary* summary) {
   if (lanes() == 8)
-    w8::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model);
+    w8::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model, device, stride, summary);
   else
-    w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model);
+    w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model, device, stride, summary);
 }
 
 template <ref::Format F>
@@ -76,12 +79,25 @@ void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref
     w4::operationForTest<F>(op, a, b, out);
 }
 
+template <ref::Format F>
+void summarizeForTest(int width, const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
+                      const float* device, Summary* out) {
+  if (width == 8)
+    w8::summarizeForTest<F>(iv, model, device, out);
+  else
+    w4::summarizeForTest<F>(iv, model, device, out);
+}
+template void summarizeForTest<ref::Format::fp32>(int, const std::array<ref::Interval<ref::Format::fp32>, 3>*,
+                                                  const std::array<double, 3>*, const float*, Summary*);
+template void summarizeForTest<ref::Format::fp16>(int, const std::array<ref::Interval<ref::Format::fp16>, 3>*,
+                                                  const std::array<double, 3>*, const float*, Summary*);
+
 template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
                                            const ref::Spelling&, bool, std::array<ref::Interval<ref::Format::fp32>, 3>*,
-                                           std::array<double, 3>*);
+                                           std::array<double, 3>*, const float*, size_t, Summary*);
 template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
                                            const ref::Spelling&, bool, std::array<ref::Interval<ref::Format::fp16>, 3>*,
-                                           std::array<double, 3>*);
+                                           std::array<double, 3>*, const float*, size_t, Summary*);
 template void operationForTest<ref::Format::fp32>(int, TestOp, const ref::Interval<ref::Format::fp32>*,
                                                   const ref::Interval<ref::Format::fp32>*,
                                                   ref::Interval<ref::Format::fp32>*);

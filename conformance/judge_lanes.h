@@ -5,6 +5,7 @@
 // verdict.cpp's judgeBatch is the caller.
 #pragma once
 #include <array>
+#include <cstddef>
 
 #include "conformance/vectors/vectors.h"
 #include "model/terms.h"
@@ -40,10 +41,22 @@ int useLanesForTest(int width);
 // in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier;
 // and, where model is not null, the double model's value of each (the key's own spelling, as
 // verdict.cpp evaluates it), bit for bit. Requires available() and interval.h's looseness at 0.
+// Where device is not null too, the summary of each vector's three device values
+// (device[k * stride + c]) against its intervals and model value: the fields of verdict.cpp's
+// Judgement that judgeGiven computes one vector at a time, computed on the lanes with the same
+// double operations in the same order (the same bits: test_interval_lanes.cpp compares
+// judgeBatch with judge(), every field).
+struct Summary {
+  double relError, ulpError, resolution;
+  double margin;  // of the key's own intervals (marginOf)
+  bool inside;    // the device values lie in the key's own intervals (inside)
+  bool modelNonFinite, deviceNonFinite, unbounded;
+};
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
-               std::array<double, 3>* model = nullptr);
+               std::array<double, 3>* model = nullptr, const float* device = nullptr, size_t stride = 3,
+               Summary* summary = nullptr);
 
 // For the tests (test_interval_lanes.cpp): one operation of model/interval_lanes.h on `width` lanes
 // (one of widthsForTest()), as compiled there, so that the tests check the code the judge runs. Binary operations take a
@@ -87,6 +100,11 @@ enum class TestOp {
   // result) at a.lo and b.lo: out's lo and hi are the double
   realPow
 };
+// For the tests: the lanes' Summary of `width` vectors (one of widthsForTest()) from given
+// intervals iv[k], model values model[k] and device values device[3 k .. 3 k + 2].
+template <ref::Format F>
+void summarizeForTest(int width, const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
+                      const float* device, Summary* out);
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
                       ref::Interval<F>* out);

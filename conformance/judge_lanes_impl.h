@@ -78,12 +78,85 @@ ref::Inputs<L> inputsOf(const vectors::BrdfInput* in, const Transposed& batch, b
   return r;
 }
 
+// verdict.cpp's fmaxOf on the lanes: b where a is NaN, else the larger (b where b > a)
+BRDFGEN_INLINE ref::lanes::D fmaxOf(ref::lanes::D a, ref::lanes::D b) {
+  using namespace ref::lanes;
+  return select(isnan(a), b, select(b > a, b, a));
+}
+
+// judge_lanes.h's Summary: verdict.cpp's judgeGiven, marginOf, resolutionOf, inside and
+// format.h's ulpDistance, the same operations in the same order, on the lanes.
+template <ref::Format F>
+void summarize(const ref::Vec3<ref::Lanes<F>>& iv, const ref::Vec3<ref::RealLanes>& m, const float* device,
+               size_t stride, Summary* summary) {
+  using namespace ref::lanes;
+  constexpr int N = ref::lanes::N;
+  const ref::Lanes<F>* ivs[3] = {&iv.x, &iv.y, &iv.z};
+  const D r[3] = {m.x.v, m.y.v, m.z.v};
+  D d[3];
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < N; ++k) d[c][k] = device[k * stride + c];
+  const D zero = splat(0.0), inf = splat(ref::kInf), nanD = splat(std::numeric_limits<double>::quiet_NaN());
+  M modelNonFinite = splatM(0), deviceNonFinite = splatM(0), unbounded = splatM(0), inside = splatM(-1);
+  D mag = zero;
+  for (int c = 0; c < 3; ++c) {
+    modelNonFinite |= ~isfinite(r[c]);
+    deviceNonFinite |= ~isfinite(d[c]);
+    unbounded |= (ivs[c]->lo == -inf) & (ivs[c]->hi == inf);
+    mag = fmaxOf(mag, fabs(r[c]));
+    // Interval::contains: NaN where the interval admits it, else lo <= x <= hi
+    inside &= select(isnan(d[c]), ivs[c]->nan, (d[c] >= ivs[c]->lo) & (d[c] <= ivs[c]->hi));
+  }
+  const D floor = splat(ref::traits(F).minNormal());
+  D relError = zero, ulpError = zero;
+  for (int c = 0; c < 3; ++c) {
+    relError = fmaxOf(relError, fabs(d[c] - r[c]) / fmaxOf(mag, floor));
+    // ulpDistance(d, r): 0 where equal, inf where either is NaN or infinite, else |d - r| over
+    // the quantum at std::max(|d|, |r|)
+    const D ad = fabs(d[c]), ar = fabs(r[c]);
+    const D far = fabs(d[c] - r[c]) / quantum<F>(select(ad < ar, ar, ad));
+    const D ulps = select(d[c] == r[c], zero, select(isnan(d[c]) | isnan(r[c]) | isinf(d[c]) | isinf(r[c]), inf, far));
+    ulpError = fmaxOf(ulpError, ulps);
+  }
+  // resolutionOf: the channel of the largest |model| (the first of equals), its interval's
+  // relative half-width
+  D best = fabs(r[0]), resolution = zero;
+  M atChannel[3] = {splatM(-1), splatM(0), splatM(0)};
+  for (int c = 1; c < 3; ++c) {
+    const M larger = fabs(r[c]) > best;
+    best = select(larger, fabs(r[c]), best);
+    for (int e = 0; e < 3; ++e) atChannel[e] = select(larger, splatM(e == c ? -1 : 0), atChannel[e]);
+  }
+  // marginOf: the largest distance from the centre in half-widths over the channels with a
+  // finite interval and value (NaN where none)
+  D margin = nanD;
+  for (int c = 0; c < 3; ++c) {
+    const ref::Lanes<F>& x = *ivs[c];
+    const M finite = isfinite(x.lo) & isfinite(x.hi) & ~x.nan;
+    const D w = splat(0.5) * (x.hi - x.lo), centre = splat(0.5) * (x.hi + x.lo);
+    const D absCentre = fabs(centre);
+    const D res = select(~finite, inf, select(absCentre == zero, select(w == zero, zero, nanD), w / absCentre));
+    resolution = select(atChannel[c], res, resolution);
+    const D dist = select(w > zero, fabs(d[c] - centre) / w, select(d[c] == centre, zero, inf));
+    margin = select(finite & isfinite(d[c]), select(isnan(margin), dist, fmaxOf(margin, dist)), margin);
+  }
+  for (int k = 0; k < N; ++k)
+    summary[k] = {relError[k],
+                  ulpError[k],
+                  resolution[k],
+                  margin[k],
+                  inside[k] != 0,
+                  modelNonFinite[k] != 0,
+                  deviceNonFinite[k] != 0,
+                  unbounded[k] != 0};
+}
+
 }  // namespace
 
 template <ref::Format F>
 void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
-               std::array<double, 3>* model) {
+               std::array<double, 3>* model, const float* device, size_t stride, Summary* summary) {
   const Transposed batch = transposed(in);
   const auto inputs = inputsOf<ref::Lanes<F>>(
       in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Lanes<F>::of(x); });
@@ -95,7 +168,28 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
       in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::RealLanes::of(x); });
   const auto m = terms ? ref::brdf_terms(plan, key, real) : ref::brdf_direct(plan, key, real);
   for (int k = 0; k < ref::lanes::N; ++k) model[k] = {m.x.v[k], m.y.v[k], m.z.v[k]};
+  if (device && summary) summarize<F>(r, m, device, stride, summary);
 }
+
+template <ref::Format F>
+void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
+                      const float* device, Summary* out) {
+  ref::Vec3<ref::Lanes<F>> x;
+  ref::Vec3<ref::RealLanes> m;
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    x.x.set(k, iv[k][0]);
+    x.y.set(k, iv[k][1]);
+    x.z.set(k, iv[k][2]);
+    m.x.v[k] = model[k][0];
+    m.y.v[k] = model[k][1];
+    m.z.v[k] = model[k][2];
+  }
+  summarize<F>(x, m, device, 3, out);
+}
+template void summarizeForTest<ref::Format::fp32>(const std::array<ref::Interval32, 3>*, const std::array<double, 3>*,
+                                                  const float*, Summary*);
+template void summarizeForTest<ref::Format::fp16>(const std::array<ref::Interval16, 3>*, const std::array<double, 3>*,
+                                                  const float*, Summary*);
 
 template <ref::Format F>
 void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out) {
@@ -160,10 +254,10 @@ template void operationForTest<ref::Format::fp16>(TestOp, const ref::Interval16*
 
 template void intervals<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
                                            const ref::Spelling&, bool, std::array<ref::Interval32, 3>*,
-                                           std::array<double, 3>*);
+                                           std::array<double, 3>*, const float*, size_t, Summary*);
 template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
                                            const ref::Spelling&, bool, std::array<ref::Interval16, 3>*,
-                                           std::array<double, 3>*);
+                                           std::array<double, 3>*, const float*, size_t, Summary*);
 
 }  // namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS
 #pragma GCC pop_options

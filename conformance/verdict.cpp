@@ -106,37 +106,57 @@ struct SetupView {
   const std::vector<Spelling>* alternatives;
 };
 
+// judge_lanes.h's Summary of one vector, one vector at a time: the device values d against
+// the key's own intervals iv and the double model's value.
+template <ref::Format F>
+judge_lanes::Summary summaryOf(const Iv3<F>& iv, const std::array<double, 3>& model, const float d[3]) {
+  judge_lanes::Summary r{0, 0, 0, 0, false, false, false, false};
+  double mag = 0;
+  for (int c = 0; c < 3; ++c) {
+    if (!std::isfinite(model[c])) r.modelNonFinite = true;
+    if (!std::isfinite(d[c])) r.deviceNonFinite = true;
+    if (iv[c].anything()) r.unbounded = true;
+    mag = fmaxOf(mag, std::fabs(model[c]));
+  }
+  const double floor = ref::traits(F).minNormal();
+  for (int c = 0; c < 3; ++c) {
+    r.relError = fmaxOf(r.relError, std::fabs(d[c] - model[c]) / fmaxOf(mag, floor));
+    r.ulpError = fmaxOf(r.ulpError, ref::ulpDistance(d[c], model[c], F));
+  }
+  r.resolution = resolutionOf<F>(iv, model);
+  r.margin = marginOf<F>(iv, d);
+  r.inside = inside(iv, d);
+  return r;
+}
+
 // The judgement given the key's own interval `iv` of this input and the double model's value
-// (evaluate<double>, or the lanes').
+// (evaluate<double>, or the lanes'), and where the lanes computed it, their summary of the
+// device values against both (the same bits as summaryOf's: judge_lanes.h).
 template <ref::Format F>
 Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
-                     const std::array<double, 3>& model) {
+                     const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
+  const judge_lanes::Summary own = lanes ? *lanes : summaryOf<F>(iv, model, d);
   Judgement j;
   j.reference = model;
-  double mag = 0;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
     j.lo[c] = iv[c].lo;
     j.hi[c] = iv[c].hi;
     j.admitsNan[c] = iv[c].nan;
-    if (!std::isfinite(j.reference[c])) j.modelNonFinite = true;
-    if (!std::isfinite(d[c])) j.deviceNonFinite = true;
-    if (iv[c].anything()) j.unbounded = true;
-    mag = fmaxOf(mag, std::fabs(j.reference[c]));
   }
-  const double floor = ref::traits(F).minNormal();
-  for (int c = 0; c < 3; ++c) {
-    j.relError = fmaxOf(j.relError, std::fabs(d[c] - j.reference[c]) / fmaxOf(mag, floor));
-    j.ulpError = fmaxOf(j.ulpError, ref::ulpDistance(d[c], j.reference[c], F));
-  }
-  j.resolution = resolutionOf<F>(iv, j.reference);
+  j.modelNonFinite = own.modelNonFinite;
+  j.deviceNonFinite = own.deviceNonFinite;
+  j.unbounded = own.unbounded;
+  j.relError = own.relError;
+  j.ulpError = own.ulpError;
+  j.resolution = own.resolution;
   auto spellingOf = [&](size_t a) {
     return ref::Spelling{(*s.alternatives)[a].halfAngleFromL, (*s.alternatives)[a].hammonMix};
   };
   const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
-  if (inside(iv, d)) {
+  if (own.inside) {
     j.verdict = Verdict::pass;
-    j.margin = marginOf<F>(iv, d);
+    j.margin = own.margin;
     return j;
   }
   // The key's other spellings (include mode): the hull of their intervals, tried in turn.
@@ -153,7 +173,7 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
       return j;
     }
   }
-  j.margin = marginOf<F>(iv, d);
+  j.margin = own.margin;
   ref::LoosenessScope loose(warnLooseness(F));
   if (inside(intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0), d)) {
     j.verdict = Verdict::warn;
@@ -189,10 +209,12 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
   if (k > 0 && ref::tLooseness == 0) {
     Iv3<F> iv[judge_lanes::kMaxLanes];
     std::array<double, 3> model[judge_lanes::kMaxLanes];
+    judge_lanes::Summary summary[judge_lanes::kMaxLanes];
     for (; i + k <= n; i += k) {
-      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv, model);
+      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv, model,
+                                device + i * stride, stride, summary);
       for (size_t c = 0; c < k; ++c)
-        out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c], model[c]);
+        out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c], model[c], &summary[c]);
     }
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
@@ -237,6 +259,16 @@ std::string unstableTermIn(const JudgeSetup& s, const vectors::BrdfInput& in) {
 }
 
 }  // namespace
+
+template <ref::Format F>
+judge_lanes::Summary summaryForTest(const std::array<ref::Interval<F>, 3>& iv, const std::array<double, 3>& model,
+                                    const float device[3]) {
+  return summaryOf<F>(iv, model, device);
+}
+template judge_lanes::Summary summaryForTest<ref::Format::fp32>(const std::array<ref::Interval32, 3>&,
+                                                                const std::array<double, 3>&, const float[3]);
+template judge_lanes::Summary summaryForTest<ref::Format::fp16>(const std::array<ref::Interval16, 3>&,
+                                                                const std::array<double, 3>&, const float[3]);
 
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
                 const float device[3]) {

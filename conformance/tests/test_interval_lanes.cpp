@@ -349,6 +349,90 @@ TEST(IntervalLanes, RealPowRemembersOnlyTheSameOperands) {
   });
 }
 
+// The lanes' summary of the device values (judge_lanes::Summary: the errors, resolution, margin
+// and containment judgeBatch takes from the lanes) against judge()'s one vector at a time, bit
+// for bit, on made-up intervals, model values and device values that reach every branch:
+// point intervals with the value off and on their centre, intervals centred on 0, unbounded
+// and half-infinite ones, NaN flags, ties in |model| between channels, NaN and infinite model
+// and device values. (The BRDF's own outputs reach few of these: JudgeBatchIsJudge... sees no
+// point interval.)
+template <Format F>
+void summaryCase(int width) {
+  const double values[] = {0.0, -0.0, 0.25, -0.25, 1.0, 3.0e-5, 1.0e-9, 0.7, -1.5, 65504.0};
+  auto pick = [&](uint64_t h) { return values[h % std::size(values)]; };
+  uint64_t mismatches = 0, points = 0, offCentre = 0, unbounded = 0, nanMargins = 0;
+  std::string first;
+  for (uint64_t i = 0; i < 20000; ++i) {
+    std::array<ref::Interval<F>, 3> iv[8];
+    std::array<double, 3> model[8];
+    float device[24];
+    for (int k = 0; k < width; ++k)
+      for (int c = 0; c < 3; ++c) {
+        const uint64_t h = vectors::hash64(61, i * 8 + k, c);
+        const double a = pick(h >> 8), b = pick(h >> 16);
+        const double lo = std::min(a, b), hi = std::max(a, b);
+        switch (h % 8) {
+          case 0: iv[k][c] = ref::Interval<F>::exact(a, a); break;  // a point
+          case 1: iv[k][c] = ref::Interval<F>::exact(-ref::kInf, ref::kInf, (h >> 24) % 2); break;
+          case 2: iv[k][c] = ref::Interval<F>::exact(-std::fabs(a), std::fabs(a)); break;  // centred on 0
+          case 3: iv[k][c] = ref::Interval<F>::exact(lo, ref::kInf); break;
+          default: iv[k][c] = ref::Interval<F>::exact(lo, hi, (h >> 24) % 5 == 0); break;
+        }
+        // the model: a value, its negation in another channel (a tie in |model|), NaN or inf
+        const uint64_t g = h >> 32;
+        model[k][c] = g % 11 == 0              ? std::nan("")
+                      : g % 13 == 0            ? -ref::kInf
+                      : (c == 1 && g % 3 == 0) ? -model[k][0]
+                                               : pick(g >> 4);
+        // the device: the centre, a bound, beyond it, a model value, NaN or inf
+        const double centre = 0.5 * (iv[k][c].lo + iv[k][c].hi);
+        const uint64_t e = g >> 12;
+        double d = e % 6 == 0 ? centre : e % 6 == 1 ? iv[k][c].lo : e % 6 == 2 ? iv[k][c].hi + 0.125 : pick(e >> 4);
+        if (e % 17 == 0) d = std::nan("");
+        if (e % 19 == 0) d = ref::kInf;
+        device[3 * k + c] = static_cast<float>(d);
+        if (iv[k][c].lo == iv[k][c].hi) {
+          ++points;
+          offCentre += device[3 * k + c] != iv[k][c].lo;
+        }
+      }
+    conformance::judge_lanes::Summary lanes[8];
+    conformance::judge_lanes::summarizeForTest<F>(width, iv, model, device, lanes);
+    for (int k = 0; k < width; ++k) {
+      const auto one = conformance::summaryForTest<F>(iv[k], model[k], &device[3 * k]);
+      const auto& l = lanes[k];
+      auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
+      const bool ok = sameOrBothNan(l.relError, one.relError) && sameOrBothNan(l.ulpError, one.ulpError) &&
+                      sameOrBothNan(l.resolution, one.resolution) && sameOrBothNan(l.margin, one.margin) &&
+                      l.inside == one.inside && l.modelNonFinite == one.modelNonFinite &&
+                      l.deviceNonFinite == one.deviceNonFinite && l.unbounded == one.unbounded;
+      unbounded += one.unbounded;
+      nanMargins += std::isnan(one.margin);
+      if (!ok && mismatches++ == 0)
+        first = "case " + std::to_string(i) + " lane " + std::to_string(k) + ": lanes rel " +
+                std::to_string(l.relError) + " ulp " + std::to_string(l.ulpError) + " res " +
+                std::to_string(l.resolution) + " margin " + std::to_string(l.margin) + " inside " +
+                std::to_string(l.inside) + "; one at a time rel " + std::to_string(one.relError) + " ulp " +
+                std::to_string(one.ulpError) + " res " + std::to_string(one.resolution) + " margin " +
+                std::to_string(one.margin) + " inside " + std::to_string(one.inside);
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << first;
+  // the cases reach the branches the BRDF's outputs do not
+  EXPECT_GT(offCentre, 1000u);
+  EXPECT_GT(points - offCentre, 1000u);
+  EXPECT_GT(unbounded, 1000u);
+  EXPECT_GT(nanMargins, 100u);
+}
+
+TEST(IntervalLanes, SummaryIsJudgesOneVectorAtATime) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) {
+    summaryCase<Format::fp32>(width);
+    summaryCase<Format::fp16>(width);
+  });
+}
+
 // judgeBatch against judge(), every field.
 bool sameJudgement(const conformance::Judgement& a, const conformance::Judgement& b, std::string* why) {
   auto sameOrBothNan = [](double x, double y) { return same(x, y) || (std::isnan(x) && std::isnan(y)); };
