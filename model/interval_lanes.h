@@ -581,12 +581,23 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   M slow = splatM(0);
   const M monotone = (a.lo >= zero) & (b.lo >= zero) & (a.hi < inf) & (b.hi < inf);
 #if BRDFGEN_LANES_DIRECTED
-  // productCorners' common path on every lane: a.lo b.lo rounded down, a.hi b.hi up (all
-  // finite; a zero product's sign is the same in every rounding)
-  if (all(monotone)) [[likely]] {
-    const D lo = productDown(a.lo, b.lo), hi = productUp(a.hi, b.hi);
+  // Both operands finite and each of one sign (lo >= 0 or hi <= 0), on every lane: the extreme
+  // corners are known, the lower one rounded down and the upper one up. Where both are
+  // non-negative that is productCorners' common path (a.lo b.lo, a.hi b.hi); elsewhere its
+  // four-corner loop keeps the smallest (value, error sign) pair, which is the corner whose
+  // exact product is smallest (rounding is monotone, and of two corners rounding to one value
+  // the exact smaller has the error sign no larger), and so the largest: a.lo b.hi and a.hi b.lo
+  // for a <= 0 <= b, and so on. (A zero product's sign differs between corners, but the format
+  // rounding makes every zero +0.)
+  const M aUp = a.lo >= zero, bUp = b.lo >= zero;
+  const M definite =
+      (aUp | (a.hi <= zero)) & (bUp | (b.hi <= zero)) & (a.lo > -inf) & (a.hi < inf) & (b.lo > -inf) & (b.hi < inf);
+  if (all(definite)) [[likely]] {
+    const D loA = select(bUp, a.lo, a.hi), loB = select(aUp, b.lo, b.hi);
+    const D hiA = select(bUp, a.hi, a.lo), hiB = select(aUp, b.hi, b.lo);
+    const D lo = productDown(loA, loB), hi = productUp(hiA, hiB);
     // a product of non-zero factors outside withinExact (underflow): the scalar path
-    slow = ((a.lo != zero) & (b.lo != zero) & ~withinExact(lo)) | ((a.hi != zero) & (b.hi != zero) & ~withinExact(hi));
+    slow = ((loA != zero) & (loB != zero) & ~withinExact(lo)) | ((hiA != zero) & (hiB != zero) & ~withinExact(hi));
     Lanes<F> r = Lanes<F>::rounded(lo, hi, a.nan | b.nan);
     scalarIn(slow, r, [&](int k) { return a.lane(k) * b.lane(k); });
     return r;
