@@ -17,6 +17,7 @@
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/explain.h"
+#include "conformance/judge_lanes.h"
 #include "conformance/junit.h"
 #include "conformance/sweep.h"
 #include "gen/io.h"
@@ -197,11 +198,14 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
     }
     if (o.timing) {
       const double report = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStart).count();
+      // how the judge ran: judge_lanes.h's width (BRDFGEN_LANES caps it)
+      const int lanes = conformance::judge_lanes::lanes();
+      const std::string how = lanes == 8 ? "8 lanes (AVX-512)" : lanes == 4 ? "4 lanes (AVX2)" : "one vector at a time";
       fmt::print(
-          "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device), "
+          "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
           "report {:.3f} s; wall {:.3f} s\n",
           result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
-          result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, report,
+          result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, how, report,
           result.wallSeconds + report);
     }
     fmt::print("\n");

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "conformance/judge_lanes.h"
 #include "conformance/tests/cli_runner.h"
 
 namespace brdfgen {
@@ -59,6 +60,27 @@ TEST(Cli, NoVulkanDriverIsAOneLineErrorNamingThePackage) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("mesa-vulkan-drivers"), std::string::npos) << r.err;
+}
+
+// check --timing names how the judge ran: the widest lanes this CPU has, or as BRDFGEN_LANES
+// caps them.
+TEST(Cli, CheckTimingNamesTheJudgesWidth) {
+  const std::string args = "check --preset lecture --lang glsl --precision fp32 --vectors 200 --timing";
+  const auto one = runCli(args, "BRDFGEN_LANES=0");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("x the device, one vector at a time), report"), std::string::npos) << one.out;
+  const int widest = conformance::judge_lanes::widthsForTest()[0];
+  const auto r = runCli(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string expected = widest == 8   ? "8 lanes (AVX-512)"
+                               : widest == 4 ? "4 lanes (AVX2)"
+                                             : "one vector at a time";
+  EXPECT_NE(r.out.find("x the device, " + expected + "), report"), std::string::npos) << r.out;
+  if (widest == 8) {
+    const auto four = runCli(args, "BRDFGEN_LANES=4");
+    ASSERT_EQ(four.status, 0) << four.err;
+    EXPECT_NE(four.out.find("x the device, 4 lanes (AVX2)), report"), std::string::npos) << four.out;
+  }
 }
 
 TEST(Cli, SpirvDisassemblyOnRequest) {
