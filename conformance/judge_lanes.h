@@ -91,8 +91,8 @@ enum class TestOp {
   sumError,
   quotientError,
   // the outward roundings the operators use in place of the error signs (lo: rounded down,
-  // hi: up) and the quotient's error sign from them: lanes::sumDown/sumUp, productDown/productUp,
-  // quotientErrorOutward
+  // hi: up), lanes::sumDown/sumUp and productDown/productUp, and the quotient's error sign the
+  // operators use, lanes::quotientErrorOutward (on eight lanes from the fma remainder)
   sumOutward,
   productOutward,
   quotientErrorOutward,

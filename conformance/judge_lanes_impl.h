@@ -118,27 +118,26 @@ void summarize(const ref::Vec3<ref::Lanes<F>>& iv, const ref::Vec3<ref::RealLane
     const D ulps = select(d[c] == r[c], zero, select(isnan(d[c]) | isnan(r[c]) | isinf(d[c]) | isinf(r[c]), inf, far));
     ulpError = fmaxOf(ulpError, ulps);
   }
-  // resolutionOf: the channel of the largest |model| (the first of equals), its interval's
-  // relative half-width
-  D best = fabs(r[0]), resolution = zero;
-  M atChannel[3] = {splatM(-1), splatM(0), splatM(0)};
-  for (int c = 1; c < 3; ++c) {
-    const M larger = fabs(r[c]) > best;
-    best = select(larger, fabs(r[c]), best);
-    for (int e = 0; e < 3; ++e) atChannel[e] = select(larger, splatM(e == c ? -1 : 0), atChannel[e]);
-  }
   // marginOf: the largest distance from the centre in half-widths over the channels with a
-  // finite interval and value (NaN where none)
-  D margin = nanD;
+  // finite interval and value (NaN where none); and each channel's relative half-width, for
+  // resolutionOf
+  D margin = nanD, res[3];
   for (int c = 0; c < 3; ++c) {
     const ref::Lanes<F>& x = *ivs[c];
     const M finite = isfinite(x.lo) & isfinite(x.hi) & ~x.nan;
     const D w = splat(0.5) * (x.hi - x.lo), centre = splat(0.5) * (x.hi + x.lo);
     const D absCentre = fabs(centre);
-    const D res = select(~finite, inf, select(absCentre == zero, select(w == zero, zero, nanD), w / absCentre));
-    resolution = select(atChannel[c], res, resolution);
+    res[c] = select(~finite, inf, select(absCentre == zero, select(w == zero, zero, nanD), w / absCentre));
     const D dist = select(w > zero, fabs(d[c] - centre) / w, select(d[c] == centre, zero, inf));
     margin = select(finite & isfinite(d[c]), select(isnan(margin), dist, fmaxOf(margin, dist)), margin);
+  }
+  // resolutionOf: the relative half-width at the channel of the largest |model| (the first of
+  // equals)
+  D best = fabs(r[0]), resolution = res[0];
+  for (int c = 1; c < 3; ++c) {
+    const M larger = fabs(r[c]) > best;
+    best = select(larger, fabs(r[c]), best);
+    resolution = select(larger, res[c], resolution);
   }
   for (int k = 0; k < N; ++k)
     summary[k] = {relError[k],

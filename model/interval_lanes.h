@@ -243,14 +243,14 @@ BRDFGEN_INLINE D sqrtByLane(D t) {
 BRDFGEN_INLINE M shortSignificand(D x) { return (asM(x) & splatM((int64_t{1} << 27) - 1)) == 0; }
 
 #if BRDFGEN_LANES == 8
-// AVX-512's embedded rounding: a sum, product or quotient rounded toward -inf or +inf by the
-// instruction itself (EVEX's rounding field; MXCSR is not touched). A double rounded down (up)
-// and then rounded down (up) to the format is the exact result rounded down (up) to the
-// format: the format's values are doubles. So the rounded-down sum stands for the scalar's
-// (sum, error sign) pair: roundedSigned's nextDown where the error is negative is that sum,
-// and a quotient rounded down lies below the nearest one exactly where the remainder's sign
-// says the error is negative. Exactly where the scalar's error is exact: the callers send the
-// lanes outside withinExact to the scalar operation (format values never get there).
+// AVX-512's embedded rounding: a sum or product rounded toward -inf or +inf by the instruction
+// itself (EVEX's rounding field; MXCSR is not touched). A double rounded down (up) and then
+// rounded down (up) to the format is the exact result rounded down (up) to the format: the
+// format's values are doubles. So the rounded-down sum stands for the scalar's (sum, error
+// sign) pair: roundedSigned's nextDown where the error is negative is that sum. Exactly where
+// the scalar's error is exact: the callers send the lanes outside withinExact to the scalar
+// operation (format values never get there). (Quotients take their error sign from the fma
+// remainder: quotientErrorOutward.)
 #define BRDFGEN_LANES_DIRECTED 1
 #define BRDFGEN_DIRECTED_(op, dir) \
   (D) _mm512_maskz_##op##_round_pd(__mmask8(0xff), (__m512d)a, (__m512d)b, dir | _MM_FROUND_NO_EXC)
@@ -258,8 +258,6 @@ BRDFGEN_INLINE D addDown(D a, D b) { return BRDFGEN_DIRECTED_(add, _MM_FROUND_TO
 BRDFGEN_INLINE D addUp(D a, D b) { return BRDFGEN_DIRECTED_(add, _MM_FROUND_TO_POS_INF); }
 BRDFGEN_INLINE D mulDown(D a, D b) { return BRDFGEN_DIRECTED_(mul, _MM_FROUND_TO_NEG_INF); }
 BRDFGEN_INLINE D mulUp(D a, D b) { return BRDFGEN_DIRECTED_(mul, _MM_FROUND_TO_POS_INF); }
-BRDFGEN_INLINE D divDown(D a, D b) { return BRDFGEN_DIRECTED_(div, _MM_FROUND_TO_NEG_INF); }
-BRDFGEN_INLINE D divUp(D a, D b) { return BRDFGEN_DIRECTED_(div, _MM_FROUND_TO_POS_INF); }
 #undef BRDFGEN_DIRECTED_
 // |x| in [2^-900, 2^900] (remainderSign's own range): a result there has an exact recovered
 // error in the scalar (TwoSum, the fma's product error, the remainder's sign), and its

@@ -260,8 +260,9 @@ TEST(IntervalLanes, ErrorSignsAreTheScalarOnes) {
 // The outward roundings the operators use (AVX-512's directed instructions on eight lanes):
 // x + y and x * y rounded down and up are the scalar's nearest result nudged one double toward
 // its error's sign, bit for bit (an exact zero sum rounded down may be -0 where the scalar's is
-// +0: both round to the format's +0), and the quotient's error sign from the directed
-// quotients is quotientError's, on full 53-bit dividends and divisors of both kinds.
+// +0: both round to the format's +0), and the quotient's error sign the operators use
+// (quotientErrorOutward: on eight lanes from the fma remainder) is quotientError's, on full
+// 53-bit dividends and divisors of both kinds.
 void outwardCase(int width) {
   uint64_t sums = 0, inexactSums = 0, products = 0, inexactProducts = 0, quotients = 0, nonZeroQuotients = 0,
            mismatches = 0;
