@@ -196,13 +196,17 @@ BRDFGEN_INLINE D roundDirected(D x, bool up) {
     // binary16 through the directed conversions: rounded down (up) to a float and then to a
     // half is x rounded down (up) to a half (halves are floats), IEEE's overflow to the
     // largest finite value or infinity included, as the scalar's; + 0.0 makes a -0 +0, as
-    // there, and a NaN is x itself, as there
+    // there. A NaN comes out a quiet NaN of x's sign with x's top ten payload bits (the
+    // scalar returns x itself): the same bits for the NaN of an invalid operation (x86's
+    // default NaN, the only one the lanes make: of() turns NaN inputs into flags), and a
+    // lane whose bound is NaN is recomputed by the scalar operation or not used (every
+    // caller: the operations' slow-path tests, of()'s select, withinUlps' infinite ends),
+    // so no select is spent on it
     // (the float taken as floats, not through roundFloat's doubles: its -0 becomes +0 below)
     const __m256 f = directedFloats(x, up);
     const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
                          : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    const D r = (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
-    return select(isnan(x), x, r);
+    return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
 #endif
   } else {
     const double mx = traits(F).maxFinite;
@@ -267,17 +271,19 @@ BRDFGEN_INLINE M withinExact(D x) {
   return (ax >= splat(0x1p-900)) & (ax <= splat(0x1p900));
 }
 #endif
-// A sum's range: a zero or infinite sum is exact too (TwoSum fails only near overflow). (Four
-// lanes, where sumDown is TwoSum's own nudge, need it not; it costs two compares there.)
-BRDFGEN_INLINE M sumBeyondExact(D s) {
+// A sum the lanes leave to the scalar operation: a NaN sum (inf - inf), or one beyond the
+// range where the scalar's TwoSum error is exact (a zero or infinite sum is exact too: TwoSum
+// fails only near overflow), in two compares: NaN fails <= and is != inf. (Four lanes, where
+// sumDown is TwoSum's own nudge, need only the NaN; the range costs nothing there.)
+BRDFGEN_INLINE M sumLeftToScalar(D s) {
   const D ax = fabs(s);
-  return (ax > splat(0x1p900)) & (ax != splat(kInf));
+  return ~(ax <= splat(0x1p900)) & (ax != splat(kInf));
 }
 // x + y rounded down and up, x * y rounded down and up: the scalar's nearest result nudged
 // one double toward its error's sign (roundedSigned's nextDown/nextUp), computed by the
 // directed instructions on eight lanes (an exact zero sum rounded down is -0 there, +0 in
 // the scalar: rounded to the format both are +0) and from the error signs on four. Exact
-// where the scalar's error is: sumBeyondExact and the products' withinExact say where not.
+// where the scalar's error is: sumLeftToScalar and the products' withinExact say where not.
 // (Up: rounded up; the error sign's nudge where the instructions have no direction)
 template <bool Up>
 BRDFGEN_INLINE D nudged(D r, M err) {
@@ -416,16 +422,29 @@ struct Lanes {
 
 namespace lanes {
 // The lanes in `slow` computed by the scalar operation instead: out of line and cold, so that
-// the common path of every operation (inlined into the terms) stays small.
-template <Format F, class Op>
-[[gnu::noinline, gnu::cold]] void scalarLanes(M slow, Lanes<F>& r, const Op& op) {
-  for (int k = 0; k < N; ++k)
-    if (slow[k]) r.set(k, op(k));
+// the common path of every operation (inlined into the terms) stays small. The operands and the
+// result travel by value, copied only on the cold path: taken by reference (a lambda capturing
+// them, say), they would have an address passed out of line, and so live in memory on the
+// common path too, every intermediate interval stored and loaded again (a third of a term's
+// instructions were such moves). op(x, ...) is the scalar operation on the operands' lane k.
+template <Format F>
+BRDFGEN_INLINE Interval<F> laneOf(const Lanes<F>& x, int k) {
+  return x.lane(k);
 }
-template <Format F, class Op>
-BRDFGEN_INLINE void scalarIn(M slow, Lanes<F>& r, const Op& op) {
+template <Format F>
+BRDFGEN_INLINE Vec3<Interval<F>> laneOf(const Vec3<Lanes<F>>& x, int k) {
+  return {x.x.lane(k), x.y.lane(k), x.z.lane(k)};
+}
+template <Format F, class Op, class... A>
+[[gnu::noinline, gnu::cold]] Lanes<F> scalarLanes(M slow, Lanes<F> r, Op op, A... operands) {
+  for (int k = 0; k < N; ++k)
+    if (slow[k]) r.set(k, op(laneOf(operands, k)...));
+  return r;
+}
+template <Format F, class Op, class... A>
+BRDFGEN_INLINE void scalarIn(M slow, Lanes<F>& r, Op op, const A&... operands) {
   if (any(slow)) [[unlikely]]
-    scalarLanes(slow, r, op);
+    r = scalarLanes(slow, r, op, operands...);
 }
 template <Format F>
 BRDFGEN_INLINE M containsZero(const Lanes<F>& a) {
@@ -445,9 +464,10 @@ BRDFGEN_INLINE Lanes<F> operator+(const Lanes<F>& a, const Lanes<F>& b) {
   const M nan = a.nan | b.nan | ((a.hi == inf) & (b.lo == -inf)) | ((a.lo == -inf) & (b.hi == inf));
   const D lo = sumDown(a.lo, b.lo), hi = sumUp(a.hi, b.hi);
   // a NaN sum (inf - inf) takes the scalar path, as a sum beyond TwoSum's exact range does
-  const M slow = isnan(lo) | isnan(hi) | sumBeyondExact(lo) | sumBeyondExact(hi);
+  const M slow = sumLeftToScalar(lo) | sumLeftToScalar(hi);
   Lanes<F> r = Lanes<F>::rounded(lo, hi, nan);
-  scalarIn(slow, r, [&](int k) { return a.lane(k) + b.lane(k); });
+  scalarIn(
+      slow, r, [](const Interval<F>& x, const Interval<F>& y) { return x + y; }, a, b);
   return r;
 }
 template <Format F>
@@ -597,7 +617,8 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
     // a product of non-zero factors outside withinExact (underflow): the scalar path
     slow = ((loA != zero) & (loB != zero) & ~withinExact(lo)) | ((hiA != zero) & (hiB != zero) & ~withinExact(hi));
     Lanes<F> r = Lanes<F>::rounded(lo, hi, a.nan | b.nan);
-    scalarIn(slow, r, [&](int k) { return a.lane(k) * b.lane(k); });
+    scalarIn(
+        slow, r, [](const Interval<F>& x, const Interval<F>& y) { return x * y; }, a, b);
     return r;
   }
 #endif
@@ -608,7 +629,8 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   const M nan = a.nan | b.nan | p.nan | (containsZero(a) & (isinf(b.lo) | isinf(b.hi))) |
                 (containsZero(b) & (isinf(a.lo) | isinf(a.hi)));
   Lanes<F> r = Lanes<F>::roundedSigned(p.lo, p.loErr, p.hi, p.hiErr, nan);
-  scalarIn(slow, r, [&](int k) { return a.lane(k) * b.lane(k); });
+  scalarIn(
+      slow, r, [](const Interval<F>& x, const Interval<F>& y) { return x * y; }, a, b);
   return r;
 }
 
@@ -636,7 +658,8 @@ BRDFGEN_INLINE Lanes<F> operator/(const Lanes<F>& a, const Lanes<F>& b) {
   r.lo = select(unbounded, splat(-kInf), r.lo);
   r.hi = select(unbounded, splat(kInf), r.hi);
   // (withinUlps' far nudges do not matter where the result is unbounded)
-  scalarIn(slow | (far & ~unbounded), r, [&](int k) { return a.lane(k) / b.lane(k); });
+  scalarIn(
+      slow | (far & ~unbounded), r, [](const Interval<F>& x, const Interval<F>& y) { return x / y; }, a, b);
   return r;
 }
 
@@ -733,7 +756,8 @@ BRDFGEN_INLINE Lanes<F> inversesqrtSpec(const Lanes<F>& x) {
   M far = splatM(0);
   Lanes<F> r = Lanes<F>::withinUlps(lo, -loErr, hi, hiErr, precision(Op::inversesqrt, F).ulps, nan, far);
   r.lo = stdMax(r.lo, zero);
-  scalarIn(far | (x.hi < zero), r, [&](int k) { return inversesqrtSpec(x.lane(k)); });
+  scalarIn(
+      far | (x.hi < zero), r, [](const Interval<F>& t) { return inversesqrtSpec(t); }, x);
   return r;
 }
 template <Format F>
@@ -809,7 +833,8 @@ BRDFGEN_INLINE Lanes<F> expSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f)
   r.hi = stdMax(end(x.hi, whi.hi), end(x.lo, wlo.hi));
   r.flushable();
   const M slow = far | isnan(x.lo) | isnan(x.hi) | ((x.lo == -inf) & (x.hi > -inf));
-  scalarIn(slow, r, [&](int k) { return interval_detail::expSpec(x.lane(k), f); });
+  scalarIn(
+      slow, r, [f](const Interval<F>& t) { return interval_detail::expSpec(t, f); }, x);
   return r;
 }
 
@@ -852,7 +877,8 @@ BRDFGEN_INLINE Lanes<F> logSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f,
   r.hi = select((a <= to) & (b > to), stdMax(r.hi, upperOf(to, fTo)), r.hi);
   r.flushable();
   const M slow = far | (x.hi < zero) | isnan(x.lo) | isnan(x.hi);
-  scalarIn(slow, r, [&](int k) { return interval_detail::logSpec(x.lane(k), f, scale); });
+  scalarIn(
+      slow, r, [f, scale](const Interval<F>& t) { return interval_detail::logSpec(t, f, scale); }, x);
   return r;
 }
 }  // namespace lanes
@@ -864,23 +890,29 @@ struct LastCall {
   int64_t nan[N], rnan[N];
   bool valid;
 };
+template <class V, class T>
+BRDFGEN_INLINE V loaded(const T (&a)[N]) {
+  V v;
+  std::memcpy(&v, a, sizeof v);
+  return v;
+}
+template <class T, class V>
+BRDFGEN_INLINE void store(T (&a)[N], V v) {
+  std::memcpy(a, &v, sizeof v);
+}
+// (compared as vectors of bits: memcmp expanded to eight-byte compares)
 template <Format F, class Fn>
 BRDFGEN_INLINE Lanes<F> remembered(const Lanes<F>& x, LastCall& last, Fn compute) {
-  Lanes<F> r;
-  if (last.valid && std::memcmp(last.lo, &x.lo, sizeof last.lo) == 0 &&
-      std::memcmp(last.hi, &x.hi, sizeof last.hi) == 0 && std::memcmp(last.nan, &x.nan, sizeof last.nan) == 0) {
-    std::memcpy(&r.lo, last.rlo, sizeof last.rlo);
-    std::memcpy(&r.hi, last.rhi, sizeof last.rhi);
-    std::memcpy(&r.nan, last.rnan, sizeof last.rnan);
-    return r;
-  }
-  r = compute();
-  std::memcpy(last.lo, &x.lo, sizeof last.lo);
-  std::memcpy(last.hi, &x.hi, sizeof last.hi);
-  std::memcpy(last.nan, &x.nan, sizeof last.nan);
-  std::memcpy(last.rlo, &r.lo, sizeof last.rlo);
-  std::memcpy(last.rhi, &r.hi, sizeof last.rhi);
-  std::memcpy(last.rnan, &r.nan, sizeof last.rnan);
+  if (last.valid && all((asM(loaded<D>(last.lo)) == asM(x.lo)) & (asM(loaded<D>(last.hi)) == asM(x.hi)) &
+                        (loaded<M>(last.nan) == x.nan)))
+    return Lanes<F>::exact(loaded<D>(last.rlo), loaded<D>(last.rhi), loaded<M>(last.rnan));
+  const Lanes<F> r = compute();
+  store(last.lo, x.lo);
+  store(last.hi, x.hi);
+  store(last.nan, x.nan);
+  store(last.rlo, r.lo);
+  store(last.rhi, r.hi);
+  store(last.rnan, r.nan);
   last.valid = true;
   return r;
 }
@@ -984,10 +1016,8 @@ BRDFGEN_INLINE Lanes<F> dot(const Vec3<Lanes<F>>& a, const Vec3<Lanes<F>>& b) {
   const D a0 = lo - err, b0 = hi + err;
   const M slow = lanes::isnan(lo) | lanes::isnan(hi) | lanes::isnan(a0) | lanes::isnan(b0);
   Lanes<F> r = Lanes<F>::roundedSigned(a0, splatM(-1), b0, splatM(1), nan);
-  scalarIn(slow, r, [&](int k) {
-    return dot(Vec3<Interval<F>>(a.x.lane(k), a.y.lane(k), a.z.lane(k)),
-               Vec3<Interval<F>>(b.x.lane(k), b.y.lane(k), b.z.lane(k)));
-  });
+  scalarIn(
+      slow, r, [](const Vec3<Interval<F>>& x, const Vec3<Interval<F>>& y) { return dot(x, y); }, a, b);
   return r;
 }
 
