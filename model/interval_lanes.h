@@ -642,14 +642,33 @@ BRDFGEN_INLINE Lanes<F> operator/(const Lanes<F>& a, const Lanes<F>& b) {
   // divisor, or the four corners), the divisor range and withinUlps, lane by lane.
   const D zero = splat(0.0), inf = splat(kInf);
   M slow = (b.lo <= zero) & (b.hi >= zero);
-  const M monotone = (a.lo >= zero) & (b.lo > zero) & (b.hi < inf);
-  const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
-  const Bounds q = cornerBounds(
-      xs, 1, 2, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x / y; },
-      [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return quotientErrorOutward(x, y, r, s); }, slow);
+  constexpr Allowance p = precision(Op::division, F);
+  auto quotient = [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x / y; };
+  auto error = [](D x, D y, D r, M& s) BRDFGEN_LAMBDA_INLINE { return quotientErrorOutward(x, y, r, s); };
+  Bounds q;
+  // A positive finite divisor and a finite dividend, on every lane: the extreme corners are
+  // known (x / y grows with x, and with y it falls where x >= 0 and grows where x < 0), so each
+  // bound is one quotient, a.lo / (a.lo >= 0 ? b.hi : b.lo) and a.hi / (a.hi >= 0 ? b.lo : b.hi).
+  // That is quotientCorners' pick: its common path where a.lo >= 0, and elsewhere its four
+  // corners' smallest (largest) (value, error sign) pair, which is the corner whose exact
+  // quotient is smallest (largest), as for the product's sign-definite corners. No corner is
+  // NaN there. (A zero bound may be -0 here and +0 in the loop's pick, or the reverse:
+  // withinUlps moves every zero bound k > 0 quanta, so the bits after it are the same.)
+  static_assert(p.ulps > 0);
+  if (all((b.lo > zero) & (b.hi < inf) & (a.lo > -inf) & (a.hi < inf))) [[likely]] {
+    const D loB = select(a.lo >= zero, b.hi, b.lo), hiB = select(a.hi >= zero, b.lo, b.hi);
+    q.lo = quotient(a.lo, loB);
+    q.hi = quotient(a.hi, hiB);
+    q.loErr = error(a.lo, loB, q.lo, slow);
+    q.hiErr = error(a.hi, hiB, q.hi, slow);
+    q.nan = splatM(0);
+  } else {
+    const M monotone = (a.lo >= zero) & (b.lo > zero) & (b.hi < inf);
+    const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
+    q = cornerBounds(xs, 1, 2, monotone, quotient, error, slow);
+  }
   const M nan = a.nan | b.nan | q.nan;
   // the ULP bound inside the divisor's specified range; outside it the spec gives no bound
-  constexpr Allowance p = precision(Op::division, F);
   constexpr double range = p.divisorMax();
   const D bmin = stdMin(fabs(b.lo), fabs(b.hi)), bmax = stdMax(fabs(b.lo), fabs(b.hi));
   const M unbounded = (bmin < splat(1.0 / range)) | (bmax > splat(range));
