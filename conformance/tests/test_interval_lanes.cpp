@@ -173,6 +173,63 @@ TEST(IntervalLanes, EveryOperationIsIntervalsLaneByLane) {
   });
 }
 
+// Operands on which every lane takes the lanes' sign-definite paths, which a batch of
+// awkwardInterval operands reaches only when all its lanes happen to qualify: a finite and of one
+// sign (lo >= 0 or hi <= 0), zero ends with either zero's sign included ([-0, +0], [-0, x],
+// [x, -0], ...); b positive and finite (the quotient's two-corner path) or, for the product, of
+// one sign too.
+template <Format F>
+ref::Interval<F> signDefinite(uint64_t i, uint64_t stream, bool positive) {
+  const uint64_t h = vectors::hash64(41, i, stream);
+  auto finite = [&](double v) { return std::isfinite(v) ? v : ref::traits(F).maxFinite; };
+  double x = std::fabs(finite(awkward(i, 2 * stream, F))), y = std::fabs(finite(awkward(i, 2 * stream + 1, F)));
+  if (positive) {
+    if (x == 0) x = ref::traits(F).minSubnormal();
+    if (y == 0) y = 1.0;
+  } else {
+    const double zeros[4] = {0.0, -0.0, 0.0, -0.0};
+    if (h % 5 == 0) x = zeros[(h >> 8) % 4];  // a zero end
+    if (h % 7 == 0) y = zeros[(h >> 12) % 4];
+  }
+  double lo = std::fabs(x) <= std::fabs(y) ? x : y, hi = std::fabs(x) <= std::fabs(y) ? y : x;
+  if (!positive && (h >> 20) % 2) {  // the negative side: [-hi, -lo] (a zero end of either sign still)
+    const double t = lo;
+    lo = -hi;
+    hi = -t;
+  }
+  return ref::Interval<F>::exact(lo, hi, false);
+}
+template <Format F>
+void compareSignDefinite(int width, uint64_t rounds) {
+  for (const auto op : {TestOp::mul, TestOp::div}) {
+    uint64_t mismatches = 0;
+    std::string first;
+    for (uint64_t i = 0; i < rounds; ++i) {
+      ref::Interval<F> a[kMax], b[kMax], out[kMax];
+      for (int k = 0; k < width; ++k) {
+        a[k] = signDefinite<F>(width * i + k, 0, false);
+        b[k] = signDefinite<F>(width * i + k, 1, op == TestOp::div);
+        ASSERT_TRUE(a[k].lo <= a[k].hi && (a[k].lo >= 0 || a[k].hi <= 0)) << show(a[k]);
+      }
+      conformance::judge_lanes::operationForTest<F>(width, op, a, b, out);
+      for (int k = 0; k < width; ++k) {
+        const ref::Interval<F> s = scalarOf<F>(op, a[k], b[k]);
+        if (!same(s, out[k]) && mismatches++ == 0)
+          first = show(a[k]) + (op == TestOp::mul ? " * " : " / ") + show(b[k]) + ": Interval " + show(s) + ", lanes " +
+                  show(out[k]);
+      }
+    }
+    EXPECT_EQ(mismatches, 0u) << (F == Format::fp32 ? "fp32" : "fp16") << ", first: " << first;
+  }
+}
+TEST(IntervalLanes, SignDefiniteProductsAndQuotientsAreIntervals) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) {
+    compareSignDefinite<Format::fp32>(width, 40000 / width);
+    compareSignDefinite<Format::fp16>(width, 40000 / width);
+  });
+}
+
 // Literals (one value in every lane) and inputs (four values): the format's rounding, NaN and
 // the flush of subnormals, as Interval<F>(double) does them.
 template <Format F>
