@@ -132,11 +132,13 @@ judge_lanes::Summary summaryOf(const Iv3<F>& iv, const std::array<double, 3>& mo
 // The judgement given the key's own interval `iv` of this input and the double model's value
 // (evaluate<double>, or the lanes'), and where the lanes computed it, their summary of the
 // device values against both (the same bits as summaryOf's: judge_lanes.h).
+// (Written into j, the caller's: judgeAllIn's output, which a returned Judgement would reach
+// through one more copy per vector.)
 template <ref::Format F>
-Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
-                     const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
+void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
+                    const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
   const judge_lanes::Summary own = lanes ? *lanes : summaryOf<F>(iv, model, d);
-  Judgement j;
+  j = Judgement{};
   j.reference = model;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -157,7 +159,7 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
   if (own.inside) {
     j.verdict = Verdict::pass;
     j.margin = own.margin;
-    return j;
+    return;
   }
   // The key's other spellings (include mode): the hull of their intervals, tried in turn.
   std::vector<Iv3<F>> alt(alternatives);
@@ -170,14 +172,14 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
       j.verdict = Verdict::pass;
       j.spelling = static_cast<int>(a);
       j.margin = marginOf<F>(alt[a], d);
-      return j;
+      return;
     }
   }
   j.margin = own.margin;
   ref::LoosenessScope loose(warnLooseness(F));
   if (inside(intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0), d)) {
     j.verdict = Verdict::warn;
-    return j;
+    return;
   }
   for (size_t a = 0; a < alternatives; ++a) {
     if (!ok[a]) continue;
@@ -185,18 +187,19 @@ Judgement judgeGiven(const SetupView& s, const vectors::BrdfInput& in, const flo
     if (inside(intervalOf<F>(s.what, sp.plan, sp.key, in, spellingOf(a), s.workflowF0), d)) {
       j.verdict = Verdict::warn;
       j.spelling = static_cast<int>(a);
-      return j;
+      return;
     }
   }
   j.verdict = Verdict::fail;
-  return j;
 }
 
 template <ref::Format F>
 Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float d[3]) {
   const auto model = evaluate<double>(s.what, s.plan, s.key, in, {}, s.workflowF0);
-  return judgeGiven<F>(s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0),
-                       {model.x, model.y, model.z});
+  Judgement j;
+  judgeGivenInto<F>(j, s, in, d, intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0),
+                    {model.x, model.y, model.z});
+  return j;
 }
 
 // n inputs, judge_lanes::lanes() at a time where the CPU has lanes (the same intervals, bit for
@@ -214,7 +217,7 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
       judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv, model,
                                 device + i * stride, stride, summary);
       for (size_t c = 0; c < k; ++c)
-        out[i + c] = judgeGiven<F>(s, in[i + c], device + (i + c) * stride, iv[c], model[c], &summary[c]);
+        judgeGivenInto<F>(out[i + c], s, in[i + c], device + (i + c) * stride, iv[c], model[c], &summary[c]);
     }
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
