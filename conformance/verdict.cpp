@@ -133,12 +133,15 @@ judge_lanes::Summary summaryOf(const Iv3<F>& iv, const std::array<double, 3>& mo
 // (evaluate<double>, or the lanes'), and where the lanes computed it, their summary of the
 // device values against both (the same bits as summaryOf's: judge_lanes.h).
 // (Written into j, the caller's: judgeAllIn's output, which a returned Judgement would reach
-// through one more copy per vector.)
+// through one more copy per vector. Every field of j is assigned below, and none is cleared
+// first: value-initializing the whole Judgement compiled to a `rep stos`, whose start-up cost
+// was half of this function's time. A field added to Judgement must be assigned here.)
 template <ref::Format F>
 void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
                     const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
   const judge_lanes::Summary own = lanes ? *lanes : summaryOf<F>(iv, model, d);
-  j = Judgement{};
+  j.verdict = Verdict::fail;  // (each path below sets it)
+  j.spelling = -1;
   j.reference = model;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
