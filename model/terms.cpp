@@ -18,8 +18,8 @@ constexpr std::string_view templateOrNone(std::string_view t) { return t == "NON
 const std::vector<TermRow>& termRows() {
   static const std::vector<TermRow> rows = {
 #define BRDF_TERM(axis, value, tmpl, slot, expr) \
-  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr},
-#define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false},
+  TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot, #expr, true, false, Axis::ndf, ""},
+#define BRDF_VALUE(axis, value) TermRow{__LINE__, Axis::axis, value, "", Slot::NdotV, "", false, false, Axis::ndf, ""},
 #define BRDF_TERM_WHEN(axis, value, when_axis, when_value, tmpl, slot, expr) \
   TermRow{__LINE__, Axis::axis, value, templateOrNone(#tmpl), Slot::slot,    \
           #expr,    true,       true,  Axis::when_axis,       when_value},

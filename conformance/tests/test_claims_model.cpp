@@ -50,7 +50,9 @@ TEST(ClaimsAgainstTheModel, EveryClaimedReciprocityAndNonNegativityHoldsAcrossTh
       // Non-negativity: no channel below zero. A NaN is not negative: the random endpoints
       // (roughness = 0 exactly) reach the 0/0 of the unclamped NDFs, a model non-finite
       // finding that check reports on its own (model-nan), not a broken claim.
-      if (claims.nonNegative.claimed) ASSERT_FALSE(f.x < 0 || f.y < 0 || f.z < 0) << key.str() << " vector " << i;
+      if (claims.nonNegative.claimed) {
+        ASSERT_FALSE(f.x < 0 || f.y < 0 || f.z < 0) << key.str() << " vector " << i;
+      }
       if (nl < 1e-3 || nv < 1e-3) continue;
       auto swapped = in;
       std::swap(swapped.v, swapped.l);

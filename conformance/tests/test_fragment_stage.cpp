@@ -69,7 +69,9 @@ TEST_F(FragmentStage, AgreesWithComputeOnTheSameVectors) {
   EXPECT_TRUE(cross.paths[1].passed());
   EXPECT_EQ(cross.paths[0].total.vectors, cross.paths[1].total.vectors);
   for (const auto& [category, ulps] : cross.maxDisagreementUlps) {
-    if (category == "random") EXPECT_EQ(ulps, 0.0) << "compute and fragment differ on random vectors";
+    if (category == "random") {
+      EXPECT_EQ(ulps, 0.0) << "compute and fragment differ on random vectors";
+    }
   }
 }
 

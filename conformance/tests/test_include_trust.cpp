@@ -96,7 +96,9 @@ TEST_F(IncludeTrust, TextbookDAgainstFilamentMobilePasses) {
                                  "    return a2x / (PI * d * d);"}});
     const auto r = check("filament-mobile", inc, Language::glsl, p);
     EXPECT_TRUE(r.passed()) << name(p) << "\n" << table(r);
-    if (p == Precision::fp32) EXPECT_GT(r.total.spellings.count("ndf=ggx"), 0u) << table(r);
+    if (p == Precision::fp32) {
+      EXPECT_GT(r.total.spellings.count("ndf=ggx"), 0u) << table(r);
+    }
   }
 }
 

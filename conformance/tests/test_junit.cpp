@@ -89,8 +89,9 @@ conformance::CheckResult syntheticResult() {
   r.device.name = "llvmpipe <test & \"device\">";
   r.device.backend = "vulkan";
   r.wallSeconds = 1.25;
-  conformance::CategoryTally grazing{"grazing", 100, 97, 0, 3};
-  conformance::CategoryTally random{"random", 1000, 990, 10, 0};
+  conformance::CategoryTally grazing, random;
+  grazing.category = "grazing", grazing.vectors = 100, grazing.pass = 97, grazing.warn = 0, grazing.fail = 3;
+  random.category = "random", random.vectors = 1000, random.pass = 990, random.warn = 10, random.fail = 0;
   r.categories = {grazing, random};
   conformance::Failure f;
   f.category = "grazing";

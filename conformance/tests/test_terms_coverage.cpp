@@ -150,7 +150,9 @@ TEST(TermsCoverage, EveryValidClampKeyPlansItsClampRow) {
       const TermRow* row = planFor(k)[Slot::D];
       ASSERT_NE(row, nullptr) << k.str();
       EXPECT_EQ(row->axis, dc == "none" ? Axis::ndf : Axis::dclamp) << k.str();
-      if (dc != "none") EXPECT_EQ(row->whenValue, ndf) << k.str();
+      if (dc != "none") {
+        EXPECT_EQ(row->whenValue, ndf) << k.str();
+      }
       ++checked;
     }
   for (const std::string& g : axisValues(Axis::g))
@@ -166,7 +168,9 @@ TEST(TermsCoverage, EveryValidClampKeyPlansItsClampRow) {
         const TermRow* row = plan[denom == "visibility" ? Slot::V : Slot::G];
         ASSERT_NE(row, nullptr) << k.str();
         EXPECT_EQ(row->axis, vc == "none" ? Axis::g : Axis::vclamp) << k.str();
-        if (vc != "none") EXPECT_EQ(row->whenValue, g) << k.str();
+        if (vc != "none") {
+          EXPECT_EQ(row->whenValue, g) << k.str();
+        }
         ++checked;
       }
   // 11 (ndf, dclamp) and 33 (g, denom, vclamp) valid combinations (docs/variants.md, Count)

@@ -295,8 +295,9 @@ TEST(VariantKeyAuto, DependsOnPrecisionNdfAndRemap) {
       const std::string c = "ndf=" + ndf + ",remap=" + remap;
       EXPECT_GT(rmin(c, Precision::fp16), rmin(c, Precision::fp32)) << c;
       // alpha = r^2 needs a larger r than alpha = r for the same alpha.
-      if (remap == "squared")
+      if (remap == "squared") {
         EXPECT_GT(rmin(c, Precision::fp16), rmin("ndf=" + ndf + ",remap=linear", Precision::fp16)) << c;
+      }
     }
   // Filament's mobile constant: the smallest fp16 r with r^4 a normal fp16 number, 2^-3.5
   // (Filament rounds it up to 0.089); the lecture's GGX form needs far more in fp16,
