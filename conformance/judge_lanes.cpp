@@ -30,13 +30,13 @@ BRDFGEN_DECLARE_WIDTH(w8)
 #undef BRDFGEN_DECLARE_WIDTH
 
 namespace {
-// The widest width this CPU runs (AVX-512's F, DQ, VL and BW: the instructions the eight-lane
-// unit is compiled for).
+// The widest width this CPU runs (AVX-512's F, DQ, VL and BW, AVX2 and F16C: the instructions
+// the eight- and four-lane units are compiled for).
 int widest() {
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
       __builtin_cpu_supports("avx512bw"))
     return 8;
-  return __builtin_cpu_supports("avx2") ? 4 : 0;
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c") ? 4 : 0;
 }
 // lanes(): the widest, capped by BRDFGEN_LANES (4 or 0; anything else is ignored)
 int initial() {

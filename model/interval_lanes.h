@@ -139,10 +139,10 @@ BRDFGEN_INLINE __m256 directedFloats(D x, bool up) {
             : _mm512_maskz_cvt_roundpd_ps(__mmask8(0xff), (__m512d)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
 }
 #endif
-BRDFGEN_INLINE D roundFloat(D x, bool up) {
-#if BRDFGEN_LANES == 8
-  return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), directedFloats(x, up)) + 0.0;
-#else
+#if BRDFGEN_LANES == 4
+// x rounded down (up) to a float, as floats: the nearest conversion, stepped one float toward
+// the direction where it went the other way (AVX2's conversion takes MXCSR's rounding only).
+BRDFGEN_INLINE Fl directedFloats(D x, bool up) {
   const Fl f = __builtin_convertvector(x, Fl);
   const D d = __builtin_convertvector(f, D);
   const M wrong = up ? (d < x) : (d > x);
@@ -157,33 +157,14 @@ BRDFGEN_INLINE D roundFloat(D x, bool up) {
   const W chosen = (w & stepped) | (~w & b);
   Fl g;
   std::memcpy(&g, &chosen, sizeof g);
-  return __builtin_convertvector(g, D) + 0.0;
+  return g;
+}
 #endif
-}
-// floorSmall/ceilSmall (format.h) for |y| < 2^52, without an integer conversion (AVX2 has
-// none for doubles): t = (y + c) - c with c = +-2^52 is y rounded to an integer, then
-// corrected by one. Like floorSmall/ceilSmall (and unlike floor/ceil) it never returns -0:
-// x - x is +0.
-BRDFGEN_INLINE D roundToInteger(D y) {
-  const D c = asD((asM(y) & splatM(INT64_MIN)) | asM(splat(0x1p52)));
-  return (y + c) - c;
-}
-// (On eight lanes AVX-512's round-to-integer takes the direction in the instruction; + 0.0
-// makes its -0, for y in (-1, 0] rounded up or y = -0, the scalar's +0.)
-BRDFGEN_INLINE D floorV(D y) {
+BRDFGEN_INLINE D roundFloat(D x, bool up) {
 #if BRDFGEN_LANES == 8
-  return (D)_mm512_maskz_roundscale_pd(__mmask8(0xff), (__m512d)y, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC) + 0.0;
+  return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), directedFloats(x, up)) + 0.0;
 #else
-  const D t = roundToInteger(y);
-  return select(t > y, t - 1.0, t);
-#endif
-}
-BRDFGEN_INLINE D ceilV(D y) {
-#if BRDFGEN_LANES == 8
-  return (D)_mm512_maskz_roundscale_pd(__mmask8(0xff), (__m512d)y, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC) + 0.0;
-#else
-  const D t = roundToInteger(y);
-  return select(t < y, t + 1.0, t);
+  return __builtin_convertvector(directedFloats(x, up), D) + 0.0;
 #endif
 }
 // roundDown/roundUp (format.h) on the lanes.
@@ -207,16 +188,18 @@ BRDFGEN_INLINE D roundDirected(D x, bool up) {
     const __m128i h = up ? _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
                          : _mm256_maskz_cvtps_ph(__mmask8(0xff), f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     return (D)_mm512_maskz_cvtps_pd(__mmask8(0xff), _mm256_maskz_cvtph_ps(__mmask8(0xff), h)) + 0.0;
+#else
+  } else if constexpr (F == Format::fp16) {
+    // the same on four lanes: the float rounded down (up) as roundFloat does it, then F16C's
+    // conversion to half, which takes its direction in the instruction (the four-lane unit is
+    // compiled for AVX2 and F16C, and runs only where the CPU has both); the NaN as above
+    const __m128 f = (__m128)directedFloats(x, up);
+    const __m128i h = up ? _mm_cvtps_ph(f, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)
+                         : _mm_cvtps_ph(f, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    return (D)_mm256_cvtps_pd(_mm_cvtph_ps(h)) + 0.0;
 #endif
   } else {
-    const double mx = traits(F).maxFinite;
-    const M k = quantumExponent<F>(fabs(x));
-    const D y = x * pow2(-k);
-    const D scaled = (up ? ceilV(y) : floorV(y)) * pow2(k);
-    const M outside = ~(fabs(x) <= splat(mx));
-    const D big = up ? select(x > splat(mx), splat(kInf), splat(-mx)) : select(x > splat(mx), splat(mx), splat(-kInf));
-    const D special = select(isnan(x) | isinf(x), x, big);
-    return select(outside, special, scaled);
+    static_assert(F == Format::fp32 || F == Format::fp16, "roundDirected: a format of format.h");
   }
 }
 template <Format F>
@@ -598,7 +581,6 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   const D zero = splat(0.0), inf = splat(kInf);
   M slow = splatM(0);
   const M monotone = (a.lo >= zero) & (b.lo >= zero) & (a.hi < inf) & (b.hi < inf);
-#if BRDFGEN_LANES_DIRECTED
   // Both operands finite and each of one sign (lo >= 0 or hi <= 0), on every lane: the extreme
   // corners are known, the lower one rounded down and the upper one up. Where both are
   // non-negative that is productCorners' common path (a.lo b.lo, a.hi b.hi); elsewhere its
@@ -613,15 +595,22 @@ BRDFGEN_INLINE Lanes<F> operator*(const Lanes<F>& a, const Lanes<F>& b) {
   if (all(definite)) [[likely]] {
     const D loA = select(bUp, a.lo, a.hi), loB = select(aUp, b.lo, b.hi);
     const D hiA = select(bUp, a.hi, a.lo), hiB = select(aUp, b.hi, b.lo);
+#if BRDFGEN_LANES_DIRECTED
     const D lo = productDown(loA, loB), hi = productUp(hiA, hiB);
     // a product of non-zero factors outside withinExact (underflow): the scalar path
     slow = ((loA != zero) & (loB != zero) & ~withinExact(lo)) | ((hiA != zero) & (hiB != zero) & ~withinExact(hi));
     Lanes<F> r = Lanes<F>::rounded(lo, hi, a.nan | b.nan);
+#else
+    // (four lanes: the two corners' nearest products and their error signs, as the common path
+    // below computes them, exact products of short significands or the scalar path)
+    const D lo = loA * loB, hi = hiA * hiB;
+    const M loErr = productError(loA, loB, lo, slow), hiErr = productError(hiA, hiB, hi, slow);
+    Lanes<F> r = Lanes<F>::roundedSigned(lo, loErr, hi, hiErr, a.nan | b.nan);
+#endif
     scalarIn(
         slow, r, [](const Interval<F>& x, const Interval<F>& y) { return x * y; }, a, b);
     return r;
   }
-#endif
   const D xs[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
   const Bounds p = cornerBounds(
       xs, 0, 3, monotone, [](D x, D y) BRDFGEN_LAMBDA_INLINE { return x * y; },
