@@ -24,12 +24,6 @@
 namespace brdfgen::conformance {
 namespace {
 
-// Seconds of CPU the process has used, all threads (check --timing's judge CPU).
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -237,17 +231,15 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   s.judgements.resize(n);
   s.inContract.resize(n);
   const auto judgeStart = std::chrono::steady_clock::now();
-  const double judgeCpuStart = processCpuSeconds();
   // in blocks, so that judgeBatch can take four vectors at a time
   constexpr size_t kBlock = 64;
-  parallelFor((n + kBlock - 1) / kBlock, [&](size_t b) {
+  s.result.judgeCpuSeconds += parallelForCpu((n + kBlock - 1) / kBlock, [&](size_t b) {
     const size_t first = b * kBlock, count = std::min(kBlock, n - first);
     judgeBatch(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats], vectors::kOutputFloats,
                &s.judgements[first]);
     for (size_t i = first; i < first + count; ++i) s.inContract[i] = inContract(inputs[i], s.format);
   });
   s.result.judgeSeconds += secondsSince(judgeStart);
-  s.result.judgeCpuSeconds += processCpuSeconds() - judgeCpuStart;
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
     Judgement& j = s.judgements[i];

@@ -100,7 +100,8 @@ struct CheckResult {
   std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
   // Where the wall time went (`check --timing`): making and rounding the vectors, judging
-  // them (wall, and CPU time of the whole process while it judged: every thread judges).
+  // them (wall, and the judging threads' own CPU time: not that of the generation and device
+  // threads, which run beside the judge).
   double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
   bool passed() const {
     return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);
