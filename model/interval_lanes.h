@@ -3,7 +3,9 @@
 // bounds in one register, the four upper bounds in another). Every operation gives, lane for
 // lane, the bits Interval<F> gives (model/interval.h): the common path of each operation is
 // the scalar one written on the lanes, with the same double operations in the same order
-// (so the same roundings), and a lane whose operands leave that path (a NaN flag where the
+// (so the same roundings), or a shortcut argued where it stands to give the same bits (the
+// directed instructions for an error sign's nudge, a product's or quotient's known extreme
+// corners instead of all four), and a lane whose operands leave that path (a NaN flag where the
 // path assumes none, a divisor that may be 0, an operand that needs the fma) is computed by
 // the scalar operation itself. test_interval_lanes.cpp compares the two, lane by lane.
 //
@@ -257,7 +259,8 @@ BRDFGEN_INLINE M withinExact(D x) {
 // A sum the lanes leave to the scalar operation: a NaN sum (inf - inf), or one beyond the
 // range where the scalar's TwoSum error is exact (a zero or infinite sum is exact too: TwoSum
 // fails only near overflow), in two compares: NaN fails <= and is != inf. (Four lanes, where
-// sumDown is TwoSum's own nudge, need only the NaN; the range costs nothing there.)
+// sumDown is TwoSum's own nudge, would need only the NaN test; the range sends a few more
+// lanes to the scalar there, which gives the same bits.)
 BRDFGEN_INLINE M sumLeftToScalar(D s) {
   const D ax = fabs(s);
   return ~(ax <= splat(0x1p900)) & (ax != splat(kInf));
