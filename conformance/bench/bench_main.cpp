@@ -26,6 +26,7 @@
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/judge_lanes.h"
 #include "conformance/kernel.h"
+#include "conformance/parallel.h"  // threadCpuSeconds: what the judge costs, whatever else the machine runs
 #include "conformance/vectors/vectors.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
@@ -37,6 +38,8 @@
 
 namespace brdfgen::bench {
 namespace {
+
+using conformance::threadCpuSeconds;
 
 using Clock = std::chrono::steady_clock;
 constexpr size_t kVectors = 65536;  // conformance::CheckRequest's chunk
@@ -200,13 +203,6 @@ void ReferenceInterval(benchmark::State& state, std::string preset) {
     i = (i + 1) % in.size();
   }
   state.counters["vectors_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
-}
-
-// This thread's CPU time in seconds: what the judge costs, whatever else the machine runs.
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 // The model and the judge per vector, on the same vectors in the same run. The device value

@@ -187,9 +187,8 @@ ref::Interval<F> signDefinite(uint64_t i, uint64_t stream, bool positive) {
     if (x == 0) x = ref::traits(F).minSubnormal();
     if (y == 0) y = 1.0;
   } else {
-    const double zeros[4] = {0.0, -0.0, 0.0, -0.0};
-    if (h % 5 == 0) x = zeros[(h >> 8) % 4];  // a zero end
-    if (h % 7 == 0) y = zeros[(h >> 12) % 4];
+    if (h % 5 == 0) x = (h >> 8) % 2 ? -0.0 : 0.0;  // a zero end, of either sign
+    if (h % 7 == 0) y = (h >> 12) % 2 ? -0.0 : 0.0;
   }
   double lo = std::fabs(x) <= std::fabs(y) ? x : y, hi = std::fabs(x) <= std::fabs(y) ? y : x;
   if (!positive && (h >> 20) % 2) {  // the negative side: [-hi, -lo] (a zero end of either sign still)
