@@ -316,6 +316,9 @@ spv_result_t countOne(void* user, const spv_parsed_instruction_t* inst) {
   ++c.total;
   if (op == spv::OpExtInst && inst->words[3] == st->glslSet) {
     (isTranscendental(inst->words[4]) ? c.transcendental : c.arithmetic)++;
+    const uint32_t ext = inst->words[4];
+    if (ext == GLSLstd450Sqrt || ext == GLSLstd450InverseSqrt || ext == GLSLstd450Length || ext == GLSLstd450Normalize)
+      ++c.sqrt;
   } else if (op == spv::OpBranch || op == spv::OpBranchConditional || op == spv::OpSwitch || op == spv::OpSelect ||
              op == spv::OpPhi) {
     ++c.branch;
@@ -323,6 +326,9 @@ spv_result_t countOne(void* user, const spv_parsed_instruction_t* inst) {
              (op >= spv::OpVectorTimesScalar && op <= spv::OpDot) ||
              (op >= spv::OpAny && op <= spv::OpFUnordGreaterThanEqual)) {
     ++c.arithmetic;
+    if (op == spv::OpFDiv || op == spv::OpFRem || op == spv::OpFMod || op == spv::OpSDiv || op == spv::OpUDiv ||
+        op == spv::OpSRem || op == spv::OpSMod || op == spv::OpUMod)
+      ++c.division;
   } else {
     ++c.other;
   }

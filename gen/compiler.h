@@ -90,6 +90,10 @@ struct InstructionCounts {
   int transcendental = 0;  // GLSL.std.450 exp/log/pow/sqrt/inversesqrt/sin/cos/...
   int branch = 0;          // OpBranch*, OpSelect, OpPhi, OpSwitch
   int other = 0;
+  // Subsets of the above, for costs that weigh them apart (recommend's static cost): a division or
+  // square root is an SFU operation on GPUs (a reciprocal, then a multiply), not a plain FMA slot.
+  int division = 0;  // OpFDiv, OpFRem, OpFMod, OpSDiv, OpUDiv, OpSRem, OpSMod, OpUMod (in arithmetic)
+  int sqrt = 0;      // GLSL.std.450 Sqrt, InverseSqrt, Length, Normalize (in transcendental)
 };
 InstructionCounts countInstructions(const std::vector<uint32_t>& words);
 

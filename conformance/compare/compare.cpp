@@ -50,35 +50,6 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a + 1));
 }
 
-StaticCost staticCost(const Variant& v, Language lang, Precision prec, int repeats) {
-  std::vector<double> emit, compileMs, validate, opt;
-  StaticCost cost;
-  const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
-  const std::string label = fmt::format("{} ({}, {})", v.label, name(lang), name(prec));
-  for (int r = 0; r < std::max(1, repeats); ++r) {
-    auto t0 = Clock::now();
-    const std::string include = emitInclude(v.key, {lang, prec, v.preset ? v.label : ""}).text;
-    emit.push_back(msSince(t0));
-    CompileRequest req;
-    req.lang = lang;
-    req.source = conformance::checkKernelSource(lang, prec, conformance::Api::vulkan, includeName);
-    req.label = label;
-    req.includes[includeName] = include;
-    const SpirvModule module = compile(req);
-    compileMs.push_back(module.compileMs);
-    validate.push_back(module.validateMs);
-    t0 = Clock::now();
-    const auto optimized = optimize(module.words, label);
-    opt.push_back(msSince(t0));
-    if (r == 0) cost.counts = countInstructions(optimized);
-  }
-  cost.emitMs = median(emit);
-  cost.compileMs = median(compileMs);
-  cost.validateMs = median(validate);
-  cost.optimizeMs = median(opt);
-  return cost;
-}
-
 double processCpuNs() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -174,6 +145,37 @@ std::vector<Variant> uniqueVariants(std::vector<Variant> variants) {
     out.push_back(std::move(v));
   }
   return out;
+}
+
+// ---- Static cost -------------------------------------------------------------------------
+
+StaticCost staticCost(const Variant& v, Language lang, Precision prec, int repeats) {
+  std::vector<double> emit, compileMs, validate, opt;
+  StaticCost cost;
+  const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+  const std::string label = fmt::format("{} ({}, {})", v.label, name(lang), name(prec));
+  for (int r = 0; r < std::max(1, repeats); ++r) {
+    auto t0 = Clock::now();
+    const std::string include = emitInclude(v.key, {lang, prec, v.preset ? v.label : ""}).text;
+    emit.push_back(msSince(t0));
+    CompileRequest req;
+    req.lang = lang;
+    req.source = conformance::checkKernelSource(lang, prec, conformance::Api::vulkan, includeName);
+    req.label = label;
+    req.includes[includeName] = include;
+    const SpirvModule module = compile(req);
+    compileMs.push_back(module.compileMs);
+    validate.push_back(module.validateMs);
+    t0 = Clock::now();
+    const auto optimized = optimize(module.words, label);
+    opt.push_back(msSince(t0));
+    if (r == 0) cost.counts = countInstructions(optimized);
+  }
+  cost.emitMs = median(emit);
+  cost.compileMs = median(compileMs);
+  cost.validateMs = median(validate);
+  cost.optimizeMs = median(opt);
+  return cost;
 }
 
 // ---- Metrics -------------------------------------------------------------------------------

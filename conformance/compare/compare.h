@@ -73,6 +73,9 @@ struct StaticCost {
   double emitMs = 0, compileMs = 0, validateMs = 0, optimizeMs = 0;  // medians
   double emitCompileValidateMs() const { return emitMs + compileMs + validateMs; }
 };
+// The variant's check kernel emitted, compiled, validated and optimized `repeats` times (the
+// times are medians; the counts come from the first).
+StaticCost staticCost(const Variant& v, Language lang, Precision prec, int repeats);
 
 struct Timing {
   std::vector<double> samples;       // ns per dispatch, every round

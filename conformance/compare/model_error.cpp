@@ -43,6 +43,7 @@ struct Accumulator {
     }
     if (negative(x)) ++stats.negative;
     errors.push_back(relativeError(x, truth));
+    for (int c = 0; c < 3; ++c) stats.maxAbs = std::max(stats.maxAbs, std::fabs(x[c] - truth[c]));
   }
   ErrorStats finish() {
     ErrorStats s = stats;
@@ -66,6 +67,7 @@ void merge(ErrorStats& into, const ErrorStats& s, std::vector<double>& allErrors
   into.nonFinite += s.nonFinite;
   into.negative += s.negative;
   into.truthSingular += s.truthSingular;
+  into.maxAbs = std::max(into.maxAbs, s.maxAbs);
   allErrors.insert(allErrors.end(), errors.begin(), errors.end());
 }
 
@@ -111,7 +113,19 @@ TruthTable::TruthTable(const vectors::Selection& selection, ref::Format format, 
     records_.push_back(in);
     category_.push_back(workflow);
   }
-  n = records_.size();
+  evaluate(format, progress);
+}
+
+TruthTable::TruthTable(std::vector<vectors::BrdfInput> records, std::vector<uint8_t> category,
+                       std::vector<size_t> categories, ref::Format format)
+    : records_(std::move(records)), category_(std::move(category)) {
+  selection_.categories = std::move(categories);
+  selection_.randomCount = 0;
+  evaluate(format, {});
+}
+
+void TruthTable::evaluate(ref::Format format, const Progress& progress) {
+  const size_t n = records_.size();
   for (auto& r : records_) r = conformance::roundInput(r, format);
   specular_.resize(n);
   total_.resize(n);

@@ -30,11 +30,12 @@ double relativeError(const RGB& x, const RGB& truth);
 struct ErrorStats {
   std::string category;
   uint64_t vectors = 0;
-  uint64_t measured = 0;       // variant and ground truth both finite: the statistics cover these
-  uint64_t nonFinite = 0;      // the variant's model is NaN or inf in some channel
-  uint64_t negative = 0;       // the variant's model is negative in some channel
-  uint64_t truthSingular = 0;  // the ground truth is not finite (alpha = 0 on the mirror direction)
-  double max = 0, mean = 0, p99 = 0;
+  uint64_t measured = 0;              // variant and ground truth both finite: the statistics cover these
+  uint64_t nonFinite = 0;             // the variant's model is NaN or inf in some channel
+  uint64_t negative = 0;              // the variant's model is negative in some channel
+  uint64_t truthSingular = 0;         // the ground truth is not finite (alpha = 0 on the mirror direction)
+  double max = 0, mean = 0, p99 = 0;  // of the relative error
+  double maxAbs = 0;                  // max over the measured vectors and channels of |x - t| (radiance, unit light)
 };
 
 struct ModelError {
@@ -63,11 +64,17 @@ class TruthTable {
  public:
   using Progress = std::function<void(uint64_t done, uint64_t total)>;
   TruthTable(const vectors::Selection& selection, ref::Format format, const Progress& progress = {});
+  // Records drawn elsewhere (recommend's scene domain), each tagged with its index into
+  // vectors::categories(); the rows come in `categories` order. No kWorkflow copy: the
+  // headline is then "all".
+  TruthTable(std::vector<vectors::BrdfInput> records, std::vector<uint8_t> category, std::vector<size_t> categories,
+             ref::Format format);
   const vectors::Selection& selection() const { return selection_; }
   size_t size() const { return records_.size(); }
 
  private:
   friend ModelError measureModelError(const Model&, const TruthTable&);
+  void evaluate(ref::Format format, const Progress& progress);  // rounds the records, then the truth of each
   vectors::Selection selection_;
   std::vector<vectors::BrdfInput> records_;  // rounded to the format, as the device sees them
   std::vector<uint8_t> category_;
