@@ -19,5 +19,6 @@ void addProperties(CLI::App& app, Runner& run);
 void addRender(CLI::App& app, Runner& run);
 void addIdentify(CLI::App& app, Runner& run);
 void addMerge(CLI::App& app, Runner& run);
+void addRecommend(CLI::App& app, Runner& run);
 
 }  // namespace brdfgen::cli

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   brdfgen::cli::addRender(app, run);
   brdfgen::cli::addIdentify(app, run);
   brdfgen::cli::addMerge(app, run);
+  brdfgen::cli::addRecommend(app, run);
   app.footer(brdfgen::cli::kExitCodesHelp);
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     if (sub->get_footer().empty())

@@ -20,3 +20,6 @@ add_subdirectory(render)
 
 # Physical properties on the device: claims, term probe, integrals (adds to brdfgen_conformance).
 add_subdirectory(properties)
+
+# `recommend`: the cheapest variant within an error budget for a scene (adds to brdfgen_conformance).
+add_subdirectory(recommend)

@@ -40,6 +40,11 @@ add_test(NAME IntervalLanes1e6
          COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=IntervalLanesFull.*)
 set_tests_properties(IntervalLanes1e6 PROPERTIES LABELS full TIMEOUT 7200)
 
+# recommend's axes search on every example scene in fp32 and fp16 (test_recommend.cpp: minutes).
+add_test(NAME RecommendAxesExamples
+         COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=RecommendAxes.*)
+set_tests_properties(RecommendAxesExamples PROPERTIES LABELS full TIMEOUT 3600)
+
 # Opt-in: the suite over the whole key space (`check --full`), or a seeded sample of N keys,
 # as one CTest test labelled "full" (`cmake -DBRDFGEN_FULL_CHECK=ALL` or `=2000`, then
 # `ctest -L full`). It prints the rate and the projected full-space time (docs/compile-rate.md).
