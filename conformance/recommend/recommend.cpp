@@ -480,8 +480,8 @@ RecommendResult recommend(const RecommendRequest& req, backends::Backend& backen
                                 c->timing->relative, winner->timing->relative);
       else if (c->cost == winner->cost)
         c->reason = fmt::format(
-            "as cheap (static cost {:.0f}) but further from the ground truth: mean-rel {:.3g} "
-            "against the winner's {:.3g}{}",
+            "as cheap (static cost {:.0f}), ranked after it by the mean relative error on the draws ({:.4g} "
+            "against {:.4g}){}",
             c->cost, drawsMeanError(c->model), drawsMeanError(winner->model), device);
       else
         c->reason = fmt::format("costlier: static cost {:.0f} against the winner's {:.0f} (+{:.0f} %){}", c->cost,

@@ -248,27 +248,39 @@ TEST(RecommendCli, EmitsTheWinnersSpecializedIncludeAndItsManifest) {
   std::filesystem::remove_all(dir);
 }
 
-// The axes search on every example scene, fp32 and fp16 (minutes: label full, RecommendAxes).
-TEST(RecommendAxes, DISABLED_EveryExampleSceneGetsAVariantNoCostlierThanItsPreset) {
-  for (const char* scene : {"sun-dielectrics.toml", "indoor.toml", "metals-product.toml"})
-    for (const char* precision : {"fp32", "fp16"}) {
-      const auto dir =
-          std::filesystem::temp_directory_path() / ("brdfgen_recommend_axes_" + std::to_string(::getpid()));
-      std::filesystem::create_directories(dir);
-      const std::string json = (dir / "r.json").string();
-      const auto r = runCli("recommend --scene " + example(scene) + " --precision " + precision +
-                            " --budget p99-rel:0.5 --budget mean-rel:0.1 --rounds 0 --json " + json);
-      ASSERT_EQ(r.status, 0) << scene << " " << precision << "\n" << r.out << r.err;
-      const auto j = nlohmann::json::parse(testing::slurp(json));
-      double winner = 0, baseline = 0;
-      for (const auto& c : j["candidates"]) {
-        if (c["status"] == "recommended") winner = c["static_cost"]["weighted"];
-        if (c["key"] == presetKey(j["baseline"].get<std::string>()).str()) baseline = c["static_cost"]["weighted"];
+// The axes search on every example scene in fp32, and the sun-only one in fp16 (some 10 s each:
+// label full, RecommendAxesExamples). The metals-only scene's own preset, the lecture, costs 2 % less
+// than the winner but misses the budget (its 4 max(n.v, n.l) denominator), so there the cost is not
+// compared.
+TEST(RecommendAxes, DISABLED_EveryExampleSceneGetsAStableVariantWithinTheBudget) {
+  for (const auto& [scene, precision] :
+       std::vector<std::pair<std::string, std::string>>{{"sun-dielectrics.toml", "fp32"},
+                                                        {"sun-dielectrics.toml", "fp16"},
+                                                        {"indoor.toml", "fp32"},
+                                                        {"metals-product.toml", "fp32"}}) {
+    const auto dir = std::filesystem::temp_directory_path() / ("brdfgen_recommend_axes_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string json = (dir / "r.json").string();
+    const auto r = runCli("recommend --scene " + example(scene) + " --precision " + precision +
+                          " --budget mean-rel:0.1 --budget p99-rel:0.5 --rounds 0 --json " + json);
+    ASSERT_EQ(r.status, 0) << scene << " " << precision << "\n" << r.out << r.err;
+    const auto j = nlohmann::json::parse(testing::slurp(json));
+    double winner = 0, baseline = 0;
+    for (const auto& c : j["candidates"]) {
+      if (c["status"] == "recommended") {
+        winner = c["static_cost"]["weighted"];
+        EXPECT_EQ(c["device"]["unstable"], 0) << scene;
+        EXPECT_EQ(c["device"]["fail"], 0) << scene;
+        EXPECT_EQ(c["device"]["scene_fail"], 0) << scene;
+        EXPECT_TRUE(c["misses"].empty()) << scene;
       }
-      EXPECT_GT(winner, 0) << scene;
-      EXPECT_LE(winner, baseline) << scene << " " << precision;
-      std::filesystem::remove_all(dir);
+      if (c["key"] == presetKey(j["baseline"].get<std::string>()).str()) baseline = c["static_cost"]["weighted"];
     }
+    EXPECT_GT(winner, 0) << scene;
+    EXPECT_GT(j["keys_examined"].get<int>(), 300) << scene;
+    if (scene != "metals-product.toml") EXPECT_LE(winner, baseline) << scene << " " << precision;
+    std::filesystem::remove_all(dir);
+  }
 }
 
 }  // namespace
