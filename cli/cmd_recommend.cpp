@@ -133,7 +133,7 @@ void addRecommend(CLI::App& app, Runner& run) {
                   "the scene file (TOML, docs/scenes.md): its lights and materials are the domain");
   cmd->add_option("--preset", o->preset, "without a scene: the contract's whole domain, compared with this preset");
   cmd->add_option("--budget", o->budget,
-                  "METRIC:BOUND[:LOBE], repeatable, all must hold on every category: p99-rel, mean-rel, max-abs; "
+                  "METRIC:BOUND[:LOBE], repeatable, all must hold on the domain's draws: p99-rel, mean-rel, max-abs; "
                   "lobe total (default) or specular")
       ->required();
   cmd->add_option("--keep", o->keep,
