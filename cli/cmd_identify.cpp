@@ -17,7 +17,7 @@ namespace {
 
 struct IdentifyOptions {
   IncludeOptions include;
-  std::string lang = "glsl", precision = "fp32", device, json;
+  std::string lang = "glsl", precision = "fp32", device, json, inputs = "auto";
   uint64_t count = 4000, seed = 1;
 };
 
@@ -36,6 +36,9 @@ int runIdentify(const IdentifyOptions& o) {
   req.precision = sel.precision;
   req.selection.randomCount = o.count;
   req.selection.seed = o.seed;
+  req.inputs = o.inputs == "given"      ? conformance::F0Inputs::given
+               : o.inputs == "workflow" ? conformance::F0Inputs::workflow
+                                        : conformance::F0Inputs::automatic;
   auto backend = backends::openBackend("vulkan", o.device);
   if (sel.precision == Precision::fp16 && !backend->device().shaderFloat16)
     throw UserError(backend->device().name + " has no shaderFloat16: identify an fp16 include on another device");
@@ -51,6 +54,7 @@ int runIdentify(const IdentifyOptions& o) {
                          {"pass", s.admitted - s.warn},
                          {"warn", s.warn},
                          {"fail", s.fail},
+                         {"unbounded", s.unbounded},
                          {"fails_per_category", fails}});
     }
     const nlohmann::json j = {{"include", o.include.file},
@@ -63,6 +67,9 @@ int runIdentify(const IdentifyOptions& o) {
                               {"nearest_preset", r.nearestPreset},
                               {"differs_from_preset", r.differsFromPreset},
                               {"matched", r.matched()},
+                              {"inputs", r.workflowInputs ? "workflow" : "given"},
+                              {"inputs_chosen_automatically", !r.inputsNote.empty()},
+                              {"residue", r.residue},
                               {"ranking", ranking}};
     writeFileAtomically(o.json, j.dump(2) + "\n");
   }
@@ -83,6 +90,10 @@ void addIdentify(CLI::App& app, Runner& run) {
       ->check(wholeNumber(1, 10000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--json", o->json, "also write the ranking as JSON to FILE");
+  cmd->add_option("--inputs", o->inputs,
+                  "where f0 comes from: auto (default: workflow when the include's outputs do not depend on f0, "
+                  "measured on the device), given (f0 is an input), workflow (f0 = mix(0.04, albedo, metalness))")
+      ->check(CLI::IsMember({"auto", "given", "workflow"}));
   cmd->footer(
       "Exit status: 0 a key admits every in-contract vector; 1 no key does (the best is printed with its fail "
       "share); 2 bad input or error.");

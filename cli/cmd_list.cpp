@@ -40,13 +40,12 @@ void addList(CLI::App& app, Runner& run) {
         for (const auto& a : axes())
           j["axes"].push_back({{"name", a.name}, {"title", a.title}, {"values", axisValues(a.axis)}});
         j["valid_count"] = countValidKeys();
-        if (*keys)
-          for (const auto& k : allValidKeys()) j["keys"].push_back(k.str());
+        if (*keys) forEachValidKey([&](const VariantKey& k) { j["keys"].push_back(k.str()); });
         fmt::print("{}\n", j.dump(2));
         return 0;
       }
       if (*keys) {
-        for (const auto& k : allValidKeys()) fmt::print("{}\n", k.str());
+        forEachValidKey([](const VariantKey& k) { fmt::print("{}\n", k.str()); });
         return 0;
       }
       fmt::print("presets:\n");

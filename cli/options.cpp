@@ -97,22 +97,22 @@ std::vector<Language> VariantOptions::languageList() const { return languages(la
 std::vector<Precision> VariantOptions::precisionList() const { return precisionsOf(precisions, true); }
 
 std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t> seed, std::string& what) {
-  std::vector<VariantKey> all = allValidKeys();
   if (full) {
     what = "every valid key";
-    return all;
+    return allValidKeys();
   }
-  const size_t n = std::min(limit, all.size());
-  if (!seed) {
-    all.resize(n);
-    what = fmt::format("the first {} valid keys", n);
-    return all;
-  }
-  // Selection sampling (Knuth's algorithm S); the engine's sequence is fixed by the standard.
-  std::mt19937_64 rng(*seed);
+  const size_t total = countValidKeys(), n = std::min(limit, total);
   std::vector<VariantKey> out;
-  for (size_t i = 0; i < all.size() && out.size() < n; ++i)
-    if (rng() % (all.size() - i) < n - out.size()) out.push_back(std::move(all[i]));
+  if (!seed) {
+    for (size_t i = 0; i < n; ++i) out.push_back(validKeyAt(i));
+    what = fmt::format("the first {} valid keys", n);
+    return out;
+  }
+  // Selection sampling (Knuth's algorithm S) over the keys' indices; the engine's sequence is
+  // fixed by the standard.
+  std::mt19937_64 rng(*seed);
+  for (size_t i = 0; i < total && out.size() < n; ++i)
+    if (rng() % (total - i) < n - out.size()) out.push_back(validKeyAt(i));
   what = fmt::format("{} valid keys drawn with seed {}", n, *seed);
   return out;
 }

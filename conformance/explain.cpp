@@ -12,7 +12,9 @@
 namespace brdfgen::conformance {
 namespace {
 
-bool admits(const Judgement& j) { return j.verdict != Verdict::fail; }
+// A vector on which the neighbour's own model is NaN or inf, or its interval admits anything, is no
+// evidence for it: such a neighbour would otherwise "explain" every failure it cannot compute.
+bool admits(const Judgement& j) { return j.verdict != Verdict::fail && !j.unbounded && !j.modelNonFinite; }
 
 }  // namespace
 
@@ -31,20 +33,21 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
   e.neighbours = keys.size();
   std::vector<NeighbourScore> scores(keys.size());
   parallelFor(keys.size(), [&](size_t k) {
-    const TermPlan plan = planFor(keys[k].second);
+    // the check's own inputs: with --inputs workflow the include derives f0 itself
+    const JudgeSetup setup = judgeSetup(keys[k].second, format, /*equivalentSpellings=*/false, r.workflowInputs);
     NeighbourScore& s = scores[k];
     s.change = keys[k].first;
     std::map<std::string, uint64_t> per;
     for (const auto& f : r.failSamples) {
       ++s.failures;
-      if (admits(judge(plan, keys[k].second, format, f.input, f.device.data()))) {
+      if (admits(judge(setup, f.input, f.device.data()))) {
         ++s.failuresExplained;
         ++per[f.category];
       }
     }
     for (const auto& p : r.passSamples) {
       ++s.passing;
-      s.passingKept += admits(judge(plan, keys[k].second, format, p.input, p.device.data()));
+      s.passingKept += admits(judge(setup, p.input, p.device.data()));
     }
     s.explainedPerCategory.assign(per.begin(), per.end());
   });

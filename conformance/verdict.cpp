@@ -156,7 +156,8 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   j.ulpError = own.ulpError;
   j.resolution = own.resolution;
   auto spellingOf = [&](size_t a) {
-    return ref::Spelling{(*s.alternatives)[a].halfAngleFromL, (*s.alternatives)[a].hammonMix};
+    const Spelling& sp = (*s.alternatives)[a];
+    return ref::Spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
   };
   const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
   if (own.inside) {
@@ -240,12 +241,20 @@ std::vector<std::pair<const char*, std::array<T, 3>>> localsOf(const ref::Locals
   auto v = [](const ref::Vec3<T>& x) { return std::array<T, 3>{x.x, x.y, x.z}; };
   out.push_back({"h", v(L.h)});
   out.push_back({"NdotH", s(L.NdotH)});
-  out.push_back({"NdotL", s(L.NdotL)});
   out.push_back({"VdotH", s(L.VdotH)});
-  const std::pair<Slot, std::array<T, 3>> slots[] = {
-      {Slot::NdotV, s(L.NdotV)}, {Slot::r, s(L.r)},       {Slot::alpha, s(L.alpha)}, {Slot::a2, s(L.a2)},
-      {Slot::D, s(L.D)},         {Slot::f90, s(L.f90)},   {Slot::F, v(L.F)},         {Slot::G, s(L.G)},
-      {Slot::V, s(L.V)},         {Slot::spec, v(L.spec)}, {Slot::Fd, s(L.Fd)},       {Slot::diffuse, v(L.diffuse)}};
+  const std::pair<Slot, std::array<T, 3>> slots[] = {{Slot::NdotL, s(L.NdotL)},
+                                                     {Slot::NdotV, s(L.NdotV)},
+                                                     {Slot::r, s(L.r)},
+                                                     {Slot::alpha, s(L.alpha)},
+                                                     {Slot::a2, s(L.a2)},
+                                                     {Slot::D, s(L.D)},
+                                                     {Slot::f90, s(L.f90)},
+                                                     {Slot::F, v(L.F)},
+                                                     {Slot::G, s(L.G)},
+                                                     {Slot::V, s(L.V)},
+                                                     {Slot::spec, v(L.spec)},
+                                                     {Slot::Fd, s(L.Fd)},
+                                                     {Slot::diffuse, v(L.diffuse)}};
   for (const auto& [slot, value] : slots)
     if (plan.has(slot)) out.push_back({name(slot).data(), value});
   return out;
@@ -296,7 +305,7 @@ JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool eq
   s.workflowF0 = workflowF0;
   if (equivalentSpellings)
     for (auto& e : brdfgen::equivalentSpellings(resolvedKey))
-      s.alternatives.push_back({e.label, e.key, planFor(e.key), e.halfAngleFromL, e.hammonMix});
+      s.alternatives.push_back({e.label, e.key, planFor(e.key), e.halfAngleFromL, e.hammonMix, e.cosineMaxZero});
   return s;
 }
 

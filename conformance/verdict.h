@@ -51,6 +51,7 @@ struct Spelling {
   TermPlan plan;
   bool halfAngleFromL = false;
   bool hammonMix = false;
+  bool cosineMaxZero = false;
 };
 
 // Everything the judge needs besides the vector: the key, its plan, the format, whether f0

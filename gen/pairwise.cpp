@@ -77,25 +77,8 @@ KeySpace enumerateKeySpace() {
     for (size_t v = 0; v < list.size(); ++v) space.values[c].push_back(parsedValue(c, v));
   }
   if (std::find(space.sizes.begin(), space.sizes.end(), 0u) != space.sizes.end()) return space;
-  // Odometer over the axes, last axis fastest (as allValidKeys), updating only the axes that change.
-  VariantKey key;
-  ValueCode code{};
-  for (size_t c = 0; c < kAxisCount; ++c) key[axes()[c].axis] = space.values[c][0];
-  for (;;) {
-    if (!invalidReason(key)) space.valid.push_back(code);
-    size_t c = kAxisCount;
-    for (;;) {
-      if (c == 0) return space;
-      --c;
-      const Axis axis = axes()[c].axis;
-      if (++code[c] < space.sizes[c]) {
-        key[axis] = space.values[c][code[c]];
-        break;
-      }
-      code[c] = 0;
-      key[axis] = space.values[c][0];
-    }
-  }
+  forEachValidCode([&](const ValueIndices& code) { space.valid.push_back(code); });
+  return space;
 }
 
 void appendUnique(std::vector<VariantKey>& keys, const VariantKey& k) {

@@ -30,6 +30,8 @@ struct Spelling {
   // Hammon's denominator n.l (n.v (1 - a) + a) + n.v (n.l (1 - a) + a) written as
   // mix(2 n.v n.l, n.v + n.l, a), as Filament does (g=smith-correlated-fast only).
   bool hammonMix = false;
+  // n.h as max(n.h, 0), not clamped from above (model/equivalence.cpp, cosineMaxZero).
+  bool cosineMaxZero = false;
 };
 
 // Every local of brdf_direct.tmpl, as the shader computes them (unset slots stay zero).
@@ -78,8 +80,7 @@ struct Terms {
     n = in.n, v = in.v, l = in.l, albedo = in.albedo, f0 = in.f0;
     roughness = in.roughness, metalness = in.metalness;
     h = normalize(v + l);
-    NdotH = saturate(dot(n, h));
-    NdotL = saturate(dot(n, l));
+    NdotH = spelling.cosineMaxZero ? max(dot(n, h), real(0.0)) : saturate(dot(n, h));
     VdotH = saturate(dot(spelling.halfAngleFromL ? l : v, h));
     for (const TermRow* termRow : plan.rows) {
       if (!termRow) continue;

@@ -22,15 +22,24 @@ const std::vector<Equivalence>& equivalences() {
        "n.l (n.v (1 - a) + a) + n.v (n.l (1 - a) + a) = mix(2 n.v n.l, n.v + n.l, a): Filament writes "
        "0.5 / mix(2 NoL NoV, NoL + NoV, a)",
        Axis::g, "smith-correlated-fast", "", std::nullopt, std::nullopt, ""},
+      {K::cosineMaxZero, "max(n.h, 0) for saturate(n.h)",
+       "n.h <= 1 for unit n and h, so saturate(n.h) = max(n.h, 0): LearnOpenGL clamps n.h from below only, and where "
+       "the rounded dot exceeds 1 GGX's peak moves (at r = 0.01 by 50 %)",
+       std::nullopt, "", "", std::nullopt, std::nullopt, ""},
   };
   return list;
 }
 
 std::vector<Spelled> equivalentSpellings(const VariantKey& key) {
   std::vector<const Equivalence*> apply;
+  const Equivalence* folded = nullptr;  // cosineMaxZero: in every spelling, and alone
   for (const auto& e : equivalences()) {
     if (e.unlessAxis && key.is(*e.unlessAxis, e.unlessValue)) continue;
     if (e.axis && !key.is(*e.axis, e.from)) continue;
+    if (e.kind == Equivalence::Kind::cosineMaxZero) {
+      folded = &e;
+      continue;
+    }
     apply.push_back(&e);
   }
   std::vector<Spelled> out;
@@ -44,10 +53,18 @@ std::vector<Spelled> equivalentSpellings(const VariantKey& key) {
         case Equivalence::Kind::halfAngle: s.halfAngleFromL = true; break;
         case Equivalence::Kind::hammonMix: s.hammonMix = true; break;
         case Equivalence::Kind::axisSwap: s.key[*e.axis] = AxisValue{std::string(e.to), e.toParam}; break;
+        case Equivalence::Kind::cosineMaxZero: break;
       }
     }
     if (invalidReason(s.key)) continue;
     out.push_back(std::move(s));
+  }
+  if (folded) {
+    for (Spelled& s : out) {
+      s.label += " + " + std::string(folded->name);
+      s.cosineMaxZero = true;
+    }
+    out.push_back(Spelled{std::string(folded->name), key, false, false, true});
   }
   return out;
 }

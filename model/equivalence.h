@@ -17,7 +17,9 @@ struct Equivalence {
   // axisSwap: a key whose `axis` is `from` may be written as `to` (with `toParam`).
   // halfAngle: v.h written as l.h. hammonMix: Hammon's denominator written as
   // mix(2 n.v n.l, n.v + n.l, alpha) (only where `axis` is `from`).
-  enum class Kind { axisSwap, halfAngle, hammonMix };
+  // cosineMaxZero: saturate(n.h) written as max(n.h, 0); folded into every spelling rather
+  // than combined (its interval contains saturate's, so the hull is its own).
+  enum class Kind { axisSwap, halfAngle, hammonMix, cosineMaxZero };
   Kind kind;
   std::string_view name;  // as printed when a vector needed it
   std::string_view why;   // why the two are equal in exact arithmetic
@@ -37,6 +39,7 @@ struct Spelled {
   VariantKey key;
   bool halfAngleFromL = false;
   bool hammonMix = false;
+  bool cosineMaxZero = false;
 };
 // Every combination of the equivalences that apply to `key`, except the key itself, in a
 // fixed order. `key` must be valid and resolved; so is every returned key.

@@ -1,13 +1,14 @@
 #include "model/terms.h"
 
 #include <array>
+#include <cctype>
 #include <stdexcept>
 
 namespace brdfgen {
 
 std::string_view name(Slot s) {
-  static constexpr std::array<std::string_view, kSlotCount> names = {"NdotV", "r", "alpha", "a2",   "D",  "f90",
-                                                                     "F",     "G", "V",     "spec", "Fd", "diffuse"};
+  static constexpr std::array<std::string_view, kSlotCount> names = {
+      "NdotL", "NdotV", "r", "alpha", "a2", "D", "f90", "F", "G", "V", "spec", "Fd", "diffuse"};
   return names[static_cast<size_t>(s)];
 }
 
@@ -31,6 +32,20 @@ const std::vector<TermRow>& termRows() {
   return rows;
 }
 
+namespace {
+// Whether a terms.def expression names `local` as a whole identifier.
+bool readsLocal(std::string_view expression, std::string_view local) {
+  auto identifierChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t at = expression.find(local); at != std::string_view::npos; at = expression.find(local, at + 1)) {
+    const size_t end = at + local.size();
+    if ((at == 0 || !identifierChar(expression[at - 1])) &&
+        (end == expression.size() || !identifierChar(expression[end])))
+      return true;
+  }
+  return false;
+}
+}  // namespace
+
 TermPlan planFor(const VariantKey& key) {
   if (!isResolved(key)) throw std::logic_error("planFor needs a resolved key (resolvedFor): " + key.str());
   TermPlan plan;
@@ -41,8 +56,9 @@ TermPlan planFor(const VariantKey& key) {
       if (row.conditional && key[row.whenAxis].value != row.whenValue) continue;
       plan.rows[static_cast<size_t>(row.slot)] = &row;
     }
-  // The denominator decides how G enters: folded into a visibility term V, or as G.
-  const bool visibility = key.is(Axis::denom, "visibility");
+  // The specular assembly decides how G enters: folded into a visibility term V (its expression
+  // reads V), or as G. Read from the row itself, so a new V-form denominator needs no list here.
+  const bool visibility = readsLocal(plan[Slot::spec]->expression, "V");
   plan.rows[static_cast<size_t>(visibility ? Slot::G : Slot::V)] = nullptr;
   return plan;
 }

@@ -8,8 +8,8 @@
 namespace brdfgen {
 
 // The locals of brdf_direct that axis values compute, in evaluation order.
-enum class Slot { NdotV, r, alpha, a2, D, f90, F, G, V, spec, Fd, diffuse };
-constexpr size_t kSlotCount = 12;
+enum class Slot { NdotL, NdotV, r, alpha, a2, D, f90, F, G, V, spec, Fd, diffuse };
+constexpr size_t kSlotCount = 13;
 std::string_view name(Slot);
 
 struct TermRow {

@@ -4,6 +4,7 @@
 // after a colon ("clamp=perceptual:0.045").
 #pragma once
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,11 +14,26 @@
 
 namespace brdfgen {
 
-// dclamp and vclamp (issue 11) come last and may be left out of a key: an absent one is
-// `none`, and str() prints them only when they are not none, so every key written before
-// they existed parses and prints as it did.
-enum class Axis { ndf, remap, clamp, g, denom, ndotv, fresnel, f90, diffuse, split, dclamp, vclamp };
-constexpr size_t kAxisCount = 12;
+// dclamp, vclamp, multiscatter and ndotl come last and may be left out of a key: an absent one
+// takes its default (none; ndotl: saturate), and str() prints them only when they are not at it,
+// so every key written before they existed parses and prints as it did.
+enum class Axis {
+  ndf,
+  remap,
+  clamp,
+  g,
+  denom,
+  ndotv,
+  fresnel,
+  f90,
+  diffuse,
+  split,
+  dclamp,
+  vclamp,
+  multiscatter,
+  ndotl
+};
+constexpr size_t kAxisCount = 14;
 
 struct AxisInfo {
   Axis axis;
@@ -80,10 +96,24 @@ std::optional<std::string> invalidReason(const VariantKey& key);
 // Throws UserError with the reason when the key is invalid.
 void requireValid(const VariantKey& key);
 
-// Every valid key, with parameterized values at their default parameter. Keys come in a
-// deterministic order (odometer over the axes in table order).
-std::vector<VariantKey> allValidKeys();
+// Every valid key, with parameterized values at their default parameter, in a deterministic
+// order (odometer over the axes in table order, last axis fastest). The space has millions of
+// keys: visit them (forEachValidKey) or index them (validKeyAt) rather than hold them all;
+// allValidKeys() holds them all (about 0.6 kB a key).
+void forEachValidKey(const std::function<void(const VariantKey&)>& visit);
+// The same order as value indices (axes() order; each index into axisValues), with no key built.
+using ValueIndices = std::array<uint8_t, kAxisCount>;
+void forEachValidCode(const std::function<void(const ValueIndices&)>& visit);
+VariantKey validKeyAt(size_t index);  // the index-th key of that order; throws std::out_of_range past it
 size_t countValidKeys();
+// A digest of the key space's definition (axes, values, default numbers, each group's valid
+// tuples): equal for two builds exactly when they enumerate the same keys in the same order.
+uint64_t keySpaceDigest();
+std::vector<VariantKey> allValidKeys();
+// Every combination of every axis value judged by invalidReason (slow: ~10^8 combinations)
+// against the grouped enumeration: nullopt when they are the same set, else the first key on
+// which they differ (VariantKey.GroupsAreIndependent).
+std::optional<std::string> groupedEnumerationMismatch();
 
 // The key with one axis set to another value, with that value's default number if it takes
 // one (the other axes keep theirs); nullopt when that key is invalid or the value needs a

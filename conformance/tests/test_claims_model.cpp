@@ -33,14 +33,15 @@ ref::Inputs<double> unitInputs(const vectors::BrdfInput& in) {
 }
 
 TEST(ClaimsAgainstTheModel, EveryClaimedReciprocityAndNonNegativityHoldsAcrossTheKeySpace) {
-  const auto keys = allValidKeys();
+  const size_t count = countValidKeys();
   const auto& random = vectors::findCategory("random");
-  constexpr size_t kStride = 97;  // ~1350 keys, every axis value many times over
+  const size_t kStride = count / 1350 | 1;  // ~1350 keys, every axis value many times over
   size_t reciprocal = 0, notReciprocal = 0, checkedKeys = 0;
-  for (size_t k = 0; k < keys.size(); k += kStride) {
-    const VariantKey key = resolvedFor(keys[k], Precision::fp32);
+  for (size_t k = 0; k < count; k += kStride) {
+    const VariantKey at = validKeyAt(k);
+    const VariantKey key = resolvedFor(at, Precision::fp32);
     const TermPlan plan = planFor(key);
-    const auto claims = conformance::claimsOf(keys[k]);
+    const auto claims = conformance::claimsOf(at);
     ++checkedKeys;
     double asymmetry = 0;
     for (uint64_t i = 0; i < 64; ++i) {

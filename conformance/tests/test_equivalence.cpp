@@ -78,7 +78,12 @@ TEST(Equivalences, EverySpellingComputesTheSameFunctionOnTheDomain) {
       const VariantKey key = resolvedFor(presetKey(preset), p);
       const TermPlan plan = planFor(key);
       for (const Spelled& s : equivalentSpellings(key)) {
-        exercised.insert(s.label);
+        // every equivalence the label combines ("l.h for v.h + max(n.h, 0) for saturate(n.h)")
+        for (size_t at = 0; at <= s.label.size();) {
+          const size_t end = std::min(s.label.find(" + ", at), s.label.size());
+          exercised.insert(s.label.substr(at, end - at));
+          at = end + 3;
+        }
         const TermPlan alt = planFor(s.key);
         double worst = 0;
         for (uint64_t i = 0; i < 3000; ++i) {
@@ -95,7 +100,7 @@ TEST(Equivalences, EverySpellingComputesTheSameFunctionOnTheDomain) {
           // unit to double precision: the claim is about exact arithmetic on unit vectors
           x.n = normalize(x.n), x.v = normalize(x.v), x.l = normalize(x.l);
           const auto a = ref::brdf_direct(plan, key, x);
-          const auto b = ref::brdf_direct(alt, s.key, x, ref::Spelling{s.halfAngleFromL, s.hammonMix});
+          const auto b = ref::brdf_direct(alt, s.key, x, ref::Spelling{s.halfAngleFromL, s.hammonMix, s.cosineMaxZero});
           for (double d : {std::fabs(a.x - b.x) / std::fmax(1e-300, std::fabs(a.x)),
                            std::fabs(a.z - b.z) / std::fmax(1e-300, std::fabs(a.z))})
             if (std::isfinite(d)) worst = std::fmax(worst, d);
@@ -110,6 +115,7 @@ TEST(Equivalences, EverySpellingComputesTheSameFunctionOnTheDomain) {
   EXPECT_TRUE(exercised.count("l.h for v.h"));
   EXPECT_TRUE(exercised.count("denom=clamped:0 (G form)"));
   EXPECT_TRUE(exercised.count("Hammon's sum as mix()"));
+  EXPECT_TRUE(exercised.count("max(n.h, 0) for saturate(n.h)"));
 }
 
 // A spelling that is not the same function must not be declared: clamp=lecture clamps a2,

@@ -137,8 +137,7 @@ TEST(Junit, SyntheticReportValidatesAndCountsMatch) {
 }
 
 TEST(Junit, SweepAndCompileHaveACasePerKeyWithTheirFailures) {
-  const auto keys = allValidKeys();
-  ASSERT_GE(keys.size(), 3u);
+  const std::vector<VariantKey> keys = {validKeyAt(0), validKeyAt(1), validKeyAt(2)};
   conformance::SweepRequest req;
   req.keys = {keys[0], keys[1], keys[2]};
   req.targets = {{Language::glsl, Precision::fp32}, {Language::hlsl, Precision::fp32}};

@@ -30,16 +30,16 @@ std::array<size_t, kAxisCount> indicesOf(const VariantKey& k) {
 
 // Flags in a table over (axis, value) x (axis, value), then the distinct pairs as a set
 // (a std::set per key and pair is too slow for 100 000+ keys).
-std::set<Pair> pairsOf(const std::vector<VariantKey>& keys) {
+// `each` visits the keys' value indices.
+std::set<Pair> pairsOfIndices(const std::function<void(const std::function<void(const ValueIndices&)>&)>& each) {
   std::array<size_t, kAxisCount + 1> offset{};
   for (size_t c = 0; c < kAxisCount; ++c) offset[c + 1] = offset[c] + axisValues(axes()[c].axis).size();
   const size_t values = offset[kAxisCount];
   std::vector<uint8_t> seen(values * values, 0);
-  for (const auto& k : keys) {
-    const auto idx = indicesOf(k);
+  each([&](const ValueIndices& idx) {
     for (size_t i = 0; i < kAxisCount; ++i)
       for (size_t j = i + 1; j < kAxisCount; ++j) seen[(offset[i] + idx[i]) * values + offset[j] + idx[j]] = 1;
-  }
+  });
   std::set<Pair> out;
   for (size_t i = 0; i < kAxisCount; ++i)
     for (size_t j = i + 1; j < kAxisCount; ++j)
@@ -47,6 +47,17 @@ std::set<Pair> pairsOf(const std::vector<VariantKey>& keys) {
         for (size_t b = 0; b < offset[j + 1] - offset[j]; ++b)
           if (seen[(offset[i] + a) * values + offset[j] + b]) out.insert({{i, a}, {j, b}});
   return out;
+}
+
+std::set<Pair> pairsOf(const std::vector<VariantKey>& keys) {
+  return pairsOfIndices([&](const std::function<void(const ValueIndices&)>& visit) {
+    for (const auto& k : keys) {
+      const auto idx = indicesOf(k);
+      ValueIndices code{};
+      for (size_t c = 0; c < kAxisCount; ++c) code[c] = static_cast<uint8_t>(idx[c]);
+      visit(code);
+    }
+  });
 }
 
 std::string describe(const Pair& p) {
@@ -64,16 +75,16 @@ double secondsOf(const std::function<void()>& f) {
 TEST(Pairwise, CoversEveryAllowedPairOfTheTable) {
   PairwiseSet set;
   const double seconds = secondsOf([&] { set = pairwiseKeys(); });
-  const auto valid = allValidKeys();
-  const std::set<Pair> allowed = pairsOf(valid), covered = pairsOf(set.keys);
+  const std::set<Pair> allowed = pairsOfIndices(forEachValidCode), covered = pairsOf(set.keys);
+  const size_t validKeys = countValidKeys();
   for (const Pair& p : allowed) EXPECT_TRUE(covered.count(p)) << "not covered: " << describe(p);
   EXPECT_EQ(set.allowedPairs, allowed.size());
-  EXPECT_EQ(set.validKeys, valid.size());
+  EXPECT_EQ(set.validKeys, validKeys);
   std::printf("pairwise: %zu keys cover %zu allowed pairs of %zu valid keys (%.3f s)\n", set.keys.size(),
-              allowed.size(), valid.size(), seconds);
+              allowed.size(), validKeys, seconds);
   RecordProperty("pairwise_keys", static_cast<int>(set.keys.size()));
   RecordProperty("allowed_pairs", static_cast<int>(allowed.size()));
-  RecordProperty("valid_keys", static_cast<int>(valid.size()));
+  RecordProperty("valid_keys", static_cast<int>(validKeys));
   RecordProperty("seconds", std::to_string(seconds));
   // Generous for a shared 2-core machine; it takes a fraction of that.
   EXPECT_LT(seconds, 5.0);
@@ -101,10 +112,13 @@ TEST(Pairwise, ValueCoveringKeysHaveEveryUsableValue) {
   ASSERT_FALSE(keys.empty());
   EXPECT_EQ(keys.front(), base);
   std::set<std::pair<size_t, size_t>> usable, seen;
-  for (const auto& k : allValidKeys()) {
-    const auto idx = indicesOf(k);
-    for (size_t c = 0; c < kAxisCount; ++c) usable.insert({c, idx[c]});
-  }
+  std::array<std::array<bool, 256>, kAxisCount> used{};
+  forEachValidCode([&](const ValueIndices& idx) {
+    for (size_t c = 0; c < kAxisCount; ++c) used[c][idx[c]] = true;
+  });
+  for (size_t c = 0; c < kAxisCount; ++c)
+    for (size_t v = 0; v < 256; ++v)
+      if (used[c][v]) usable.insert({c, v});
   for (const auto& k : keys) {
     EXPECT_EQ(invalidReason(k), std::nullopt) << k.str();
     const auto idx = indicesOf(k);

@@ -38,8 +38,8 @@ TEST(ShardSpec, ParsesIOverNAndRefusesEverythingElse) {
 }
 
 TEST(ShardSpec, TheShardsOfAListAreDisjointAndTogetherTheList) {
-  std::vector<VariantKey> keys = allValidKeys();
-  keys.resize(23);
+  std::vector<VariantKey> keys;
+  for (size_t i = 0; i < 23; ++i) keys.push_back(validKeyAt(i));
   std::vector<std::string> seen;
   for (size_t i = 0; i < 4; ++i)
     for (const auto& k : cli::shardKeys(keys, {i, 4})) seen.push_back(k.str());

@@ -57,20 +57,32 @@ std::map<std::string, std::string> lectureItems() {
 }
 
 // One valid key per axis value: the lecture with that value, with its partner where a
-// validity predicate asks for one. g values come twice, with a G-form and a V-form denom.
+// validity predicate asks for one. g values come twice, with a G-form and a V-form denom (a g
+// value with no G row, once).
 std::vector<VariantKey> valueKeys() {
+  // The other axes' values a predicate asks for (docs/variants.md, "Validity predicates").
+  const std::map<std::string, std::map<std::string, std::string>> companions = {
+      {"diffuse=none", {{"split", "none"}}},
+      {"split=none", {{"diffuse", "none"}}},
+      {"ndf=ggx-urp", {{"g", "urp"}, {"denom", "visibility"}}},
+      {"remap=squared-eps", {{"clamp", "none"}}},
+      {"g=urp", {{"denom", "visibility"}}},
+      {"denom=urp-mobile", {{"g", "urp"}}},
+      {"ndotl=saturate-eps", {{"ndotv", "abs-eps"}}},
+      {"multiscatter=analytic", {{"g", "smith-correlated"}, {"denom", "visibility"}}},
+  };
   std::vector<VariantKey> out;
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
       auto items = lectureItems();
       items[std::string(a.name)] = v;
-      if (a.axis == Axis::diffuse && v == "none") items["split"] = "none";
-      if (a.axis == Axis::split && v == "none") items["diffuse"] = "none";
+      if (auto c = companions.find(std::string(a.name) + "=" + v); c != companions.end())
+        for (const auto& [axis, value] : c->second) items[axis] = value;
       if (a.axis == Axis::vclamp && v != "none") items["denom"] = "visibility";  // V exists only there
       VariantKey key = keyFrom(items);
       EXPECT_FALSE(invalidReason(key).has_value()) << key.str() << ": " << invalidReason(key).value_or("");
       out.push_back(key);
-      if (a.axis == Axis::g) {
+      if (a.axis == Axis::g && items["denom"] != "visibility") {
         items["denom"] = "visibility";
         out.push_back(keyFrom(items));
       }
@@ -81,20 +93,22 @@ std::vector<VariantKey> valueKeys() {
 TEST(TermsCoverage, EveryAxisValueOfTheCatalogueIsInTheTable) {
   // docs/variants.md is the catalogue; the table must offer exactly these values, in order.
   const std::map<Axis, std::vector<std::string>> expected = {
-      {Axis::ndf, {"ggx", "ggx-lagrange", "beckmann", "blinn-phong"}},
-      {Axis::remap, {"linear", "squared"}},
+      {Axis::ndf, {"ggx", "ggx-lagrange", "beckmann", "blinn-phong", "ggx-urp"}},
+      {Axis::remap, {"linear", "squared", "squared-eps"}},
       {Axis::clamp, {"none", "lecture", "perceptual", "auto"}},
       {Axis::g,
        {"schlick-ggx-direct", "schlick-ggx-ibl", "smith-separable", "smith-correlated", "smith-correlated-fast",
-        "kelemen", "implicit"}},
-      {Axis::denom, {"max-ndotv-ndotl", "clamped", "visibility"}},
+        "kelemen", "implicit", "urp"}},
+      {Axis::denom, {"max-ndotv-ndotl", "clamped", "visibility", "add-eps", "urp-mobile"}},
       {Axis::ndotv, {"saturate", "clamp-min", "abs-eps", "saturate-eps"}},
-      {Axis::fresnel, {"schlick", "schlick-sg", "dielectric-exact"}},
-      {Axis::f90, {"one", "from-f0"}},
-      {Axis::diffuse, {"lambert", "lambert-lecture", "burley", "oren-nayar", "none"}},
-      {Axis::split, {"lecture", "gltf", "metalness", "none"}},
+      {Axis::fresnel, {"schlick", "schlick-sg", "dielectric-exact", "constant"}},
+      {Axis::f90, {"one", "from-f0", "from-f0-metallic"}},
+      {Axis::diffuse, {"lambert", "lambert-lecture", "burley", "burley-alpha", "oren-nayar", "none"}},
+      {Axis::split, {"lecture", "gltf", "metalness", "reflectivity", "none"}},
       {Axis::dclamp, {"none", "eps", "max"}},
       {Axis::vclamp, {"none", "eps", "max"}},
+      {Axis::multiscatter, {"none", "analytic"}},
+      {Axis::ndotl, {"saturate", "saturate-eps"}},
   };
   for (const auto& a : axes()) EXPECT_EQ(axisValues(a.axis), expected.at(a.axis)) << a.name;
 }
@@ -102,11 +116,16 @@ TEST(TermsCoverage, EveryAxisValueOfTheCatalogueIsInTheTable) {
 TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
   // The slots each axis is responsible for (none for the values that compute nothing).
   const std::map<Axis, std::set<Slot>> owns = {
-      {Axis::ndotv, {Slot::NdotV}},   {Axis::clamp, {Slot::r, Slot::a2}}, {Axis::remap, {Slot::alpha}},
-      {Axis::ndf, {Slot::D}},         {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
-      {Axis::g, {Slot::G, Slot::V}},  {Axis::denom, {Slot::spec}},        {Axis::diffuse, {Slot::Fd}},
-      {Axis::split, {Slot::diffuse}}, {Axis::dclamp, {Slot::D}},          {Axis::vclamp, {Slot::V}},
+      {Axis::ndotv, {Slot::NdotV}},       {Axis::clamp, {Slot::r, Slot::a2}},
+      {Axis::remap, {Slot::alpha}},       {Axis::ndf, {Slot::D}},
+      {Axis::f90, {Slot::f90}},           {Axis::fresnel, {Slot::F}},
+      {Axis::g, {Slot::G, Slot::V}},      {Axis::denom, {Slot::spec}},
+      {Axis::diffuse, {Slot::Fd}},        {Axis::split, {Slot::diffuse}},
+      {Axis::dclamp, {Slot::D}},          {Axis::vclamp, {Slot::V}},
+      {Axis::multiscatter, {Slot::spec}}, {Axis::ndotl, {Slot::NdotL}},
   };
+  // g=urp is a fit of V with no G form (its keys are V-form only: VariantKeyValidity).
+  const std::set<std::string> vOnly = {"urp"};
   for (const auto& a : axes())
     for (const std::string& v : axisValues(a.axis)) {
       std::set<Slot> slots;
@@ -126,9 +145,11 @@ TEST(TermsCoverage, EveryAxisValueHasARowAndComputesItsSlots) {
         }
       }
       EXPECT_GE(rows, 1u) << a.name << "=" << v;
-      if (v == "none" &&
-          (a.axis == Axis::diffuse || a.axis == Axis::split || a.axis == Axis::dclamp || a.axis == Axis::vclamp))
+      if (v == "none" && (a.axis == Axis::diffuse || a.axis == Axis::split || a.axis == Axis::dclamp ||
+                          a.axis == Axis::vclamp || a.axis == Axis::multiscatter))
         EXPECT_TRUE(slots.empty()) << a.name << "=none computes nothing";
+      else if (a.axis == Axis::g && vOnly.count(v))
+        EXPECT_EQ(slots, std::set<Slot>{Slot::V}) << a.name << "=" << v;
       else
         EXPECT_EQ(slots, owns.at(a.axis)) << a.name << "=" << v;
     }
@@ -165,7 +186,7 @@ TEST(TermsCoverage, EveryValidClampKeyPlansItsClampRow) {
         const VariantKey k = keyFrom(items);
         if (invalidReason(k)) continue;
         const TermPlan plan = planFor(k);
-        const TermRow* row = plan[denom == "visibility" ? Slot::V : Slot::G];
+        const TermRow* row = plan[denom == "visibility" || denom == "urp-mobile" ? Slot::V : Slot::G];
         ASSERT_NE(row, nullptr) << k.str();
         EXPECT_EQ(row->axis, vc == "none" ? Axis::g : Axis::vclamp) << k.str();
         if (vc != "none") {
@@ -173,17 +194,29 @@ TEST(TermsCoverage, EveryValidClampKeyPlansItsClampRow) {
         }
         ++checked;
       }
-  // 11 (ndf, dclamp) and 33 (g, denom, vclamp) valid combinations (docs/variants.md, Count)
-  EXPECT_EQ(checked, 11u + 33u);
+  // 11 (ndf, dclamp) with the lecture's g (ggx-urp needs g=urp) and 42 (g, denom, vclamp) with
+  // multiscatter=none: 7 x 3 G-form, 1 + 6 x 3 under visibility, g=urp's 2 (docs/variants.md, Count)
+  EXPECT_EQ(checked, 11u + 42u);
 }
 
+// Every g value has a V row; one without a G row (a fit of V alone) is valid with no denominator
+// that reads G, so planFor never plans a G it lacks.
 TEST(TermsCoverage, EveryGRowHasAVSibling) {
   std::map<std::string, std::set<Slot>> byValue;
   for (const TermRow& row : termRows())
     if (row.axis == Axis::g) byValue[std::string(row.value)].insert(row.slot);
   for (const auto& [value, slots] : byValue) {
-    EXPECT_TRUE(slots.count(Slot::G)) << "g=" << value << " has no G row";
     EXPECT_TRUE(slots.count(Slot::V)) << "g=" << value << " has no V row";
+    if (slots.count(Slot::G)) continue;
+    for (const std::string& denom : axisValues(Axis::denom)) {
+      auto items = lectureItems();
+      items["g"] = value;
+      items["denom"] = denom;
+      const VariantKey k = keyFrom(items);
+      if (invalidReason(k)) continue;
+      EXPECT_EQ(planFor(k)[Slot::G], nullptr) << k.str();
+      EXPECT_NE(planFor(k)[Slot::V], nullptr) << k.str();
+    }
   }
   for (const std::string& v : axisValues(Axis::g)) EXPECT_TRUE(byValue.count(v)) << v;
 }
@@ -229,14 +262,14 @@ TEST(TermsCoverage, EveryTermTemplateIsUsedByAValidKey) {
   // Which templates the valid keys reach: a row's template is reached when some valid key
   // has the row's value and planFor keeps the row's slot (G or V, by the denominator).
   std::set<std::string> used;
-  for (const VariantKey& key : allValidKeys()) {
+  forEachValidKey([&](const VariantKey& key) {
     // Which rows a key plans does not depend on clamp=auto's number: give it any.
     VariantKey k = key;
     if (!isResolved(k)) k[Axis::clamp].param = 0.5;
     const TermPlan plan = planFor(k);
     for (const TermRow* row : plan.rows)
       if (row && !row->templateName.empty()) used.insert(templatePath(*row));
-  }
+  });
   const std::set<std::string> families = termFamilies();
   size_t termTemplates = 0;
   for (std::string_view name : templateNames()) {
@@ -306,6 +339,7 @@ ref::Inputs<double> inputs(double thetaV, double thetaL, double phi, double roug
 // D F G / max(4 n.v n.l, 0) n.l wherever n.v, n.l > 0.
 TEST(TermsReference, EveryVRowIsItsGRowOverFourNdotVNdotL) {
   for (const std::string& g : axisValues(Axis::g)) {
+    if (g == "urp") continue;  // a fit of V with no G form (TermsCoverage.EveryGRowHasAVSibling)
     auto items = lectureItems();
     items["g"] = g;
     items["diffuse"] = "none";
@@ -351,6 +385,10 @@ TEST(TermsReference, EveryNdfIsNormalized) {
     EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_Beckmann(c, a2); }), 1.0, 1e-3)
         << alpha;
     EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_BlinnPhong(c, a2); }), 1.0, 1e-3)
+        << alpha;
+    // URP's D is pi D_GGX (Unity's light units) with d offset by 1e-5: pi to within the offset's
+    // 2e-5 / a2 relative change at the peak (5e-4 at alpha = 0.2).
+    EXPECT_NEAR(integrate([&](double c, double) { return ref::Terms<double>{}.D_GGXURP(c, a2); }) / M_PI, 1.0, 1e-3)
         << alpha;
     // The Lagrange form is GGX itself.
     for (double c : {0.1, 0.5, 0.9, 0.999})

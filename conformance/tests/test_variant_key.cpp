@@ -68,11 +68,11 @@ TEST(VariantKey, PresetsHaveTheirSources) {
 }
 
 TEST(VariantKey, ASampleOfAllValidKeysRoundTrips) {
-  const auto keys = allValidKeys();
-  ASSERT_FALSE(keys.empty());
+  const size_t count = countValidKeys();
+  ASSERT_GT(count, 0u);
   size_t checked = 0;
-  for (size_t i = 0; i < keys.size(); i += 977) {
-    const VariantKey& k = keys[i];
+  for (size_t i = 0; i < count; i += count / 1000 | 1) {
+    const VariantKey k = validKeyAt(i);
     const VariantKey back = VariantKey::parse(k.str());
     EXPECT_EQ(back, k) << k.str();
     EXPECT_EQ(back.str(), k.str());
@@ -80,13 +80,38 @@ TEST(VariantKey, ASampleOfAllValidKeysRoundTrips) {
   }
   EXPECT_GT(checked, 100u);
   // The last key too (the odometer's end).
-  EXPECT_EQ(VariantKey::parse(keys.back().str()), keys.back());
+  EXPECT_EQ(VariantKey::parse(validKeyAt(count - 1).str()), validKeyAt(count - 1));
 }
 
 TEST(VariantKey, CountIsWellOverOneHundredThousand) {
   const size_t n = countValidKeys();
   EXPECT_GT(n, 100000u);
-  EXPECT_EQ(n, allValidKeys().size());
+  size_t visited = 0;
+  forEachValidKey([&](const VariantKey&) { ++visited; });
+  EXPECT_EQ(n, visited);
+}
+
+// The key space is enumerated as the product of its groups' valid tuples (model/variant_key.cpp):
+// that is the valid set only while no validity predicate couples two groups. Every combination of
+// every axis value is judged here by invalidReason itself.
+TEST(VariantKey, GroupsAreIndependent) {
+  const auto mismatch = groupedEnumerationMismatch();
+  EXPECT_FALSE(mismatch.has_value()) << *mismatch;
+}
+
+// validKeyAt is the enumeration's order: sampled indices give the keys the visit meets there.
+TEST(VariantKey, KeyAtIndexIsTheVisitsKey) {
+  const size_t count = countValidKeys(), stride = count / 97 | 1;
+  size_t i = 0, checked = 0;
+  forEachValidKey([&](const VariantKey& k) {
+    if (i % stride == 0 || i + 1 == count) {
+      EXPECT_EQ(validKeyAt(i), k) << i;
+      ++checked;
+    }
+    ++i;
+  });
+  EXPECT_GE(checked, 97u);
+  EXPECT_THROW(validKeyAt(count), std::out_of_range);
 }
 
 // The count derived from the axes and the validity predicates (docs/variants.md, "Count"):
@@ -96,10 +121,25 @@ TEST(VariantKey, CountIsWellOverOneHundredThousand) {
 // (fresnel, f90): 3 x 2 - 1 (dielectric-exact needs f90=one); (diffuse, split): 4 x 3 + 1 (none with
 // none). Before issue 11: 4 x 2 x 4 x 21 x 3 x 5 x 13 = 131 040.
 TEST(VariantKey, CountFollowsFromTheAxesAndThePredicates) {
-  const size_t ndfDclamp = 3 * 3 + 2, remap = 2, clamp = 4, gDenomVclamp = 7 * 2 + 6 * 3 + 1, ndotv = 4;
-  const size_t fresnelF90 = 3 * 2 - 1, diffuseSplit = 4 * 3 + 1;
-  EXPECT_EQ(countValidKeys(), ndfDclamp * remap * clamp * gDenomVclamp * ndotv * fresnelF90 * diffuseSplit);
-  EXPECT_EQ(countValidKeys(), 755040u);
+  // ndf x dclamp: three dclamp values for ggx, ggx-lagrange, beckmann, two for blinn-phong (no
+  // eps) and for ggx-urp (its own guard), which goes with g=urp only.
+  const size_t ndfDclamp = 3 * 3 + 2, urpNdfDclamp = 2;
+  // g x denom x vclamp x multiscatter for the seven g values with a G form: three G-form
+  // denominators (max-ndotv-ndotl, clamped, add-eps) with vclamp=none; under visibility,
+  // implicit one, the two Smith GGX three vclamps x two multiscatter, the other four three vclamps.
+  const size_t gWithGForm = 7 * 3 + 1 + 2 * 3 * 2 + 4 * 3;
+  // g=urp: denom=visibility or urp-mobile, vclamp and multiscatter none.
+  const size_t gUrp = 2;
+  const size_t group0 = ndfDclamp * (gWithGForm + gUrp) + urpNdfDclamp * gUrp;
+  // remap x clamp x diffuse x split: diffuse=none iff split=none (5 x 4 + 1 = 21 pairs), burley-alpha
+  // not under remap=linear (4 pairs fewer), squared-eps with clamp=none only.
+  const size_t group1 = 4 * (21 - 4) + 4 * 21 + 1 * 21;
+  const size_t group2 = 4 + 2;      // ndotv x ndotl: saturate-eps n.l with the two guarded n.v
+  const size_t group3 = 2 * 3 + 2;  // fresnel x f90: the Schlicks any f90, exact and constant f90=one
+  EXPECT_EQ(group0, 532u);
+  EXPECT_EQ(group1, 173u);
+  EXPECT_EQ(countValidKeys(), group0 * group1 * group2 * group3);
+  EXPECT_EQ(countValidKeys(), 4417728u);
 }
 
 // dclamp and vclamp may be left out (then none) and are printed only when not none, so every key
