@@ -47,15 +47,8 @@ std::vector<VariantKey> shardKeys(const std::vector<VariantKey>& keys, Shard sha
 }
 
 std::string keySpaceId() {
-  static const std::string id = [] {  // one enumeration of the key space per process
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (const VariantKey& k : allValidKeys()) {
-      for (unsigned char c : k.str()) h = (h ^ c) * 0x100000001b3ull;
-      h = (h ^ '\n') * 0x100000001b3ull;
-    }
-    return fmt::format("{:016x}", h);
-  }();
-  return id;
+  // The definition's digest, not an enumeration: 4.4 million keys' text took seconds per process.
+  return fmt::format("{:016x}", keySpaceDigest());
 }
 
 nlohmann::json resultsHeader(const KeySpaceRun& run) {
