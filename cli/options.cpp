@@ -8,12 +8,14 @@
 #include <functional>
 #include <random>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <csignal>
 #include <cstring>
 
 #include "conformance/kernel.h"
+#include "gen/crash_location.h"
 #include "model/error.h"
 #include "model/presets.h"
 
@@ -176,17 +178,24 @@ void IncludeOptions::add(CLI::App& cmd, const std::string& help) {
 }
 
 namespace {
-// glslang 12 can crash on malformed input (the include fuzzer found a SEGV in its HLSL
-// parser: fuzz/known-crashes/). A user's include is therefore compiled once in a child
-// process first, while this process is still single-threaded (no device is open yet): a
-// crash there is a located one-line error, never a crash of brdfgen. A child that compiles
+// glslang 12 can crash, on malformed input (the include fuzzer found a SEGV in its HLSL parser:
+// fuzz/known-crashes/) and on valid code (the constant folding of Unity URP's
+// half4(0.04, 0.04, 0.04, 1.0 - 0.04).a). A user's include is therefore compiled once in a
+// child process first, while this process is still single-threaded (no device is open yet):
+// a crash there is a located one-line error, never a crash of brdfgen. A child that compiles
 // or throws exits normally, and the compile is then repeated here for its result or error.
-void compileInChildFirst(const std::string& file, const std::function<void()>& compile) {
+// The way a child that crashed ended ("Segmentation fault"), "" when it compiled (or could not
+// be started: the compile then runs in-process only). A quiet child's output goes to /dev/null.
+std::string crashInChild(const std::function<void()>& compile, bool quiet) {
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = fork();
-  if (pid < 0) return;  // no child: compile in-process only
+  if (pid < 0) return "";
   if (pid == 0) {
+    if (quiet) {
+      const int null = open("/dev/null", O_WRONLY);
+      if (null >= 0) dup2(null, 1), dup2(null, 2);
+    }
     try {
       compile();
     } catch (...) {}
@@ -197,13 +206,21 @@ void compileInChildFirst(const std::string& file, const std::function<void()>& c
   // The child ends with 0 unless it crashed. A crash is a signal, or, in a sanitizer build,
   // the sanitizer's exit status (AddressSanitizer catches the SIGSEGV, reports it and exits
   // with 1), so any other end counts as a crash too.
-  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
-    throw UserError(
-        fmt::format("{}: glslang crashed compiling this include ({}): a glslang bug on malformed input; "
-                    "check the declaration syntax, e.g. of function parameters",
-                    file,
-                    WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
-                                        : fmt::format("exit status {}", WEXITSTATUS(status))));
+  if (WIFSIGNALED(status)) return strsignal(WTERMSIG(status));
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) return fmt::format("exit status {}", WEXITSTATUS(status));
+  return "";
+}
+
+// On a crash, the line that causes it: the include's prefixes are compiled in children too,
+// bisecting for the first line whose inclusion crashes (gen/crash_location.h).
+void compileInChildFirst(const std::string& file, const std::string& text,
+                         const std::function<void(const std::string&)>& compile) {
+  const std::string how = crashInChild([&] { compile(text); }, false);
+  if (how.empty()) return;
+  // quiet: a sanitizer's report of each probe's crash would bury the one line
+  const size_t line = firstCrashingLine(
+      text, [&](const std::string& prefix) { return !crashInChild([&] { compile(prefix); }, true).empty(); });
+  throw UserError(crashMessage(file, text, line, how));
 }
 }  // namespace
 
@@ -211,12 +228,12 @@ UserInclude IncludeOptions::load(const Selected& sel) const {
   UserInclude u = loadUserInclude(file, dirs);
   for (const auto& n : u.notes) fmt::print(stderr, "brdfgen: {}\n", n);
   const conformance::IncludeOrigin o = origin();
-  auto compile = [&] {
-    conformance::buildCheckKernel(u.text, sel.lang, sel.precision, conformance::Api::vulkan,
+  auto compile = [&](const std::string& text) {
+    conformance::buildCheckKernel(text, sel.lang, sel.precision, conformance::Api::vulkan,
                                   fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
   };
-  compileInChildFirst(file, compile);
-  compile();
+  compileInChildFirst(file, u.text, compile);
+  compile(u.text);
   return u;
 }
 

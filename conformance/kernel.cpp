@@ -6,6 +6,7 @@
 #include <cctype>
 #include <map>
 #include <mutex>
+#include <regex>
 
 #include "gen/compiler.h"
 #include "gen/include_file.h"
@@ -270,6 +271,39 @@ bool looksLikeHlslHalfTyping(const std::string& message) {
   return false;
 }
 
+// Line `line` (1-based) of `text`, "" past its end.
+std::string lineOf(const std::string& text, int line) {
+  size_t at = 0;
+  for (int k = 1; k < line && at != std::string::npos; ++k) {
+    at = text.find('\n', at);
+    if (at != std::string::npos) ++at;
+  }
+  if (at == std::string::npos || line < 1) return "";
+  return text.substr(at, text.find('\n', at) - at);
+}
+
+// glslang's HLSL front end with 16-bit types converts no int literal to a 16-bit type in a cast
+// or constructor: (Struct)0, DXC's idiom for a zeroed struct, fails on the struct's half members
+// with the same "can't convert" as the float-returning intrinsics, whose hint would point the
+// wrong way. The hint for the cast on `code`'s line, "" when it has none.
+std::string hlslHalfZeroCastHint(const std::string& code) {
+  static const std::regex cast(R"(\(\s*([A-Za-z_]\w*)\s*\)\s*0+(?![\w.]))");
+  static const std::regex builtin(R"(^(half|float16_t|min16float|float|double|int|uint|bool)[1-4]?(x[1-4])?$)");
+  std::smatch m;
+  if (!std::regex_search(code, m, cast)) return "";
+  const std::string type = m[1].str();
+  if (std::regex_match(type, builtin))
+    return fmt::format(
+        ": glslang's HLSL front end converts no int literal to a 16-bit type: write ({})0.0, with a float literal "
+        "(docs/backends.md)",
+        type);
+  return fmt::format(
+      ": glslang's HLSL front end cannot build a struct with 16-bit members from the int 0 (({})0, which DXC "
+      "accepts): declare it without an initializer and set each member from float literals (s.m = half3(0.0, 0.0, "
+      "0.0); s.k = (half)0.0; docs/backends.md)",
+      type);
+}
+
 void compileUserKernel(const std::string& includeText, Language lang, Precision prec, const std::string& label,
                        const std::string& includeName, const std::string& shown, const IncludeOrigin* origin,
                        std::vector<uint32_t>& words, std::vector<std::pair<std::string, std::string>>& nested) {
@@ -298,6 +332,9 @@ void compileUserKernel(const std::string& includeText, Language lang, Precision 
                       " (is a brace or #if left open at the end of the include, or does it use a kernel name: "
                       "brdf_in, brdf_out, brdf_push, brdf_load3?)");
     }
+    if (lang == Language::hlsl && prec == Precision::fp16 && e.file == shown && looksLikeHlslHalfTyping(e.message))
+      if (const std::string hint = hlslHalfZeroCastHint(lineOf(withoutComments(includeText), e.line)); !hint.empty())
+        throw UserError(e.file + ":" + std::to_string(e.line) + ": " + e.message + hint);
     if (lang == Language::hlsl && prec == Precision::fp16 && looksLikeHlslHalfTyping(e.message))
       throw UserError(e.file + ":" + std::to_string(e.line) + ": " + e.message +
                       ": glslang's HLSL front end returns float from dot, saturate, lerp, clamp, max, min, pow, "

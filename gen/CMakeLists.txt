@@ -12,6 +12,7 @@ add_custom_command(
 
 add_library(brdfgen_gen STATIC
   compiler.cpp
+  crash_location.cpp
   emitter.cpp
   sections.cpp
   golden.cpp

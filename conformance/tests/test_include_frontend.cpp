@@ -5,6 +5,7 @@
 // the exit codes (3 when nothing ran). Each bad input: one line on stderr, exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -428,15 +429,19 @@ TEST(KernelAbi, HlslKernelsHaveARealPushConstantBlock) {
 namespace brdfgen {
 namespace {
 // The include fuzzer's glslang crash (fuzz/known-crashes/): brdfgen compiles a user's include
-// in a child process first, so the crash is one located line and exit 2, not a SIGSEGV.
+// in a child process first, so the crash is one located line and exit 2, not a SIGSEGV. The
+// line is the malformed parameter list (line 11), a declaration: the hint is about its syntax.
 TEST(IncludeFrontEndCrash, AGlslangCrashIsALocatedErrorNotACrash) {
   const std::string file =
       std::string(BRDFGEN_SOURCE_DIR) + "/fuzz/known-crashes/glslang-hlsl-acceptParameterDeclaration.hlsl";
   const auto r =
       testing::runCli("check --include " + file + " --preset lecture --lang hlsl --precision fp32 --vectors 10");
   EXPECT_EQ(r.status, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("glslang crashed compiling this include"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("glslang-hlsl-acceptParameterDeclaration.hlsl"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("glslang-hlsl-acceptParameterDeclaration.hlsl:11: glslang crashed compiling this line"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("check the declaration syntax"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 }  // namespace
 }  // namespace brdfgen
