@@ -5,6 +5,7 @@
 // (docs/tolerance.md, "Equivalent spellings"). Each claim is tested on the model
 // (conformance/tests/test_equivalence.cpp).
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,8 +28,19 @@ struct Equivalence {
   // not where the key's `unlessAxis` is `unlessValue` (the two then differ on the domain)
   std::optional<Axis> unlessAxis;
   std::string_view unlessValue;
+  // Where on the contract's domain the two are equal. The domain holds backfacing views (n.v < 0
+  // with n.l > 0), where h leans away from n: a spelling that reads n.h through saturate and
+  // one that reads |n x h|^2 part there. The judge admits the other spelling only on vectors
+  // inside the condition (holdsAt).
+  enum class Holds { everywhere, nDotHNonNegative };
+  Holds holds = Holds::everywhere;
 };
 const std::vector<Equivalence>& equivalences();
+
+// Whether `condition` holds for the inputs n, v, l (as the vector stores them, before any
+// rounding of the shader's arithmetic).
+bool holdsAt(Equivalence::Holds condition, const double n[3], const double v[3], const double l[3]);
+std::string_view describe(Equivalence::Holds condition);
 
 // One alternative spelling of a key: the key it is written as, and the spellings the key
 // does not fix.
@@ -37,6 +49,7 @@ struct Spelled {
   VariantKey key;
   bool halfAngleFromL = false;
   bool hammonMix = false;
+  std::vector<Equivalence::Holds> holds;  // the conditions of its equivalences other than `everywhere`
 };
 // Every combination of the equivalences that apply to `key`, except the key itself, in a
 // fixed order. `key` must be valid and resolved; so is every returned key.

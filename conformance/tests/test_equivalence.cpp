@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 #include <set>
 #include <string>
 
 #include "conformance/vectors/vectors.h"
 #include "conformance/verdict.h"
+#include "model/blend_spellings.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"
 #include "model/format.h"
@@ -110,6 +113,138 @@ TEST(Equivalences, EverySpellingComputesTheSameFunctionOnTheDomain) {
   EXPECT_TRUE(exercised.count("l.h for v.h"));
   EXPECT_TRUE(exercised.count("denom=clamped:0 (G form)"));
   EXPECT_TRUE(exercised.count("Hammon's sum as mix()"));
+}
+
+// Every declared equivalence holds wherever its condition says, on the whole contract domain:
+// n, v and l each anywhere on the sphere (backfacing views, n.v < 0 with n.l > 0, and n.h < 0
+// included), materials in [0, 1]. A vector where a spelling and the key differ must lie outside
+// the spelling's condition: an entry whose condition is too wide (ggx <-> ggx-lagrange declared
+// `everywhere`) fails here. A condition must also be needed: some vector outside it differs.
+// The whole contract domain: n, v and l each anywhere on the sphere (backfacing views, n.v < 0
+// with n.l > 0, and n.h < 0 included), materials in [0, 1] with the metalness ends, unit to
+// double precision; and the backfacing category's vectors.
+std::vector<ref::Inputs<double>> wholeDomain() {
+  std::mt19937_64 rng(28);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto direction = [&] {
+    const ref::Vec3<double> x{gauss(rng), gauss(rng), gauss(rng)};
+    return normalize(x);
+  };
+  std::vector<ref::Inputs<double>> samples;
+  for (int i = 0; i < 4000; ++i) {
+    ref::Inputs<double> x;
+    x.n = direction(), x.v = direction(), x.l = direction();
+    x.albedo = {unit(rng), unit(rng), unit(rng)};
+    x.f0 = {unit(rng), unit(rng), unit(rng)};
+    x.roughness = unit(rng);
+    x.metalness = i % 8 == 0 ? 1.0 : i % 8 == 1 ? 0.0 : unit(rng);
+    samples.push_back(x);
+  }
+  const auto& back = vectors::findCategory("backfacing");
+  for (uint64_t i = 0; i < back.fixedCount; ++i) {
+    const auto in = back.make(1, i);
+    ref::Inputs<double> x;
+    x.n = normalize(ref::Vec3<double>{in.n[0], in.n[1], in.n[2]});
+    x.v = normalize(ref::Vec3<double>{in.v[0], in.v[1], in.v[2]});
+    x.l = normalize(ref::Vec3<double>{in.l[0], in.l[1], in.l[2]});
+    x.albedo = {in.albedo[0], in.albedo[1], in.albedo[2]};
+    x.f0 = {in.f0[0], in.f0[1], in.f0[2]};
+    x.roughness = in.roughness;
+    x.metalness = in.metalness;
+    samples.push_back(x);
+  }
+  return samples;
+}
+
+// |a - b| over the larger channel of a (NaN where either is not finite).
+double relativeDistance(const ref::Vec3<double>& a, const ref::Vec3<double>& b) {
+  const double mag = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+  double d = 0;
+  for (double e : {a.x - b.x, a.y - b.y, a.z - b.z}) d = std::fmax(d, std::fabs(e) / std::fmax(mag, 1e-300));
+  return std::isfinite(d) && std::isfinite(mag) && std::isfinite(b.x + b.y + b.z)
+             ? d
+             : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Every declared equivalence holds wherever its condition says, on the whole contract domain.
+// A vector where a spelling and the key differ must lie outside the spelling's condition: an
+// entry whose condition is too wide (ggx <-> ggx-lagrange declared `everywhere`) fails here. A
+// condition must also be needed: some vector outside it differs.
+TEST(Equivalences, EachHoldsOnTheWholeDomainWhereItsConditionSays) {
+  const auto samples = wholeDomain();
+  std::set<std::string> conditionNeeded;
+  for (const auto& pr : presets()) {
+    const std::string preset(pr.name);
+    const VariantKey key = resolvedFor(presetKey(preset), Precision::fp32);
+    const TermPlan plan = planFor(key);
+    for (const Spelled& s : equivalentSpellings(key)) {
+      const TermPlan alt = planFor(s.key);
+      int differInside = 0;
+      for (const auto& x : samples) {
+        const auto a = ref::brdf_direct(plan, key, x);
+        const auto b = ref::brdf_direct(alt, s.key, x, ref::Spelling{s.halfAngleFromL, s.hammonMix});
+        const double d = relativeDistance(a, b);
+        // a singular spelling (the G form's 0/0 at n.v n.l = 0) is not admitted there: the
+        // judge's admissible()
+        if (std::isnan(d)) continue;
+        const double n[3] = {x.n.x, x.n.y, x.n.z}, v[3] = {x.v.x, x.v.y, x.v.z}, l[3] = {x.l.x, x.l.y, x.l.z};
+        bool inside = true;
+        for (Equivalence::Holds h : s.holds) inside = inside && holdsAt(h, n, v, l);
+        if (d <= 1e-9) continue;
+        if (inside)
+          ++differInside;
+        else
+          conditionNeeded.insert(s.label);
+      }
+      EXPECT_EQ(differInside, 0) << preset << " as " << s.label << ": differs inside its condition";
+    }
+  }
+  // both GGX entries need theirs (filament-mobile's Lagrange D as ggx, filament's ggx as Lagrange)
+  EXPECT_TRUE(conditionNeeded.count("ndf=ggx"));
+  EXPECT_TRUE(conditionNeeded.count("ndf=ggx-lagrange"));
+}
+
+// Every form of every preset's blends (model/blend_spellings.h) is the preset's function on the
+// whole domain, in double; and the unsplit diffuse lobe the forms start from, times 1 - m, is the
+// split row's own value bit for bit (no other row reads metalness, and the split multiplies by
+// 1 - m last): a template that breaks either assumption fails here.
+TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
+  const auto samples = wholeDomain();
+  int compared = 0;
+  auto largest = [](const ref::Vec3<double>& x) {
+    return std::fmax(std::fabs(x.x), std::fmax(std::fabs(x.y), std::fabs(x.z)));
+  };
+  for (const auto& pr : presets()) {
+    const std::string preset(pr.name);
+    const VariantKey key = resolvedFor(presetKey(preset), Precision::fp32);
+    const TermPlan plan = planFor(key);
+    ASSERT_TRUE(ref::hasBlendSpellings(plan, key)) << preset;
+    for (const auto& x : samples) {
+      const auto forms = ref::blendForms(plan, key, x);
+      ASSERT_GE(forms.size(), 3u) << preset;
+      const auto own = ref::brdf_direct(plan, key, x);
+      if (!std::isnan(own.x)) EXPECT_EQ(forms[0].x, own.x) << preset << ": the first form is the key's own";
+      ref::Inputs<double> dielectric = x;
+      dielectric.metalness = 0;
+      const auto c = ref::brdf_locals(plan, key, dielectric).diffuse;
+      const auto L = ref::brdf_locals(plan, key, x);
+      // equal in exact arithmetic: in double the forms differ by roundings of their operands,
+      // c albedo and spec (A + (B - A) m at m = 1 returns spec through A = c albedo + spec)
+      const double scale = std::fmax(largest(own), largest(c * x.albedo) + largest(L.spec));
+      for (size_t k = 1; k < forms.size(); ++k) {
+        const double d = relativeDistance(own, forms[k]);
+        if (std::isnan(d)) continue;
+        ++compared;
+        EXPECT_LE(d * largest(own), 1e-12 * scale) << preset << " form " << k << " at metalness " << x.metalness;
+      }
+      if (plan.has(Slot::diffuse) && !key.is(Axis::split, "none")) {
+        EXPECT_EQ(c.x * (1.0 - x.metalness), L.diffuse.x) << preset;
+        EXPECT_EQ(c.z * (1.0 - x.metalness), L.diffuse.z) << preset;
+      }
+    }
+  }
+  EXPECT_GT(compared, 100000);
 }
 
 // A spelling that is not the same function must not be declared: clamp=lecture clamps a2,
