@@ -174,7 +174,7 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
                                req.includeText.empty() || !req.includeOrigin ? nullptr : &*req.includeOrigin));
   }
   s.format = ref::formatOf(req.precision);
-  s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs);
+  s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs, req.equivalentSpellings);
   s.claimsNonNegative = claimsOf(s.req.key).nonNegative.claimed;
   s.result.strictDomain = req.strictDomain;
   s.result.requireStable = req.requireStable;
@@ -258,7 +258,7 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
       t.findings += robustnessFinding(j, s.claimsNonNegative);
     } else if (unstable(j)) {
       ++t.unstable;
-      const std::string term = unstableTerm(s.setup, inputs[i]);
+      const std::string term = unstableTerm(s.setup, inputs[i], j.spelling);
       ++t.unstableTerms[term.empty() ? "no local's interval overflows" : term];
     }
     const uint64_t index = s.indexInCategory[c]++;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "conformance/judge_lanes.h"
+#include "model/blend_spellings.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"
 #include "model/interval.h"
@@ -47,6 +48,16 @@ Iv3<F> intervalOf(Output what, const TermPlan& plan, const VariantKey& key, cons
   return {out.x, out.y, out.z};
 }
 
+// The hull of every form of the key's blends (model/blend_spellings.h): brdf_direct only.
+template <ref::Format F>
+Iv3<F> blendHullOf(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& in, ref::Spelling spelling,
+                   bool workflowF0) {
+  const auto forms = ref::blendForms(plan, key, toInputs<ref::Interval<F>>(in, workflowF0), spelling);
+  ref::Vec3<ref::Interval<F>> h = forms.front();
+  for (size_t k = 1; k < forms.size(); ++k) h = hull(h, forms[k]);
+  return {h.x, h.y, h.z};
+}
+
 template <ref::Format F>
 bool inside(const Iv3<F>& iv, const float d[3]) {
   for (int c = 0; c < 3; ++c)
@@ -59,9 +70,14 @@ bool inside(const Iv3<F>& iv, const float d[3]) {
 // same function there, and "anything" from the singular one must not pass a real error.
 // A spelling that may overflow where the key's own may not (the textbook GGX D in fp16) keeps
 // its finite lower bound and is admitted; one that may be NaN, or anything, is not.
+// A blend's forms (model/blend_spellings.h) are the key's function everywhere, with no
+// singularity of their own: they turn an overflow the key's own interval already admits into
+// NaN (A + (B - A) m with B = inf is inf - inf). There they are admitted with their NaN, and the
+// vector counts as unstable, as the key's own inf would.
 template <ref::Format F>
-bool admissible(const Iv3<F>& alt, const Iv3<F>& own) {
+bool admissible(const Iv3<F>& alt, const Iv3<F>& own, bool blends) {
   for (int c = 0; c < 3; ++c) {
+    if (blends && (std::isinf(own[c].lo) || std::isinf(own[c].hi))) continue;
     if (alt[c].nan && !own[c].nan) return false;
     if (alt[c].anything() && !own[c].anything()) return false;
   }
@@ -96,6 +112,15 @@ double resolutionOf(const Iv3<F>& iv, const std::array<double, 3>& model) {
   const double w = 0.5 * (x.hi - x.lo), centre = std::fabs(0.5 * (x.hi + x.lo));
   if (centre == 0) return w == 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   return w / centre;
+}
+
+bool holdsOn(const Spelling& sp, const vectors::BrdfInput& in) {
+  if (sp.holds.empty()) return true;
+  const double n[3] = {in.n[0], in.n[1], in.n[2]}, v[3] = {in.v[0], in.v[1], in.v[2]},
+               l[3] = {in.l[0], in.l[1], in.l[2]};
+  for (Equivalence::Holds h : sp.holds)
+    if (!holdsAt(h, n, v, l)) return false;
+  return true;
 }
 
 struct SetupView {
@@ -155,8 +180,11 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   j.relError = own.relError;
   j.ulpError = own.ulpError;
   j.resolution = own.resolution;
-  auto spellingOf = [&](size_t a) {
-    return ref::Spelling{(*s.alternatives)[a].halfAngleFromL, (*s.alternatives)[a].hammonMix};
+  auto intervalOfAlternative = [&](size_t a) {
+    const Spelling& sp = (*s.alternatives)[a];
+    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix};
+    return sp.blends && s.what == Output::direct ? blendHullOf<F>(sp.plan, sp.key, in, spelling, s.workflowF0)
+                                                 : intervalOf<F>(s.what, sp.plan, sp.key, in, spelling, s.workflowF0);
   };
   const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
   if (own.inside) {
@@ -164,13 +192,15 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
     j.margin = own.margin;
     return;
   }
-  // The key's other spellings (include mode): the hull of their intervals, tried in turn.
+  // The key's other spellings (include mode): the hull of their intervals, tried in turn,
+  // each only where it is the key's function.
   std::vector<Iv3<F>> alt(alternatives);
   std::vector<bool> ok(alternatives);
   for (size_t a = 0; a < alternatives; ++a) {
     const Spelling& sp = (*s.alternatives)[a];
-    alt[a] = intervalOf<F>(s.what, sp.plan, sp.key, in, spellingOf(a), s.workflowF0);
-    ok[a] = admissible<F>(alt[a], iv);
+    if (!holdsOn(sp, in)) continue;
+    alt[a] = intervalOfAlternative(a);
+    ok[a] = admissible<F>(alt[a], iv, sp.blends);
     if (ok[a] && inside(alt[a], d)) {
       j.verdict = Verdict::pass;
       j.spelling = static_cast<int>(a);
@@ -186,8 +216,7 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   }
   for (size_t a = 0; a < alternatives; ++a) {
     if (!ok[a]) continue;
-    const Spelling& sp = (*s.alternatives)[a];
-    if (inside(intervalOf<F>(s.what, sp.plan, sp.key, in, spellingOf(a), s.workflowF0), d)) {
+    if (inside(intervalOfAlternative(a), d)) {
       j.verdict = Verdict::warn;
       j.spelling = static_cast<int>(a);
       return;
@@ -252,9 +281,15 @@ std::vector<std::pair<const char*, std::array<T, 3>>> localsOf(const ref::Locals
 }
 
 template <ref::Format F>
-std::string unstableTermIn(const JudgeSetup& s, const vectors::BrdfInput& in) {
-  const auto exact = localsOf(ref::brdf_locals(s.plan, s.key, toInputs<double>(in, s.workflowF0)), s.plan);
-  const auto iv = localsOf(ref::brdf_locals(s.plan, s.key, toInputs<ref::Interval<F>>(in, s.workflowF0)), s.plan);
+std::string unstableTermIn(const JudgeSetup& s, const vectors::BrdfInput& in, int spelling) {
+  const bool own = spelling < 0 || static_cast<size_t>(spelling) >= s.alternatives.size();
+  const TermPlan& plan = own ? s.plan : s.alternatives[spelling].plan;
+  const VariantKey& key = own ? s.key : s.alternatives[spelling].key;
+  const ref::Spelling sp =
+      own ? ref::Spelling{}
+          : ref::Spelling{s.alternatives[spelling].halfAngleFromL, s.alternatives[spelling].hammonMix};
+  const auto exact = localsOf(ref::brdf_locals(plan, key, toInputs<double>(in, s.workflowF0), sp), plan);
+  const auto iv = localsOf(ref::brdf_locals(plan, key, toInputs<ref::Interval<F>>(in, s.workflowF0), sp), plan);
   for (size_t k = 0; k < exact.size(); ++k)
     for (int c = 0; c < 3; ++c) {
       const auto& x = iv[k].second[c];
@@ -288,15 +323,34 @@ Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format fo
                                      : judgeFormat<ref::Format::fp16>(Output::terms, plan, key, input, device);
 }
 
-JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings, bool workflowF0) {
+JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings, bool workflowF0,
+                      bool blendSpellings) {
   JudgeSetup s;
   s.key = resolvedKey;
   s.plan = planFor(resolvedKey);
   s.format = format;
   s.workflowF0 = workflowF0;
-  if (equivalentSpellings)
-    for (auto& e : brdfgen::equivalentSpellings(resolvedKey))
-      s.alternatives.push_back({e.label, e.key, planFor(e.key), e.halfAngleFromL, e.hammonMix});
+  if (!equivalentSpellings) return s;
+  for (auto& e : brdfgen::equivalentSpellings(resolvedKey))
+    s.alternatives.push_back({e.label, e.key, planFor(e.key), e.halfAngleFromL, e.hammonMix, e.holds});
+  if (!blendSpellings) return s;
+  // after the plain ones: a vector one of those admits is credited to it, the narrower claim
+  const size_t plain = s.alternatives.size();
+  if (ref::hasBlendSpellings(s.plan, s.key)) {
+    Spelling b;
+    b.label = "blend spellings";
+    b.key = s.key;
+    b.plan = s.plan;
+    b.blends = true;
+    s.alternatives.push_back(std::move(b));
+  }
+  for (size_t a = 0; a < plain; ++a) {
+    Spelling b = s.alternatives[a];
+    if (!ref::hasBlendSpellings(b.plan, b.key)) continue;
+    b.label += " + blend spellings";
+    b.blends = true;
+    s.alternatives.push_back(std::move(b));
+  }
   return s;
 }
 
@@ -315,9 +369,9 @@ void judgeBatch(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs,
     judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out);
 }
 
-std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input) {
-  return s.format == ref::Format::fp32 ? unstableTermIn<ref::Format::fp32>(s, input)
-                                       : unstableTermIn<ref::Format::fp16>(s, input);
+std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input, int spelling) {
+  return s.format == ref::Format::fp32 ? unstableTermIn<ref::Format::fp32>(s, input, spelling)
+                                       : unstableTermIn<ref::Format::fp16>(s, input, spelling);
 }
 
 bool inContract(const vectors::BrdfInput& in, ref::Format format) {

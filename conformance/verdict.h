@@ -10,6 +10,7 @@
 
 #include "conformance/judge_lanes.h"
 #include "conformance/vectors/vectors.h"
+#include "model/equivalence.h"
 #include "model/format.h"
 #include "model/precision.h"
 #include "model/terms.h"
@@ -44,18 +45,24 @@ struct Judgement {
 };
 
 // One spelling of the judged key (model/equivalence.h): the key it is written as, its plan,
-// and whether v.h is computed as l.h.
+// whether v.h is computed as l.h, where on the domain it is the key's function (the judge
+// admits it only on vectors inside every condition), and whether its blends may be spelled
+// any of their ways (the hull of model/blend_spellings.h's forms).
 struct Spelling {
   std::string label;
   VariantKey key;
   TermPlan plan;
   bool halfAngleFromL = false;
   bool hammonMix = false;
+  std::vector<Equivalence::Holds> holds;
+  bool blends = false;
 };
 
 // Everything the judge needs besides the vector: the key, its plan, the format, whether f0
 // comes from the include's own metallic workflow, and (include mode) the alternative
-// spellings whose intervals are also admitted.
+// spellings whose intervals are also admitted. `blendSpellings` adds, to the key's own
+// spelling and to each equivalent one, the same with its blends spelled any of their ways
+// (check --include; identify, which judges every key, does without).
 struct JudgeSetup {
   VariantKey key;  // resolved
   TermPlan plan;
@@ -64,7 +71,7 @@ struct JudgeSetup {
   std::vector<Spelling> alternatives;
 };
 JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings,
-                      bool workflowF0 = false);
+                      bool workflowF0 = false, bool blendSpellings = false);
 
 Judgement judge(const JudgeSetup& setup, const vectors::BrdfInput& input, const float device[3]);
 
@@ -82,8 +89,9 @@ bool inContract(const vectors::BrdfInput& input, ref::Format format);
 
 // The first local of brdf_direct, in evaluation order, whose interval reaches an infinity
 // or NaN while the model's value of it is finite: the term that overflows or cancels on
-// this vector ("" when none does).
-std::string unstableTerm(const JudgeSetup& setup, const vectors::BrdfInput& input);
+// this vector ("" when none does). `spelling` is the judgement's (Judgement::spelling): the
+// locals are those of the alternative that admitted the device's value, -1 the key's own.
+std::string unstableTerm(const JudgeSetup& setup, const vectors::BrdfInput& input, int spelling = -1);
 
 // Evaluates the reference for one input (already rounded to the format) and judges `device`.
 Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,

@@ -5,7 +5,12 @@
 // write it by hand.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "conformance/check.h"
 #include "conformance/check_report.h"
@@ -20,6 +25,14 @@ struct Rewrite {
   const char* from;
   const char* to;
 };
+
+std::string dataFile(const std::string& name) {
+  std::ifstream in(std::string(BRDFGEN_SOURCE_DIR) + "/conformance/tests/data/" + name, std::ios::binary);
+  EXPECT_TRUE(in.good()) << name;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
  protected:
@@ -38,7 +51,8 @@ class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
   // include mode as `check --include` runs it: equivalent spellings admitted, and warnings
   // fail when the preset's own include has none on these vectors (unless lenient)
   static conformance::CheckResult check(const std::string& preset, const std::string& include, Language lang,
-                                        Precision p, bool lenient = false, bool strictDomain = false) {
+                                        Precision p, bool lenient = false, bool strictDomain = false,
+                                        const std::vector<std::string>& without = {}, bool spellings = true) {
     conformance::CheckRequest req;
     req.key = presetKey(preset);
     req.label = preset;
@@ -46,16 +60,27 @@ class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
     req.precision = p;
     req.selection = vectors::defaultSelection();
     req.selection.randomCount = 20000;
+    req.keepFailures = 1000;  // every failure, for the tests that look at where they are
+    for (const auto& name : without)
+      std::erase(req.selection.categories, static_cast<size_t>(vectors::categoryIndex(name)));
     req.strictDomain = strictDomain;
     if (!lenient) {
       const auto own = conformance::runCheck(req, *backend_);
       req.warnIsFail = own.total.warn == 0 && own.total.fail == 0;
     }
     req.includeText = include;
-    req.equivalentSpellings = true;
+    req.equivalentSpellings = spellings;
     return conformance::runCheck(req, *backend_);
   }
   static bool fp16() { return backend_->device().shaderFloat16; }
+  // filament-mobile's Lagrange D body written as the textbook GGX
+  static Rewrite textbookD() {
+    return {
+        "real3 NxH = cross(n, h);\n    real a = NdotH * alpha;\n"
+        "    real k = alpha / (dot(NxH, NxH) + a * a);\n    return k * k * (1.0 / PI);",
+        "real a2x = alpha * alpha;\n    real d = NdotH * NdotH * (a2x - 1.0) + 1.0;\n"
+        "    return a2x / (PI * d * d);"};
+  }
   static std::string table(const conformance::CheckResult& r) {
     return conformance::formatCheckTable(r) + conformance::formatFailures(r);
   }
@@ -84,21 +109,47 @@ TEST_F(IncludeTrust, Ue4SaturatedAbsNdotVPasses) {
   EXPECT_TRUE(r.passed()) << table(r);
 }
 
+// n.h's sign on a vector as the device saw it (the sign of n.(v + l)).
+bool nDotHNegative(const vectors::BrdfInput& in) {
+  double s = 0;
+  for (int c = 0; c < 3; ++c) s += double(in.n[c]) * (double(in.v[c]) + double(in.l[c]));
+  return s < 0;
+}
+
 // The textbook GGX D written into filament-mobile's include (which spells D in the Lagrange
-// form): the same function, admitted as the equivalent spelling ndf=ggx.
-TEST_F(IncludeTrust, TextbookDAgainstFilamentMobilePasses) {
-  for (Precision p : {Precision::fp32, Precision::fp16}) {
-    if (p == Precision::fp16 && !fp16()) continue;
-    const auto inc = rewritten("filament-mobile", Language::glsl, p,
-                               {{"real3 NxH = cross(n, h);\n    real a = NdotH * alpha;\n"
-                                 "    real k = alpha / (dot(NxH, NxH) + a * a);\n    return k * k * (1.0 / PI);",
-                                 "real a2x = alpha * alpha;\n    real d = NdotH * NdotH * (a2x - 1.0) + 1.0;\n"
-                                 "    return a2x / (PI * d * d);"}});
-    const auto r = check("filament-mobile", inc, Language::glsl, p);
-    EXPECT_TRUE(r.passed()) << name(p) << "\n" << table(r);
-    if (p == Precision::fp32) {
-      EXPECT_GT(r.total.spellings.count("ndf=ggx"), 0u) << table(r);
-    }
+// form). In fp32 it is the same function where n.h >= 0, admitted there as the equivalent
+// spelling ndf=ggx; where n.h < 0 (backfacing views: n.v < 0, n.l > 0) the two differ, so it
+// fails there and only there.
+TEST_F(IncludeTrust, TextbookDAgainstFilamentMobileFailsOnlyWhereNdotHIsNegative) {
+  const auto inc = rewritten("filament-mobile", Language::glsl, Precision::fp32, {textbookD()});
+  const auto r = check("filament-mobile", inc, Language::glsl, Precision::fp32);
+  EXPECT_FALSE(r.passed()) << table(r);
+  EXPECT_GT(r.categories[vectors::categoryIndex("backfacing")].fail, 0u) << table(r);
+  EXPECT_GT(r.total.spellings.count("ndf=ggx"), 0u) << table(r);
+  EXPECT_EQ(r.failures.size(), r.total.fail);
+  for (const auto& f : r.failures) EXPECT_TRUE(nDotHNegative(f.input)) << f.category << "[" << f.index << "]";
+  std::printf("  textbook D against filament-mobile, glsl fp32: %llu failures, all with n.h < 0 (backfacing %llu)\n",
+              static_cast<unsigned long long>(r.total.fail),
+              static_cast<unsigned long long>(r.categories[vectors::categoryIndex("backfacing")].fail));
+}
+
+// The reverse: filament's key (textbook D) with an include that computes D in the Lagrange form
+// (brdfgen's own emission of ndf=ggx-lagrange) fails on the backfacing vectors where n.h < 0, in
+// GLSL and HLSL, and nowhere else (where n.h >= 0 the other spelling is admitted, though in fp32
+// filament's own interval already holds it there).
+TEST_F(IncludeTrust, LagrangeDAgainstAGgxPresetFailsOnBackfacingVectors) {
+  const auto key = withAxisValue(presetKey("filament"), Axis::ndf, "ggx-lagrange");
+  ASSERT_TRUE(key.has_value());
+  for (Language lang : {Language::glsl, Language::hlsl}) {
+    const auto inc = emitInclude(*key, {lang, Precision::fp32, "filament"}).text;
+    const auto r = check("filament", inc, lang, Precision::fp32);
+    EXPECT_FALSE(r.passed()) << name(lang) << "\n" << table(r);
+    EXPECT_GT(r.categories[vectors::categoryIndex("backfacing")].fail, 0u) << table(r);
+    EXPECT_EQ(r.failures.size(), r.total.fail);
+    for (const auto& f : r.failures) EXPECT_TRUE(nDotHNegative(f.input)) << f.category << "[" << f.index << "]";
+    std::printf("  Lagrange D against filament, %s fp32: %llu failures, all with n.h < 0 (backfacing %llu)\n",
+                std::string(name(lang)).c_str(), static_cast<unsigned long long>(r.total.fail),
+                static_cast<unsigned long long>(r.categories[vectors::categoryIndex("backfacing")].fail));
   }
 }
 
@@ -132,17 +183,57 @@ TEST_F(IncludeTrust, AnotherMultiplicationOrderPassesOnTheContract) {
   EXPECT_GT(r.stressTotal.vectors, 0u);
 }
 
+// The spellings of a blend (model/blend_spellings.h): conformance/tests/data/blend_spellings_half.*,
+// filament's function hand-written in fp16 GLSL and HLSL with BLEND_SPELLING picking how the
+// metalness split (c (1 - m), c - c m, mix(c, 0, m)), the dielectric/metal lobe blend (mix(A, B,
+// m), A + (B - A) m, A (1 - m) + B m) and the specular product ((D V) F, (D F) V, D (V F)) are
+// spelled. Each passes in include mode. The control: with the hull off (the key's own spelling
+// only, as --own-spelling judges), the spellings that cancel near metalness 1 (x + (y - x) a,
+// written or as HLSL's lerp here) fail in fp16, so it is the hull that admits them.
+TEST_F(IncludeTrust, EachBlendSpellingPassesInFp16) {
+  if (!fp16()) GTEST_SKIP() << "the device has no shaderFloat16";
+  const char* const what[] = {"c (1 - m)",     "c - c m",         "mix(c, 0, m)", "mix(A, B, m)",
+                              "A + (B - A) m", "A (1 - m) + B m", "(D F) V",      "D (V F)"};
+  for (Language lang : {Language::glsl, Language::hlsl}) {
+    const std::string file =
+        dataFile(lang == Language::glsl ? "blend_spellings_half.glsl" : "blend_spellings_half.hlsl");
+    for (int k = 0; k < 8; ++k) {
+      const std::string inc = fmt::format("#define BLEND_SPELLING {}\n", k) + file;
+      const auto r = check("filament", inc, lang, Precision::fp16);
+      EXPECT_TRUE(r.passed()) << what[k] << " " << name(lang) << "\n" << table(r);
+      const auto blend = r.total.spellings.find("blend spellings");
+      const uint64_t admitted = blend == r.total.spellings.end() ? 0 : blend->second;
+      // the control, for the forms that cancel: x + (y - x) a with a near 1
+      const bool cancels = k == 1 || k == 4 || (lang == Language::hlsl && (k == 2 || k == 3));
+      uint64_t ownFails = 0;
+      if (cancels) {
+        const auto own = check("filament", inc, lang, Precision::fp16, false, false, {}, /*spellings=*/false);
+        EXPECT_FALSE(own.passed()) << what[k] << " " << name(lang) << ": passes without the hull\n" << table(own);
+        ownFails = own.total.fail + own.total.warnAsFail;
+      }
+      std::printf("  %s, %s fp16: %s on %llu vectors; admitted as a blend spelling: %llu; without the hull: %s\n",
+                  what[k], std::string(name(lang)).c_str(), r.passed() ? "PASS" : "FAIL",
+                  static_cast<unsigned long long>(r.total.vectors), static_cast<unsigned long long>(admitted),
+                  cancels ? fmt::format("{} fail", ownFails).c_str() : "-");
+    }
+  }
+}
+
 // ---- real differences: each must fail --------------------------------------------------
 
 // A pure-metal fast path that tints the specular lobe by the base colour again: wrong only
-// at metalness = 1 exactly, which the random category's endpoints now reach.
+// at metalness = 1 exactly, which the random category's endpoints now reach; in fp16 too, where
+// the blend spellings' hull is widest near metalness 1.
 TEST_F(IncludeTrust, WrongOnlyAtMetalnessOneFails) {
-  const auto inc = rewritten("filament", Language::glsl, Precision::fp32,
-                             {{"return diffuse * albedo + spec;",
-                               "if (metalness >= 1.0) return spec * albedo;\n    return diffuse * albedo + spec;"}});
-  const auto r = check("filament", inc, Language::glsl, Precision::fp32);
-  EXPECT_FALSE(r.passed()) << table(r);
-  EXPECT_GT(r.categories[vectors::categoryIndex("random")].fail, 0u) << table(r);
+  for (Precision p : {Precision::fp32, Precision::fp16}) {
+    if (p == Precision::fp16 && !fp16()) continue;
+    const auto inc = rewritten("filament", Language::glsl, p,
+                               {{"return diffuse * albedo + spec;",
+                                 "if (metalness >= 1.0) return spec * albedo;\n    return diffuse * albedo + spec;"}});
+    const auto r = check("filament", inc, Language::glsl, p);
+    EXPECT_FALSE(r.passed()) << name(p) << "\n" << table(r);
+    EXPECT_GT(r.categories[vectors::categoryIndex("random")].fail, 0u) << name(p) << "\n" << table(r);
+  }
 }
 
 // A 1 % bias in fp16: inside the fp16 warn tier, so before include mode it passed with
