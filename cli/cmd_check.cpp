@@ -94,31 +94,35 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
   return req;
 }
 
-// Include mode is stricter than driver mode: when the preset's own include runs on this
-// device without a warning, a warning on the user's include is the include's doing, so it
-// counts as a failure (unless --lenient).
-bool warningsFailForInclude(const CheckOptions& o, const Selected& s, conformance::Api api, backends::Backend& backend,
-                            Stage stage) {
-  if (o.lenient) {
-    fmt::print("include mode: --lenient: warnings on your include stay warnings\n");
-    return false;
-  }
+// Include mode is stricter than driver mode: the preset's own include runs the same vectors on
+// this device first. Where it has no warning, a warning on the user's include is the include's
+// doing, so it counts as a failure; where the user's include is unstable on more vectors of a
+// category than it, that fails too (--lenient: both stay findings).
+void holdToOwnInclude(const CheckOptions& o, const Selected& s, conformance::Api api, backends::Backend& backend,
+                      Stage stage, conformance::CheckRequest& req) {
   conformance::CheckRequest own = requestFor(o, s, api, "", stage);
   Progress bar(fmt::format("{} [{}, {}] (the preset's own include first)", s.label(), name(s.lang), name(s.precision)));
   const auto r = conformance::runCheck(own, backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
   bar.finish();
-  if (r.total.warn == 0 && r.total.fail == 0) {
+  conformance::holdToOwnInclude(req, r, o.lenient);
+  if (o.lenient) {
+    fmt::print(
+        "include mode: --lenient: warnings on your include stay warnings, and more NaN/inf than {}'s own include "
+        "is a finding\n",
+        s.label());
+    return;
+  }
+  if (req.warnIsFail) {
     fmt::print(
         "include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
         "your include counts as a failure (--lenient: warnings pass)\n",
         s.label());
-    return true;
+    return;
   }
   fmt::print(
       "include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
       "stay warnings\n",
       s.label(), r.total.warn, r.total.fail);
-  return false;
 }
 
 // --stage all: compute and fragment over one vector stream, side by side, with how far
@@ -182,7 +186,7 @@ int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& select
       continue;
     }
     conformance::CheckRequest req = requestFor(o, s, api, include, stages[0]);
-    if (!include.empty()) req.warnIsFail = warningsFailForInclude(o, s, api, *backend, stages[0]);
+    if (!include.empty()) holdToOwnInclude(o, s, api, *backend, stages[0], req);
     const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
     Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
     const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
@@ -625,7 +629,8 @@ void addCheck(CLI::App& app, Runner& run) {
   cmd->add_flag("--require-stable", o->requireStable,
                 "fail when the device returns NaN/inf on an in-contract vector where the model is finite");
   cmd->add_flag("--lenient", o->lenient,
-                "with --include: warnings stay warnings even when the preset's own include has none");
+                "with --include: warnings stay warnings even when the preset's own include has none, and NaN/inf on "
+                "more vectors than it is a finding, not a failure");
   cmd->add_flag("--own-spelling", o->ownSpelling,
                 "with --include: admit only the key's own spelling, not its equivalent ones (model/equivalence.cpp)");
   cmd->add_option("--inputs", o->inputs,

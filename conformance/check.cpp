@@ -280,7 +280,26 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
 
 CheckResult PathRun::finish() {
   State& s = *s_;
+  s.result.lenientStability = s.req.lenientStability;
   for (size_t c : s.req.selection.categories) {
+    const CategoryTally& t = s.tallies[2 * c];
+    if (s.req.ownUnstable) {
+      const auto it = s.req.ownUnstable->find(t.category);
+      const uint64_t own = it == s.req.ownUnstable->end() ? 0 : it->second;
+      if (t.unstable > own + kStabilityAllowance) {
+        // the term of the vectors the own include does not have: the one whose count grew most
+        const auto& ownTerms = s.req.ownUnstableTerms[t.category];
+        std::string term;
+        int64_t most = std::numeric_limits<int64_t>::min();
+        for (const auto& [name, count] : t.unstableTerms) {
+          const auto o = ownTerms.find(name);
+          const int64_t grew =
+              static_cast<int64_t>(count) - (o == ownTerms.end() ? 0 : static_cast<int64_t>(o->second));
+          if (grew > most) most = grew, term = name;
+        }
+        s.result.stabilityRegressions.push_back({t.category, term, t.unstable, own});
+      }
+    }
     s.result.categories.push_back(s.tallies[2 * c]);
     merge(s.result.total, s.tallies[2 * c]);
     s.result.stressCategories.push_back(s.tallies[2 * c + 1]);
@@ -446,6 +465,17 @@ void PathRun::processStream(const ProgressFn& progress) {
   device.join();
   if (failure) std::rethrow_exception(failure);
   s.result.deviceSeconds += deviceNs * 1e-9;
+}
+
+void holdToOwnInclude(CheckRequest& req, const CheckResult& own, bool lenient) {
+  req.warnIsFail = !lenient && own.total.warn == 0 && own.total.fail == 0;
+  std::map<std::string, uint64_t> unstable;
+  for (const auto& t : own.categories) {
+    unstable[t.category] = t.unstable;
+    req.ownUnstableTerms[t.category] = t.unstableTerms;
+  }
+  req.ownUnstable = std::move(unstable);
+  req.lenientStability = lenient;
 }
 
 // One path: the vectors are generated straight into the device's input memory and judged

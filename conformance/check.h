@@ -40,7 +40,20 @@ struct CheckRequest {
   bool strictDomain = false;    // judge stress vectors (outside the contract) for conformance too
   bool requireStable = false;   // in-contract device non-finite where the model is finite fails
   bool workflowInputs = false;  // f0 = mix(0.04, albedo, metalness) in every vector, and in the model
+  // Include mode, stability: the preset's own include's unstable in-contract vectors per
+  // category on these vectors (holdToOwnInclude). More on the user's include, beyond
+  // kStabilityAllowance, fails the check (a finding only with lenientStability).
+  std::optional<std::map<std::string, uint64_t>> ownUnstable;
+  std::map<std::string, std::map<std::string, uint64_t>> ownUnstableTerms;  // per category, per term
+  bool lenientStability = false;
 };
+
+// How many more unstable vectors than the preset's own include a category may have before
+// the include is less stable (docs/tolerance.md, "Stability"): two spellings of one function
+// part on a vector only where an intermediate lies within a rounding of the format's overflow
+// or flush threshold, which a category's vector grid meets at most once; a second vector is a
+// pattern (the textbook GGX D in fp16: 42 of 60 roughness-zero vectors).
+constexpr uint64_t kStabilityAllowance = 1;
 
 // Relative half-widths of the intervals, binned by quarter octaves, for the median and the
 // 99th percentile without storing them.
@@ -87,6 +100,14 @@ struct Sample {
   std::array<float, 3> device{};
 };
 
+// A category where the include returns NaN/inf (the model finite) on more vectors than the
+// preset's own include, beyond kStabilityAllowance.
+struct StabilityRegression {
+  std::string category;
+  std::string term;  // the term whose unstable count grew most over the own include's (verdict.h's unstableTerm)
+  uint64_t vectors = 0, own = 0;
+};
+
 struct CheckResult {
   std::string label, key, lang, precision;
   backends::DeviceInfo device;
@@ -96,17 +117,25 @@ struct CheckResult {
   CategoryTally stressTotal;
   bool strictDomain = false, requireStable = false, warnIsFail = false, equivalentSpellings = false;
   bool workflowInputs = false;
-  std::vector<Failure> failures;                 // the first keepFailures, in order
-  std::vector<Sample> failSamples, passSamples;  // the first kSamples failing / passing in-contract vectors
+  std::vector<StabilityRegression> stabilityRegressions;  // include mode (CheckRequest::ownUnstable)
+  bool lenientStability = false;                          // they are findings, not failures
+  std::vector<Failure> failures;                          // the first keepFailures, in order
+  std::vector<Sample> failSamples, passSamples;           // the first kSamples failing / passing in-contract vectors
   double wallSeconds = 0, deviceSeconds = 0;
   // Where the wall time went (`check --timing`): making and rounding the vectors, judging
   // them (wall, and the judging threads' own CPU time: not that of the generation and device
   // threads, which run beside the judge).
   double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
   bool passed() const {
-    return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0);
+    return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0) &&
+           (lenientStability || stabilityRegressions.empty());
   }
 };
+
+// Include mode against `own`, the preset's own include's run on the same vectors and device:
+// a warning fails where it had none, and more unstable vectors than it had in a category fail,
+// unless lenient (both then stay findings).
+void holdToOwnInclude(CheckRequest& request, const CheckResult& own, bool lenient);
 
 using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;
 

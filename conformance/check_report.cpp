@@ -60,6 +60,18 @@ std::string counts(const std::map<std::string, uint64_t>& m) {
 
 }  // namespace
 
+namespace {
+// "D (may overflow)" -> "D overflows" (unstableTerm's words, as a sentence's subject and verb).
+std::string termSentence(const std::string& term) {
+  const size_t at = term.find(" (");
+  if (term.empty() || at == std::string::npos) return "the result is NaN or inf";
+  const std::string name = term.substr(0, at), why = term.substr(at);
+  if (why == " (may overflow)") return name + " overflows";
+  if (why == " (may be NaN)") return name + " is NaN";
+  return term;
+}
+}  // namespace
+
 std::string formatCheckTable(const CheckResult& r) {
   std::string out = fmt::format("{} [{}, {}] on {} ({} {}, {})\n  variant {}\n", r.label, r.lang, r.precision,
                                 r.device.name, r.device.backend, r.device.driver, r.device.driverInfo, r.key);
@@ -102,6 +114,7 @@ std::string formatCheckTable(const CheckResult& r) {
         }(),
         r.requireStable ? ": a failure (--require-stable)" : ": conformant, not stable (--require-stable fails it)",
         counts(r.total.unstableTerms));
+  for (const auto& g : r.stabilityRegressions) out += "  " + describeStabilityRegression(r, g) + "\n";
   if (r.stressTotal.findings)
     out += fmt::format("  robustness: {} stress vectors non-finite, NaN or negative where the model is not ({})\n",
                        r.stressTotal.findings, [&] {
@@ -120,6 +133,12 @@ std::string formatCheckTable(const CheckResult& r) {
   }
   out += resolutionFindings(r);
   return out;
+}
+
+std::string describeStabilityRegression(const CheckResult& r, const StabilityRegression& g) {
+  return fmt::format("stability: {} in {}: {} vectors in {} where {}'s own include has {}: {}", termSentence(g.term),
+                     r.precision, g.vectors, g.category, r.label.empty() ? "the variant" : r.label, g.own,
+                     r.lenientStability ? "a finding (--lenient)" : "a failure (--lenient keeps it a finding)");
 }
 
 std::string formatFailures(const CheckResult& r) {
@@ -186,6 +205,9 @@ nlohmann::json toJson(const CheckResult& r) {
   nlohmann::json stress = nlohmann::json::array();
   for (const auto& t : r.stressCategories)
     if (t.vectors) stress.push_back(tally(t));
+  nlohmann::json regressions = nlohmann::json::array();
+  for (const auto& g : r.stabilityRegressions)
+    regressions.push_back({{"category", g.category}, {"term", g.term}, {"vectors", g.vectors}, {"own", g.own}});
   return {{"label", r.label},
           {"variant", r.key},
           {"lang", r.lang},
@@ -201,7 +223,11 @@ nlohmann::json toJson(const CheckResult& r) {
           {"stress_total", tally(r.stressTotal)},
           {"strict_domain", r.strictDomain},
           {"require_stable", r.requireStable},
-          {"include_mode", {{"equivalent_spellings", r.equivalentSpellings}, {"warnings_fail", r.warnIsFail}}},
+          {"include_mode",
+           {{"equivalent_spellings", r.equivalentSpellings},
+            {"warnings_fail", r.warnIsFail},
+            {"stability_regressions", regressions},
+            {"stability_regressions_fail", !r.lenientStability}}},
           {"passed", r.passed()},
           {"wall_seconds", r.wallSeconds},
           {"device_seconds", r.deviceSeconds}};

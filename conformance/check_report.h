@@ -9,6 +9,9 @@ namespace brdfgen::conformance {
 
 std::string formatCheckTable(const CheckResult& r);
 std::string formatFailures(const CheckResult& r);
+// One line: "stability: D overflows in fp16: 42 vectors in roughness-zero where filament-mobile's
+// own include has 0: a failure (--lenient keeps it a finding)".
+std::string describeStabilityRegression(const CheckResult& r, const StabilityRegression& g);
 nlohmann::json toJson(const CheckResult& r);
 
 // `check --backend all`: the paths side by side, per category, and how far apart they land.

@@ -224,7 +224,9 @@ TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
       const auto forms = ref::blendForms(plan, key, x);
       ASSERT_GE(forms.size(), 3u) << preset;
       const auto own = ref::brdf_direct(plan, key, x);
-      if (!std::isnan(own.x)) EXPECT_EQ(forms[0].x, own.x) << preset << ": the first form is the key's own";
+      if (!std::isnan(own.x)) {
+        EXPECT_EQ(forms[0].x, own.x) << preset << ": the first form is the key's own";
+      }
       ref::Inputs<double> dielectric = x;
       dielectric.metalness = 0;
       const auto c = ref::brdf_locals(plan, key, dielectric).diffuse;

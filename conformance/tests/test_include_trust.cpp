@@ -49,7 +49,8 @@ class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
     return text;
   }
   // include mode as `check --include` runs it: equivalent spellings admitted, and warnings
-  // fail when the preset's own include has none on these vectors (unless lenient)
+  // (and more NaN/inf than it has) fail when the preset's own include has none on these vectors
+  // (unless lenient)
   static conformance::CheckResult check(const std::string& preset, const std::string& include, Language lang,
                                         Precision p, bool lenient = false, bool strictDomain = false,
                                         const std::vector<std::string>& without = {}, bool spellings = true) {
@@ -64,10 +65,8 @@ class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
     for (const auto& name : without)
       std::erase(req.selection.categories, static_cast<size_t>(vectors::categoryIndex(name)));
     req.strictDomain = strictDomain;
-    if (!lenient) {
-      const auto own = conformance::runCheck(req, *backend_);
-      req.warnIsFail = own.total.warn == 0 && own.total.fail == 0;
-    }
+    const auto own = conformance::runCheck(req, *backend_);
+    conformance::holdToOwnInclude(req, own, lenient);
     req.includeText = include;
     req.equivalentSpellings = spellings;
     return conformance::runCheck(req, *backend_);
@@ -119,7 +118,8 @@ bool nDotHNegative(const vectors::BrdfInput& in) {
 // The textbook GGX D written into filament-mobile's include (which spells D in the Lagrange
 // form). In fp32 it is the same function where n.h >= 0, admitted there as the equivalent
 // spelling ndf=ggx; where n.h < 0 (backfacing views: n.v < 0, n.l > 0) the two differ, so it
-// fails there and only there.
+// fails there and only there. In fp16 it is also less stable: the textbook form overflows at the
+// highlight where the Lagrange form does not (TextbookDInFp16IsLessStableThanFilamentMobilesOwn).
 TEST_F(IncludeTrust, TextbookDAgainstFilamentMobileFailsOnlyWhereNdotHIsNegative) {
   const auto inc = rewritten("filament-mobile", Language::glsl, Precision::fp32, {textbookD()});
   const auto r = check("filament-mobile", inc, Language::glsl, Precision::fp32);
@@ -270,6 +270,36 @@ TEST_F(IncludeTrust, Fp16OverflowIsAStabilityFindingAndFailsWhenRequired) {
   req.requireStable = true;
   r = conformance::runCheck(req, *backend_);
   EXPECT_FALSE(r.passed()) << table(r);
+}
+
+// Stability counts in include mode: the textbook D in filament-mobile's fp16 include overflows at
+// the highlight (1 / (pi a2) and the squared denominator leave fp16's range) where the preset's
+// own Lagrange form stays finite. Each vector alone is conformant (ndf=ggx's interval admits the
+// overflow), but the include is unstable on far more vectors than filament-mobile's own: a
+// failure naming the category and the term, and a finding with --lenient. Backfacing vectors
+// are left out: there the two D are different functions (above).
+TEST_F(IncludeTrust, TextbookDInFp16IsLessStableThanFilamentMobilesOwn) {
+  if (!fp16()) GTEST_SKIP() << "the device has no shaderFloat16";
+  const auto inc = rewritten("filament-mobile", Language::glsl, Precision::fp16, {textbookD()});
+  const auto r = check("filament-mobile", inc, Language::glsl, Precision::fp16, false, false, {"backfacing"});
+  EXPECT_FALSE(r.passed()) << table(r);
+  EXPECT_EQ(r.total.fail, 0u) << "every vector alone is conformant\n" << table(r);
+  const conformance::StabilityRegression* zero = nullptr;
+  for (const auto& g : r.stabilityRegressions)
+    if (g.category == "roughness-zero") zero = &g;
+  ASSERT_NE(zero, nullptr) << table(r);
+  EXPECT_EQ(zero->term.rfind("D ", 0), 0u) << zero->term;
+  EXPECT_GT(zero->vectors, zero->own + conformance::kStabilityAllowance);
+  const std::string line = fmt::format(
+      "stability: D overflows in fp16: {} vectors in roughness-zero where "
+      "filament-mobile's own include has {}: a failure",
+      zero->vectors, zero->own);
+  EXPECT_NE(table(r).find(line), std::string::npos) << table(r);
+  std::printf("  %s\n", conformance::describeStabilityRegression(r, *zero).c_str());
+  const auto lenient = check("filament-mobile", inc, Language::glsl, Precision::fp16, true, false, {"backfacing"});
+  EXPECT_TRUE(lenient.passed()) << table(lenient);
+  EXPECT_FALSE(lenient.stabilityRegressions.empty()) << "--lenient keeps it a finding\n" << table(lenient);
+  EXPECT_NE(table(lenient).find("a finding (--lenient)"), std::string::npos) << table(lenient);
 }
 
 // Margin <= 1 on every vector that passed; the stress rows hold the unnormalized vectors.
