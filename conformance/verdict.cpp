@@ -55,7 +55,16 @@ Iv3<F> blendHullOf(const TermPlan& plan, const VariantKey& key, const vectors::B
   const auto forms = ref::blendForms(plan, key, toInputs<ref::Interval<F>>(in, workflowF0), spelling);
   ref::Vec3<ref::Interval<F>> h = forms.front();
   for (size_t k = 1; k < forms.size(); ++k) h = hull(h, forms[k]);
-  return {h.x, h.y, h.z};
+  Iv3<F> r = {h.x, h.y, h.z};
+  const Iv3<F> own = {forms.front().x, forms.front().y, forms.front().z};
+  // where the key's form already reaches an infinity, the others may make NaN of it (inf - inf):
+  // they add that NaN there and nothing else (not the "anything" of an unbounded sum)
+  for (int c = 0; c < 3; ++c)
+    if (std::isinf(own[c].lo) || std::isinf(own[c].hi)) {
+      r[c] = own[c];
+      r[c].nan = true;
+    }
+  return r;
 }
 
 template <ref::Format F>

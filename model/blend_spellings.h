@@ -8,24 +8,54 @@
 // brdfgen's own include is held to the include's own spelling, and the lanes judge never
 // evaluates these.
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include "model/brdf_direct.h"
+#include "model/interval.h"
 
 namespace brdfgen::ref {
 
+// The error of the one rounding that gave a value in x's range: none in double (the model's
+// exact arithmetic), and for an interval of the format's values at most one ULP at its largest
+// magnitude (faithful rounding; 1 + tLooseness ULPs in the warn tier; below the smallest normal,
+// what flushing to zero loses), as an exact interval [-u, u].
+inline double roundingOf(double) { return 0.0; }
+template <Format F>
+Interval<F> roundingOf(const Interval<F>& x) {
+  const double m = std::fmax(std::fabs(x.lo), std::fabs(x.hi));
+  if (!std::isfinite(m) || x.nan) return Interval<F>::unbounded(true);
+  double u = (1.0 + tLooseness) * quantum(m, F);
+  const bool reachesSubnormal = x.lo <= 0 ? x.hi >= -traits(F).minNormal() : x.lo < traits(F).minNormal();
+  if (reachesSubnormal) u = std::fmax(u, std::fmin(m, traits(F).minNormal()));
+  return Interval<F>::exact(-u, u);
+}
+template <class T>
+Vec3<T> roundingOf(const Vec3<T>& v) {
+  return Vec3<T>(roundingOf(v.x), roundingOf(v.y), roundingOf(v.z));
+}
+
+// The split rows that multiply the diffuse lobe by 1 - metalness last, with no other row reading
+// metalness (BlendSpellings' test checks it bit for bit): the forms below start from that. A split
+// value not listed gets no split or lobe forms (its own spelling only) until it is checked.
+inline bool splitMultipliesLast(const VariantKey& key) {
+  return key.is(Axis::split, "metalness") || key.is(Axis::split, "lecture") || key.is(Axis::split, "gltf");
+}
+
 // Whether the key has a blend to spell: a metalness split of a diffuse lobe, or D V F n.l.
 inline bool hasBlendSpellings(const TermPlan& plan, const VariantKey& key) {
-  return (plan.has(Slot::diffuse) && !key.is(Axis::split, "none")) || key.is(Axis::denom, "visibility");
+  return (plan.has(Slot::diffuse) && splitMultipliesLast(key)) || key.is(Axis::denom, "visibility");
 }
 
 // Every form of brdf_direct's result, the key's own first. With the diffuse lobe's unsplit value
 // c (what the split row computes at metalness 0: the rows multiply c by 1 - metalness last, and
 // no other row reads metalness) and m the metalness:
 // - the split c (1 - m), also written c - c m (= mix(c, 0, m) lowered as x + (y - x) a; its
-//   other lowering c (1 - m) + 0 m is the first form, adding an exact 0);
+//   other lowering c (1 - m) + 0 m is the first form, adding an exact 0), evaluated as
+//   c (1 - m) - (the rounding of c m);
 // - the lobe blend mix(A, B, m) of the dielectric lobe A = c albedo + spec and the metal lobe
-//   B = spec, in both of mix's lowerings, A (1 - m) + B m and A + (B - A) m;
+//   B = spec, in both of mix's lowerings, A (1 - m) + B m and A + (B - A) m, the last evaluated
+//   as A - (c albedo + the rounding of A) m;
 // - the specular's product D V F n.l (denom=visibility) as (D V) F n.l (the template's),
 //   (D F) V n.l and D (V F) n.l (F (D V) is the first: a product rounds the same either way round).
 template <class T>
@@ -39,7 +69,7 @@ std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, con
   }
   if (!plan.has(Slot::diffuse)) return specs;
   std::vector<Vec3<T>> out;
-  if (key.is(Axis::split, "none")) {
+  if (!splitMultipliesLast(key)) {
     for (const auto& s : specs) out.push_back(L.diffuse * in.albedo + s);
     return out;
   }
@@ -47,12 +77,18 @@ std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, con
   dielectric.metalness = T(0.0);
   const Vec3<T> c = brdf_locals(plan, key, dielectric, spelling).diffuse;
   const T m = in.metalness;
+  // The two forms that cancel are written so that no operand's width counts twice (in
+  // interval arithmetic c - c m would take c's width (1 + m) times, where the device's c' - c' m
+  // spreads by (1 - m) of it): c' - fl(c' m) is exactly c' (1 - m) less the rounding of c' m,
+  // and with a = fl(x + s) the dielectric lobe, s - a is exactly -(x + the rounding of a).
+  const Vec3<T> splitWritten = c * (1.0 - m) - roundingOf(c * m);
   for (const auto& s : specs) {
     out.push_back(L.diffuse * in.albedo + s);
-    out.push_back((c - c * m) * in.albedo + s);
-    const Vec3<T> a = c * in.albedo + s;
+    out.push_back(splitWritten * in.albedo + s);
+    const Vec3<T> x = c * in.albedo;
+    const Vec3<T> a = x + s;
     out.push_back(a * (1.0 - m) + s * m);
-    out.push_back(a + (s - a) * m);
+    out.push_back(a - (x + roundingOf(a)) * m);
   }
   return out;
 }

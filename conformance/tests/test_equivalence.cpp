@@ -211,7 +211,7 @@ TEST(Equivalences, EachHoldsOnTheWholeDomainWhereItsConditionSays) {
 // 1 - m last): a template that breaks either assumption fails here.
 TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
   const auto samples = wholeDomain();
-  int compared = 0;
+  int compared = 0, presetsWithBlends = 0;
   auto largest = [](const ref::Vec3<double>& x) {
     return std::fmax(std::fabs(x.x), std::fmax(std::fabs(x.y), std::fabs(x.z)));
   };
@@ -219,7 +219,8 @@ TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
     const std::string preset(pr.name);
     const VariantKey key = resolvedFor(presetKey(preset), Precision::fp32);
     const TermPlan plan = planFor(key);
-    ASSERT_TRUE(ref::hasBlendSpellings(plan, key)) << preset;
+    if (!ref::hasBlendSpellings(plan, key)) continue;
+    ++presetsWithBlends;
     for (const auto& x : samples) {
       const auto forms = ref::blendForms(plan, key, x);
       ASSERT_GE(forms.size(), 3u) << preset;
@@ -240,13 +241,14 @@ TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
         ++compared;
         EXPECT_LE(d * largest(own), 1e-12 * scale) << preset << " form " << k << " at metalness " << x.metalness;
       }
-      if (plan.has(Slot::diffuse) && !key.is(Axis::split, "none")) {
+      if (plan.has(Slot::diffuse) && ref::splitMultipliesLast(key)) {
         EXPECT_EQ(c.x * (1.0 - x.metalness), L.diffuse.x) << preset;
         EXPECT_EQ(c.z * (1.0 - x.metalness), L.diffuse.z) << preset;
       }
     }
   }
   EXPECT_GT(compared, 100000);
+  EXPECT_GE(presetsWithBlends, 9);  // every preset of issue 28's time
 }
 
 // A spelling that is not the same function must not be declared: clamp=lecture clamps a2,
