@@ -60,7 +60,7 @@ std::string_view describe(Equivalence::Holds condition) {
 
 std::vector<Spelled> equivalentSpellings(const VariantKey& key) {
   std::vector<const Equivalence*> apply;
-  const Equivalence* folded = nullptr;  // cosineMaxZero: in every spelling, and alone
+  const Equivalence* folded = nullptr;  // cosineMaxZero: a spelling of its own, not combined
   for (const auto& e : equivalences()) {
     if (e.unlessAxis && key.is(*e.unlessAxis, e.unlessValue)) continue;
     if (e.axis && !key.is(*e.axis, e.from)) continue;
@@ -90,13 +90,10 @@ std::vector<Spelled> equivalentSpellings(const VariantKey& key) {
     if (invalidReason(s.key)) continue;
     out.push_back(std::move(s));
   }
-  if (folded) {
-    for (Spelled& s : out) {
-      s.label += " + " + std::string(folded->name);
-      s.cosineMaxZero = true;
-    }
-    out.push_back(Spelled{std::string(folded->name), key, false, false, true, {}});
-  }
+  // Alone, first (the narrowest claim a vector can be credited to), and not combined: folded
+  // into the other spellings it would make their intervals unbounded where the rounded n.h
+  // exceeds 1 in fp16 (the judge then refuses them there), and combined it would double them.
+  if (folded) out.insert(out.begin(), Spelled{std::string(folded->name), key, false, false, true, {}});
   return out;
 }
 

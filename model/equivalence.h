@@ -18,8 +18,8 @@ struct Equivalence {
   // axisSwap: a key whose `axis` is `from` may be written as `to` (with `toParam`).
   // halfAngle: v.h written as l.h. hammonMix: Hammon's denominator written as
   // mix(2 n.v n.l, n.v + n.l, alpha) (only where `axis` is `from`).
-  // cosineMaxZero: saturate(n.h) written as max(n.h, 0); folded into every spelling rather
-  // than combined (its interval contains saturate's, so the hull is its own).
+  // cosineMaxZero: saturate(n.h) written as max(n.h, 0); a spelling of its own, never combined
+  // with the others (model/equivalence.cpp says why).
   enum class Kind { axisSwap, halfAngle, hammonMix, cosineMaxZero };
   Kind kind;
   std::string_view name;  // as printed when a vector needed it
