@@ -12,9 +12,14 @@
 namespace brdfgen::conformance {
 namespace {
 
-// A vector on which the neighbour's own model is NaN or inf, or its interval admits anything, is no
-// evidence for it: such a neighbour would otherwise "explain" every failure it cannot compute.
-bool admits(const Judgement& j) { return j.verdict != Verdict::fail && !j.unbounded && !j.modelNonFinite; }
+// A failure the neighbour cannot judge: its interval admits anything (unbounded, or a NaN/inf
+// model) and it does not predict a non-finite output the device gave. Such a vector is no
+// evidence either way: counted as explained, a neighbour would "explain" every failure it cannot
+// compute (a NaN-everywhere key would win); counted against, the true change would lose the
+// vectors where its own model is 0/0 with a finite output.
+bool noEvidence(const Judgement& j) {
+  return (j.unbounded || j.modelNonFinite) && !(j.modelNonFinite && j.deviceNonFinite);
+}
 
 }  // namespace
 
@@ -39,27 +44,37 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
     s.change = keys[k].first;
     std::map<std::string, uint64_t> per;
     for (const auto& f : r.failSamples) {
+      const Judgement j = judge(setup, f.input, f.device.data());
+      if (noEvidence(j)) {
+        ++s.noEvidence;
+        continue;
+      }
       ++s.failures;
-      if (admits(judge(setup, f.input, f.device.data()))) {
+      if (j.verdict != Verdict::fail) {
         ++s.failuresExplained;
         ++per[f.category];
       }
     }
     for (const auto& p : r.passSamples) {
       ++s.passing;
-      s.passingKept += admits(judge(setup, p.input, p.device.data()));
+      // a passing vector is kept unless the neighbour contradicts it (no evidence is no contradiction)
+      s.passingKept += judge(setup, p.input, p.device.data()).verdict != Verdict::fail;
     }
     s.explainedPerCategory.assign(per.begin(), per.end());
   });
   // Best: most failures explained, then most passing vectors kept.
+  // Failures it cannot judge lower its score by their share.
   auto score = [](const NeighbourScore& s) {
     const double kept = s.passing ? double(s.passingKept) / double(s.passing) : 1.0;
-    return std::pair{double(s.failuresExplained) / double(std::max<uint64_t>(s.failures, 1)) * kept, kept};
+    const double judged = double(s.failures) / double(std::max<uint64_t>(s.failures + s.noEvidence, 1));
+    return std::pair{double(s.failuresExplained) / double(std::max<uint64_t>(s.failures, 1)) * kept * judged, kept};
   };
   std::stable_sort(scores.begin(), scores.end(), [&](const auto& a, const auto& b) { return score(a) > score(b); });
   e.ranked = std::move(scores);
   const auto& best = e.ranked.front();
-  e.explained = best.failuresExplained == best.failures && best.passingKept == best.passing;
+  // explained: every failure it can judge, and it can judge most
+  e.explained =
+      best.failuresExplained == best.failures && best.passingKept == best.passing && best.failures > best.noEvidence;
   return e;
 }
 
@@ -72,8 +87,11 @@ std::string formatExplanation(const Explanation& e) {
   auto line = [](const NeighbourScore& s) {
     std::string cats;
     for (const auto& [c, n] : s.explainedPerCategory) cats += fmt::format("{}{} {}", cats.empty() ? "" : ", ", c, n);
-    return fmt::format("{}: {} of {} failures pass ({}), {} of {} passing vectors still pass", s.change,
-                       s.failuresExplained, s.failures, cats.empty() ? "none" : cats, s.passingKept, s.passing);
+    return fmt::format(
+        "{}: {} of {} failures pass ({}){}, {} of {} passing vectors still pass", s.change, s.failuresExplained,
+        s.failures, cats.empty() ? "none" : cats,
+        s.noEvidence ? fmt::format(", {} it cannot judge (its interval admits anything)", s.noEvidence) : "",
+        s.passingKept, s.passing);
   };
   const auto& best = e.ranked.front();
   if (e.explained) {

@@ -12,8 +12,9 @@
 namespace brdfgen::conformance {
 
 struct NeighbourScore {
-  std::string change;                                                  // "g=smith-correlated"
-  uint64_t failuresExplained = 0, failures = 0;                        // sampled failures that pass or warn under it
+  std::string change;                            // "g=smith-correlated"
+  uint64_t failuresExplained = 0, failures = 0;  // sampled failures that pass or warn under it
+  uint64_t noEvidence = 0;  // sampled failures it cannot judge (its interval admits anything): in neither count
   uint64_t passingKept = 0, passing = 0;                               // sampled passing vectors still passing
   std::vector<std::pair<std::string, uint64_t>> explainedPerCategory;  // of the sampled failures
 };

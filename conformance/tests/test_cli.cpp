@@ -102,11 +102,14 @@ TEST(Cli, ListShowsWhatEachPresetClaims) {
   for (const auto& p : j["presets"]) {
     ASSERT_EQ(p["claims"].size(), 5u) << p["name"];
     const bool reciprocal = p["claims"]["reciprocal"]["claimed"];
-    // reciprocal where neither n.v nor the denominator is guarded one-sidedly: gltf, and of issue
-    // 11's presets three and gltf-viewer (saturated n.v, a visibility term symmetric in v and l)
+    // reciprocal where neither n.v nor the denominator is guarded one-sidedly: gltf, of issue 11's
+    // presets three and gltf-viewer (saturated n.v, a visibility term symmetric in v and l), of
+    // issue 26's learnopengl (its + 0.0001 is symmetric) and unity-urp (l.h = v.h); not godot and
+    // bevy (n.v >= 1e-4, and bevy's compensation reads n.v), nor babylon (|n.v| + 1e-7)
     const std::string name = p["name"];
-    EXPECT_EQ(reciprocal, name == "gltf" || name == "three" || name == "gltf-viewer")
-        << name << ": only gltf, three and gltf-viewer guard neither n.v nor the denominator";
+    const bool expected = name == "gltf" || name == "three" || name == "gltf-viewer" || name == "learnopengl" ||
+                          name == "unity-urp" || name == "unity-urp-mobile";
+    EXPECT_EQ(reciprocal, expected) << name << ": reciprocal only where no guard is one-sided";
     EXPECT_FALSE(p["claims"]["reciprocal"]["why"].get<std::string>().empty());
   }
   const auto text = testing::runCli("list");

@@ -41,7 +41,11 @@ TEST_P(Explain, OneChangedAxisIsNamed) {
   ASSERT_FALSE(e.ranked.empty());
   const std::string expected = std::string(axisName) + "=" + value;
   EXPECT_EQ(e.ranked.front().change, expected) << conformance::formatExplanation(e);
-  EXPECT_EQ(e.ranked.front().failuresExplained, e.failures) << conformance::formatExplanation(e);
+  // every failure it can judge is explained; those it cannot (its interval admits anything: the
+  // changed key's 0/0 at r = 0 for clamp=none) are few, and no evidence either way
+  EXPECT_EQ(e.ranked.front().failuresExplained, e.ranked.front().failures) << conformance::formatExplanation(e);
+  EXPECT_EQ(e.ranked.front().failures + e.ranked.front().noEvidence, e.failures);
+  EXPECT_LE(e.ranked.front().noEvidence * 20, e.failures) << conformance::formatExplanation(e);
   EXPECT_NE(conformance::formatExplanation(e).find("vanish with " + expected), std::string::npos)
       << conformance::formatExplanation(e);
 }
