@@ -20,19 +20,14 @@
 #include "conformance/explain.h"
 #include "conformance/identify.h"
 #include "conformance/tests/device_test.h"
+#include "conformance/tests/test_data.h"
 #include "gen/emitter.h"
 #include "model/presets.h"
 
 namespace brdfgen {
 namespace {
 
-std::string dataFile(const std::string& name) {
-  std::ifstream in(std::string(BRDFGEN_SOURCE_DIR) + "/conformance/tests/data/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::dataFile;
 
 struct EngineInclude {
   const char* file;

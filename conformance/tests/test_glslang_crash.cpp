@@ -9,6 +9,7 @@
 
 #include "conformance/kernel.h"
 #include "conformance/tests/cli_runner.h"
+#include "conformance/tests/test_data.h"
 #include "gen/crash_location.h"
 #include "model/error.h"
 
@@ -17,9 +18,7 @@ namespace {
 
 using testing::runCli;
 
-std::string dataPath(const std::string& name) {
-  return std::string(BRDFGEN_SOURCE_DIR) + "/conformance/tests/data/" + name;
-}
+using testing::dataPath;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -15,6 +15,7 @@
 #include "conformance/check.h"
 #include "conformance/check_report.h"
 #include "conformance/tests/device_test.h"
+#include "conformance/tests/test_data.h"
 #include "gen/emitter.h"
 #include "model/presets.h"
 
@@ -26,13 +27,7 @@ struct Rewrite {
   const char* to;
 };
 
-std::string dataFile(const std::string& name) {
-  std::ifstream in(std::string(BRDFGEN_SOURCE_DIR) + "/conformance/tests/data/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::dataFile;
 
 class IncludeTrust : public testing::SharedVulkanDeviceTest<> {
  protected:
