@@ -17,9 +17,7 @@ namespace {
 // evidence either way: counted as explained, a neighbour would "explain" every failure it cannot
 // compute (a NaN-everywhere key would win); counted against, the true change would lose the
 // vectors where its own model is 0/0 with a finite output.
-bool noEvidence(const Judgement& j) {
-  return (j.unbounded || j.modelNonFinite) && !(j.modelNonFinite && j.deviceNonFinite);
-}
+bool noEvidence(const Judgement& j) { return admitsAnything(j) && !(j.modelNonFinite && j.deviceNonFinite); }
 
 }  // namespace
 

@@ -51,7 +51,7 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
     judgeBatch(setup, {in.data(), count}, out.data(), 3, judged.data());
     for (size_t c = 0; c < count; ++c) {
       const Judgement& j = judged[c];
-      verdict[first + c] = j.unbounded || j.modelNonFinite ? kNoEvidence : static_cast<uint8_t>(j.verdict);
+      verdict[first + c] = admitsAnything(j) ? kNoEvidence : static_cast<uint8_t>(j.verdict);
       distance[first + c] = std::isfinite(j.relError) ? std::min(j.relError, 1.0) : (j.modelNonFinite ? 0.0 : 1.0);
     }
   });
@@ -110,7 +110,7 @@ std::string describeResidue(const KeyScore& s, const Captured& cap, const std::v
   std::vector<std::array<double, 4>> failing, admitted;
   for (size_t i : which) {
     const Judgement j = judge(setup, cap.inputs[i], &cap.outputs[i * 3]);
-    if (j.unbounded || j.modelNonFinite) continue;
+    if (admitsAnything(j)) continue;
     std::array<double, 4> f{};
     for (size_t k = 0; k < 4; ++k) f[k] = features[k].of(cap.inputs[i]);
     (j.verdict == Verdict::fail ? failing : admitted).push_back(f);

@@ -44,6 +44,10 @@ struct Judgement {
   double resolution = std::numeric_limits<double>::quiet_NaN();
 };
 
+// Whether a judgement says nothing about whether the device computes the judged key: its
+// interval admits anything, or its own model is NaN or inf (identify, explain).
+inline bool admitsAnything(const Judgement& j) { return j.unbounded || j.modelNonFinite; }
+
 // One spelling of the judged key (model/equivalence.h): the key it is written as, its plan,
 // whether v.h is computed as l.h, where on the domain it is the key's function (the judge
 // admits it only on vectors inside every condition), and whether its blends may be spelled

@@ -42,15 +42,16 @@ inline bool splitMultipliesLast(const VariantKey& key) {
   return key.is(Axis::split, "metalness") || key.is(Axis::split, "lecture") || key.is(Axis::split, "gltf");
 }
 
-// Whether the specular is the plain product D V F n.l (denom=visibility's own row: not under a
-// multiscatter compensation, which multiplies the product by a factor of its own).
-inline bool specIsProduct(const VariantKey& key) {
-  return key.is(Axis::denom, "visibility") && key.is(Axis::multiscatter, "none");
+// Whether the specular is the plain product D V F n.l: the plan's spec row is denom=visibility's
+// own template (not a multiscatter row, which multiplies the product by a factor of its own, nor
+// another V-form assembly with a guard of its own).
+inline bool specIsProduct(const TermPlan& plan) {
+  return plan[Slot::spec] && plan[Slot::spec]->templateName == "Spec_Visibility";
 }
 
 // Whether the key has a blend to spell: a metalness split of a diffuse lobe, or D V F n.l.
 inline bool hasBlendSpellings(const TermPlan& plan, const VariantKey& key) {
-  return (plan.has(Slot::diffuse) && splitMultipliesLast(key)) || specIsProduct(key);
+  return (plan.has(Slot::diffuse) && splitMultipliesLast(key)) || specIsProduct(plan);
 }
 
 // Every form of brdf_direct's result, the key's own first. With the diffuse lobe's unsplit value
@@ -69,7 +70,7 @@ std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, con
                                 Spelling spelling = {}) {
   const Locals<T> L = brdf_locals(plan, key, in, spelling);
   std::vector<Vec3<T>> specs = {L.spec};
-  if (specIsProduct(key)) {
+  if (specIsProduct(plan)) {
     specs.push_back((L.D * L.F) * L.V * L.NdotL);
     specs.push_back(L.D * (L.F * L.V) * L.NdotL);
   }

@@ -339,7 +339,10 @@ ref::Inputs<double> inputs(double thetaV, double thetaL, double phi, double roug
 // D F G / max(4 n.v n.l, 0) n.l wherever n.v, n.l > 0.
 TEST(TermsReference, EveryVRowIsItsGRowOverFourNdotVNdotL) {
   for (const std::string& g : axisValues(Axis::g)) {
-    if (g == "urp") continue;  // a fit of V with no G form (TermsCoverage.EveryGRowHasAVSibling)
+    // a fit of V with no G form has nothing to compare (TermsCoverage.EveryGRowHasAVSibling)
+    if (std::none_of(termRows().begin(), termRows().end(),
+                     [&](const TermRow& row) { return row.axis == Axis::g && row.value == g && row.slot == Slot::G; }))
+      continue;
     auto items = lectureItems();
     items["g"] = g;
     items["diffuse"] = "none";
