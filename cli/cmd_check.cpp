@@ -29,6 +29,7 @@ namespace {
 struct CheckOptions {
   VariantOptions variants;
   std::string backend = "vulkan", device, json, junit;
+  bool backendGiven = false;      // without --backend, WGSL runs on naga (Vulkan) and on Dawn
   std::string stage = "compute";  // compute, fragment or all
   IncludeOptions include;
   bool allowSkip = false;
@@ -162,66 +163,91 @@ bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& ba
   return passed;
 }
 
-// One backend: a table per preset x language x precision.
-int checkOnOneBackend(const CheckOptions& o, const std::vector<Selected>& selections, const std::string& include) {
-  const std::vector<Stage> stages = stagesOf(o);
-  if (o.backend != "vulkan" && stages.back() == Stage::fragment)
-    throw UserError("--stage " + o.stage + " runs on the vulkan backend only; use --backend vulkan or --stage compute");
-  auto backend = backends::openBackend(o.backend, o.device);
-  const auto api = conformance::apiOf(o.backend);
+// One backend's selections (check's default runs WGSL's on a second backend, Dawn).
+struct BackendRun {
+  std::string backend;
+  std::vector<Selected> selections;
+};
+
+// A table per preset x language x precision, on each run's backend in turn; one report, one
+// JUnit file, one exit status for all of them.
+int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& runs, const std::string& include) {
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
   conformance::junit::Report junit("check");
   std::vector<std::string> skipped;
-  for (const auto& s : selections) {
-    if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
-      fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
-      junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
-      skipped.push_back(
-          fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
+  for (const BackendRun& run : runs) {
+    CheckOptions o = options;
+    o.backend = run.backend;
+    const std::vector<Stage> stages = stagesOf(o);
+    if (o.backend != "vulkan" && stages.back() == Stage::fragment)
+      throw UserError("--stage " + o.stage +
+                      " runs on the vulkan backend only; use --backend vulkan or --stage compute");
+    std::unique_ptr<backends::Backend> backend;
+    try {
+      backend = backends::openBackend(o.backend, o.device);
+    } catch (const UserError& e) {
+      if (options.backendGiven || &run == &runs.front()) throw;
+      // The default's second backend (Dawn for WGSL) is a skip, not an error, where it cannot open.
+      for (const auto& s : run.selections)
+        skipped.push_back(
+            fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, e.what()));
+      fmt::print("{} runs skipped on {}: {}\n\n", run.selections.size(), o.backend, e.what());
       continue;
     }
-    if (stages.size() > 1) {
-      allPassed = checkStages(o, s, *backend, include, report) && allPassed;
-      continue;
+    const auto api = conformance::apiOf(o.backend);
+    for (const auto& s : run.selections) {
+      if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
+        fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
+        junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
+        skipped.push_back(
+            fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
+        continue;
+      }
+      if (stages.size() > 1) {
+        allPassed = checkStages(o, s, *backend, include, report) && allPassed;
+        continue;
+      }
+      conformance::CheckRequest req = requestFor(o, s, api, include, stages[0]);
+      if (!include.empty()) holdToOwnInclude(o, s, api, *backend, stages[0], req);
+      const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
+      Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
+      const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
+      bar.finish();
+      const auto reportStart = std::chrono::steady_clock::now();
+      if (stages[0] != Stage::compute)
+        fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
+      fmt::print("{}", conformance::formatCheckTable(result));
+      if (!result.passed()) {
+        fmt::print("{}", conformance::formatFailures(result));
+        fmt::print("{}", conformance::formatExplanation(
+                             conformance::explainFailures(result, resolvedFor(s.key, s.precision), s.precision)));
+      }
+      if (o.timing) {
+        const double report = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStart).count();
+        // how the judge ran: judge_lanes.h's width (BRDFGEN_LANES caps it)
+        const int lanes = conformance::judge_lanes::lanes();
+        const std::string how = lanes == 8   ? "8 lanes (AVX-512)"
+                                : lanes == 4 ? "4 lanes (AVX2)"
+                                             : "one vector at a time";
+        fmt::print(
+            "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
+            "report {:.3f} s; wall {:.3f} s\n",
+            result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
+            result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, how, report,
+            result.wallSeconds + report);
+      }
+      fmt::print("\n");
+      allPassed = allPassed && result.passed();
+      nlohmann::json j = conformance::toJson(result);
+      j["stage"] = conformance::name(stages[0]);
+      report.push_back(j);
+      junit.addCheck(result, o.backend);
     }
-    conformance::CheckRequest req = requestFor(o, s, api, include, stages[0]);
-    if (!include.empty()) holdToOwnInclude(o, s, api, *backend, stages[0], req);
-    const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
-    Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
-    const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
-    bar.finish();
-    const auto reportStart = std::chrono::steady_clock::now();
-    if (stages[0] != Stage::compute)
-      fmt::print("stage: {} (graphics pipeline, one vector per pixel)\n", conformance::name(stages[0]));
-    fmt::print("{}", conformance::formatCheckTable(result));
-    if (!result.passed()) {
-      fmt::print("{}", conformance::formatFailures(result));
-      fmt::print("{}", conformance::formatExplanation(
-                           conformance::explainFailures(result, resolvedFor(s.key, s.precision), s.precision)));
-    }
-    if (o.timing) {
-      const double report = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStart).count();
-      // how the judge ran: judge_lanes.h's width (BRDFGEN_LANES caps it)
-      const int lanes = conformance::judge_lanes::lanes();
-      const std::string how = lanes == 8 ? "8 lanes (AVX-512)" : lanes == 4 ? "4 lanes (AVX2)" : "one vector at a time";
-      fmt::print(
-          "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
-          "report {:.3f} s; wall {:.3f} s\n",
-          result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
-          result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, how, report,
-          result.wallSeconds + report);
-    }
-    fmt::print("\n");
-    allPassed = allPassed && result.passed();
-    nlohmann::json j = conformance::toJson(result);
-    j["stage"] = conformance::name(stages[0]);
-    report.push_back(j);
-    junit.addCheck(result, o.backend);
   }
-  if (report.empty()) return nothingRan(skipped, o.allowSkip);
-  if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
-  if (!o.junit.empty()) junit.write(o.junit);
+  if (report.empty()) return nothingRan(skipped, options.allowSkip);
+  if (!options.json.empty()) writeFileAtomically(options.json, report.dump(2) + "\n");
+  if (!options.junit.empty()) junit.write(options.junit);
   return allPassed ? 0 : 1;
 }
 
@@ -238,10 +264,25 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
                                       {"vulkan", Language::glsl, "glsl -> vulkan fragment", Stage::fragment},
                                       {"vulkan", Language::hlsl, "hlsl -> vulkan fragment", Stage::fragment},
                                       {"opengl", Language::glsl, "glsl -> GL driver"},
-                                      {"cpu", Language::glsl, "cpu reference"}};
+                                      {"cpu", Language::glsl, "cpu reference"},
+                                      {"opengl", Language::glsl_es, "glsl-es -> GL driver"},
+                                      {"naga", Language::wgsl, "wgsl -> naga -> vulkan"},
+                                      {"dawn", Language::wgsl, "wgsl -> dawn"}};
+  // Each language's paths when the selections have it (GLSL's and HLSL's together).
+  const bool wgsl =
+      std::any_of(selections.begin(), selections.end(), [](const Selected& s) { return s.lang == Language::wgsl; });
+  const bool glslEs =
+      std::any_of(selections.begin(), selections.end(), [](const Selected& s) { return s.lang == Language::glsl_es; });
+  const bool others = std::any_of(selections.begin(), selections.end(), [](const Selected& s) {
+    return s.lang == Language::glsl || s.lang == Language::hlsl;
+  });
+  std::vector<Path> paths;
+  for (const Path& p : allPaths)
+    if ((p.lang == Language::wgsl ? wgsl : p.lang == Language::glsl_es ? glslEs : others) || p.backend == "cpu")
+      paths.push_back(p);
   std::map<std::string, std::unique_ptr<backends::Backend>> opened;
   std::map<std::string, std::string> unavailable;
-  for (const auto& p : allPaths) {
+  for (const auto& p : paths) {
     if (opened.count(p.backend) || unavailable.count(p.backend)) continue;
     try {
       opened[p.backend] = backends::openBackend(p.backend, p.backend == "cpu" ? "" : o.device);
@@ -264,7 +305,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     std::vector<conformance::CheckRequest> requests;
     std::vector<backends::Backend*> devices;
     std::vector<std::string> names, skipped;
-    for (const auto& p : allPaths) {
+    for (const auto& p : paths) {
       Selected s = sel;
       s.lang = p.lang;
       std::string why = unavailable.count(p.backend) ? unavailable[p.backend]
@@ -559,7 +600,12 @@ int runChecks(const CheckOptions& o) {
   if (!o.shard.empty()) throw UserError("--shard I/N splits the key space: give it with --full or --limit N");
   if (!o.pipelineCache.empty())
     throw UserError("--pipeline-cache DIR goes with --full or --limit N (other checks use ~/.cache/brdfgen)");
-  const auto selections = o.variants.expand();
+  // Without --lang, every language: WGSL too, on naga (the Vulkan device) and, without
+  // --backend, on Dawn as well.
+  // (WGSL runs as a compute kernel only: the fragment stage keeps GLSL and HLSL.)
+  VariantOptions variants = o.variants;
+  if (variants.langs.empty() && stages.back() == Stage::compute) variants.langs = {"glsl", "hlsl", "wgsl"};
+  const auto selections = variants.expand();
   if (!o.include.given() && !o.include.dirs.empty())
     throw UserError("-I DIR goes with --include FILE: it is where FILE's own #include files are");
   if (o.include.given() && selections.size() != 1)
@@ -571,7 +617,14 @@ int runChecks(const CheckOptions& o) {
       throw UserError("--backend all already runs the fragment stage as a path of its own; drop --stage");
     return checkAcrossBackends(o, selections);
   }
-  return checkOnOneBackend(o, selections, o.include.given() ? o.include.load(selections.front()).text : "");
+  std::vector<BackendRun> runs = {{o.backend, selections}};
+  if (!o.backendGiven && !o.include.given()) {
+    std::vector<Selected> wgsl;
+    for (const auto& s : selections)
+      if (s.lang == Language::wgsl) wgsl.push_back(s);
+    if (!wgsl.empty()) runs.push_back({"dawn", wgsl});
+  }
+  return checkOnBackends(o, runs, o.include.given() ? o.include.load(selections.front()).text : "");
 }
 }  // namespace
 
@@ -580,8 +633,10 @@ void addCheck(CLI::App& app, Runner& run) {
   auto o = std::make_shared<CheckOptions>();
   o->variants.add(*cmd, /*multiple=*/true);
   cmd->add_option("--backend", o->backend,
-                  "vulkan (default), opengl, cpu (the reference itself: checks the harness), or all (every path "
-                  "side by side)");
+                  "vulkan (default; WGSL through naga), opengl, dawn (WGSL through Tint), naga, cpu (the reference "
+                  "itself: checks the harness), or all (every path side by side). Without it, WGSL runs on both "
+                  "naga and dawn")
+      ->each([o](const std::string&) { o->backendGiven = true; });
   cmd->add_option("--stage", o->stage,
                   "compute (default), fragment (the same vectors through a fragment shader of a graphics pipeline, "
                   "one per pixel; vulkan only) or all (both, and where they disagree)");

@@ -4,6 +4,7 @@
 // rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <map>
 
 #include "cli/commands.h"
@@ -41,6 +42,10 @@ std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
   std::vector<conformance::CompileTarget> out;
   for (const auto& t : conformance::allTargets())
     if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision)) out.push_back(t);
+  // WGSL (naga, in the Node worker) only when named: the default matrix is glslang's.
+  if (std::find(o.langs.begin(), o.langs.end(), "wgsl") != o.langs.end())
+    for (Precision p : {Precision::fp32, Precision::fp16})
+      if (wanted(o.precisions, parsePrecision, p)) out.push_back({Language::wgsl, p});
   return out;
 }
 
@@ -64,7 +69,7 @@ void addCompile(CLI::App& app, Runner& run) {
   pairwise->excludes(allValues, full, limit);
   allValues->excludes(full, limit);
   full->excludes(limit);
-  cmd->add_option("--lang", o->langs, "glsl, hlsl or all, repeatable (default: all)");
+  cmd->add_option("--lang", o->langs, "glsl, hlsl, wgsl or all (glsl and hlsl), repeatable (default: all)");
   cmd->add_option("--precision", o->precisions, "fp32, fp16 or all, repeatable (default: all)");
   cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")
       ->check(wholeNumber(0, 1024));

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "conformance/backends/wgsl/node_worker.h"
 #include "conformance/kernel.h"
 #include "gen/crash_location.h"
 #include "model/error.h"
@@ -30,7 +31,7 @@ void VariantOptions::add(CLI::App& cmd, bool multiple) {
   } else {
     cmd.add_option("--preset", presetNames, "preset name (see `brdfgen list`)")->expected(1);
     cmd.add_option("--variant", variants, "variant key (see `brdfgen list`)")->expected(1);
-    cmd.add_option("--lang", langs, "glsl or hlsl (default: glsl)")->expected(1);
+    cmd.add_option("--lang", langs, "glsl, hlsl or wgsl (default: glsl)")->expected(1);
     cmd.add_option("--precision", precisions, "fp32 or fp16 (default: fp32)")->expected(1);
   }
 }
@@ -120,7 +121,17 @@ std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t
 }
 
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision) {
-  if (backend == "opengl" && lang == Language::hlsl) return "the opengl backend takes GLSL only";
+  if (backend == "opengl" && !isGlsl(lang)) return "the opengl backend takes GLSL and GLSL ES only";
+  if (!hasPrecision(lang, precision)) return "GLSL ES has no 16-bit arithmetic type (mediump is a hint)";
+  if ((backend == "dawn" || backend == "naga") && lang != Language::wgsl)
+    return "the " + backend + " backend takes WGSL only";
+  if (lang == Language::wgsl) {
+    if (backend != "dawn" && backend != "naga" && backend != "vulkan")
+      return "WGSL runs on --backend dawn (Tint) or naga (naga to SPIR-V, on the Vulkan device)";
+    if (std::string why = backends::wgsl::NodeWorker::unavailableReason(); !why.empty()) return why;
+  }
+  if (backend == "dawn" && precision == Precision::fp16 && !b.device().shaderFloat16)
+    return "the Dawn adapter " + b.device().name + " has no shader-f16: fp16 WGSL cannot run there";
   if (backend == "opengl" && precision == Precision::fp16)
     return "the opengl backend runs fp32 only: core GLSL has no 16-bit arithmetic";
   if (precision == Precision::fp16 && !b.device().shaderFloat16)
@@ -232,7 +243,8 @@ UserInclude IncludeOptions::load(const Selected& sel) const {
     conformance::buildCheckKernel(text, sel.lang, sel.precision, conformance::Api::vulkan,
                                   fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
   };
-  compileInChildFirst(file, u.text, compile);
+  // WGSL compiles in the Node worker, a process of its own already: no child needed.
+  if (sel.lang != Language::wgsl) compileInChildFirst(file, u.text, compile);
   compile(u.text);
   return u;
 }

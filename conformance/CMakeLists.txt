@@ -2,7 +2,7 @@ add_subdirectory(backends)
 add_subdirectory(vectors)
 
 # The suite above the backends: kernels, verdicts, check, reports.
-add_library(brdfgen_conformance STATIC kernel.cpp reference_kernel.cpp verdict.cpp judge_lanes.cpp judge_lanes_avx2.cpp judge_lanes_avx512.cpp check.cpp check_report.cpp explain.cpp identify.cpp compile_matrix.cpp scene_kernel.cpp sweep.cpp junit.cpp)
+add_library(brdfgen_conformance STATIC kernel.cpp kernel/abi.cpp kernel/wgsl_kernel.cpp reference_kernel.cpp verdict.cpp judge_lanes.cpp judge_lanes_avx2.cpp judge_lanes_avx512.cpp check.cpp check_report.cpp explain.cpp identify.cpp compile_matrix.cpp scene_kernel.cpp sweep.cpp junit.cpp)
 target_include_directories(brdfgen_conformance PUBLIC ${PROJECT_SOURCE_DIR})
 # The lanes judge passes 256- and 512-bit vectors between inline functions (model/interval_lanes.h);
 # GCC's note that their ABI changed in GCC 4.6 concerns no interface here. -ffp-contract=off: GCC's

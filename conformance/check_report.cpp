@@ -91,7 +91,10 @@ std::string formatCheckTable(const CheckResult& r) {
     for (const auto& t : r.stressCategories)
       if (t.vectors) out += stressRow(t);
   }
-  out += fmt::format("  wall {:.2f} s, device {:.3f} s: {}\n", r.wallSeconds, r.deviceSeconds,
+  // A backend without a device timer (Dawn's GL ES adapter has no timestamp-query) reports none.
+  const std::string device =
+      r.deviceSeconds > 0 ? fmt::format("device {:.3f} s", r.deviceSeconds) : std::string("device time n/a (no timer)");
+  out += fmt::format("  wall {:.2f} s, {}: {}\n", r.wallSeconds, device,
                      r.passed() ? (r.total.warn ? "PASS (with warnings)" : "PASS") : "FAIL");
   if (r.total.warnAsFail)
     out += fmt::format(

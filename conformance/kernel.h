@@ -7,18 +7,14 @@
 
 #include "conformance/backends/backend.h"
 #include "conformance/backends/vulkan_graphics.h"
+#include "conformance/kernel/abi.h"
 #include "gen/compiler.h"
 #include "model/syntax.h"
 
 namespace brdfgen::conformance {
 
-enum class Api { vulkan, opengl, cpu };
+// The api a backend's kernels are built for ("dawn" -> Api::dawn; "vulkan" and "naga" -> Api::vulkan).
 Api apiOf(const std::string& backendName);
-
-constexpr uint32_t kLocalSize = 64;
-
-// A compute shader evaluating brdf_direct once per input record (vectors::BrdfInput).
-std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& includeName);
 
 // Where a user's include came from (check --include FILE -I DIR): errors name `path` and
 // its lines, and its own #include "x" resolve inside `dirs` only (gen/include_file.h).
@@ -26,9 +22,6 @@ struct IncludeOrigin {
   std::string path;
   std::vector<std::string> dirs;
 };
-
-// "vec3 brdf_direct(vec3 n, ..., vec3 f0)" spelled for the target.
-std::string entryPointSignature(Language lang, Precision prec);
 
 // Compiles (Vulkan: glslang + SPIRV-Tools) or assembles (OpenGL: text) the check kernel.
 // The include (from `origin`, or the generator when null) is compiled by glslang for
@@ -39,11 +32,6 @@ std::string entryPointSignature(Language lang, Precision prec);
 // so the GL driver's errors name the include's lines too.
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec, Api api,
                                         const std::string& label, const IncludeOrigin* origin = nullptr);
-
-// The same evaluation in a fragment shader (Vulkan): vector i is the pixel
-// (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to
-// location 0 (push block { uint count; uint width; }; see backends/vulkan_graphics.h).
-std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName);
 
 // The full-screen triangle every graphics program draws: gl_VertexIndex 0, 1, 2 ->
 // clip (-1,-1), (3,-1), (-1,3); validated SPIR-V, compiled once.

@@ -52,9 +52,9 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
     decl += fmt::format("layout(local_size_x = {}) in;\n", kLocalSize);
     decl += "layout(std430, binding = 0) readonly buffer BrdfInputs { float brdf_in[]; };\n";
     decl += "layout(std430, binding = 1) writeonly buffer BrdfOutputs { float brdf_out[]; };\n";
-    decl += "layout(push_constant) uniform BrdfPush { uint count; uint seed; } brdf_push;\n";
+    decl += pushBlock(Language::glsl, Api::vulkan);
   } else {
-    decl += "struct BrdfPush { uint count; uint seed; };\n[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;\n";
+    decl += pushBlock(Language::hlsl, Api::vulkan);
     decl += "[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;\n";
     decl += "[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;\n";
   }
@@ -128,16 +128,19 @@ std::string sceneKernelSource(const Scene& scene, const SceneInclude& inc, const
   body += "    brdf_out[i * 3u] = c.x;\n    brdf_out[i * 3u + 1u] = c.y;\n    brdf_out[i * 3u + 2u] = c.z;\n";
   if (glsl)
     return head + decl +
-           "\nvoid main()\n{\n    uint i = gl_GlobalInvocationID.x;\n    if (i >= brdf_push.count) return;\n" + body +
-           "}\n";
+           "\nvoid main()\n{\n    uint i = gl_GlobalInvocationID.x + brdf_push.base;\n    if (i >= brdf_push.count) return;\n" +
+           body + "}\n";
   return head + decl +
          fmt::format("\n[numthreads({}, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{{\n", kLocalSize) +
-         "    uint i = id.x;\n    if (i >= brdf_push.count) return;\n" + body + "}\n";
+         "    uint i = id.x + brdf_push.base;\n    if (i >= brdf_push.count) return;\n" + body + "}\n";
 }
 
 backends::KernelSource buildSceneKernel(const Scene& scene, const SceneInclude& inc, const std::string& label,
                                         const std::vector<float>* table) {
-  const std::string includeName = inc.lang == Language::glsl ? "brdf_shade.glsl" : "brdf_shade.hlsl";
+  if (inc.lang == Language::wgsl || inc.lang == Language::glsl_es)
+    throw UserError("scenes (brdf_shade) are not emitted in " + std::string(name(inc.lang)) +
+                    " yet: use --lang glsl or hlsl");
+  const std::string includeName = conformance::includeName(inc.lang, "brdf_shade");
   backends::KernelSource k;
   k.localSizeX = kLocalSize;
   k.usesFloat16 = inc.precision == Precision::fp16;

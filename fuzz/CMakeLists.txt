@@ -28,10 +28,17 @@ set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include)
 foreach(t ${BRDFGEN_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   if(t STREQUAL "include")
-    # The check kernel around the include (conformance/kernel.cpp) is all it needs of the
-    # suite: compiled in here, so a fuzz tree builds brdfgen_gen and nothing of the rest
-    # (the CTest test that builds one, fuzz/build_and_run.cmake, stays short).
-    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel.cpp)
+    # The check kernel around the include (conformance/kernel.cpp and kernel/, with the WGSL
+    # worker's client that kernel/wgsl_kernel.cpp calls) is all it needs of the suite: compiled
+    # in here, so a fuzz tree builds brdfgen_gen and nothing of the rest (the CTest test that
+    # builds one, fuzz/build_and_run.cmake, stays short).
+    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/kernel/abi.cpp ${PROJECT_SOURCE_DIR}/conformance/kernel/wgsl_kernel.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/backends/device_timeout.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/backends/wgsl/naga.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/backends/wgsl/node_worker.cpp)
+    target_compile_definitions(fuzz_${t} PRIVATE BRDFGEN_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(fuzz_${t} PRIVATE nlohmann_json::nlohmann_json)
   endif()
   target_link_libraries(fuzz_${t} PRIVATE brdfgen_gen)
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)

@@ -14,6 +14,7 @@ add_library(brdfgen_gen STATIC
   compiler.cpp
   crash_location.cpp
   emitter.cpp
+  wgsl_declarations.cpp
   sections.cpp
   golden.cpp
   include_file.cpp

@@ -7,6 +7,8 @@
 #include "gen/sections.h"
 #include "gen/template_store.h"
 #include "gen/version.h"
+#include "gen/wgsl_declarations.h"
+#include "model/error.h"
 #include "model/terms.h"
 
 namespace brdfgen {
@@ -78,10 +80,15 @@ std::string expandAssembly(std::string_view text, const TermPlan& plan, const Va
 }  // namespace
 
 std::string_view helperText(Language lang, std::string_view helper) {
-  return templateText("helpers/" + std::string(name(lang)) + "/" + std::string(helper) + ".tmpl");
+  // GLSL ES calls GLSL's helpers (the same words, vocabulary.def's GLSL columns).
+  const Language folder = lang == Language::glsl_es ? Language::glsl : lang;
+  return templateText("helpers/" + std::string(name(folder)) + "/" + std::string(helper) + ".tmpl");
 }
 
-std::string spell(std::string_view text, const Syntax& syntax, bool typesOnly) {
+std::string spell(std::string_view neutral, const Syntax& syntax, bool typesOnly) {
+  const std::string declared =
+      syntax.language() == Language::wgsl && !typesOnly ? wgslDeclarations(neutral) : std::string();
+  const std::string_view text = declared.empty() ? neutral : std::string_view(declared);
   std::string out;
   out.reserve(text.size() + text.size() / 4);
   size_t i = 0;
@@ -160,6 +167,10 @@ std::string floatLiteralNeutral(double value) {
 std::string floatLiteral(double value, const Syntax& syntax) { return syntax.floatLiteral(floatLiteralNeutral(value)); }
 
 Emitted emitInclude(const VariantKey& requested, const EmitOptions& options) {
+  if (!hasPrecision(options.lang, options.precision))
+    throw UserError(
+        "GLSL ES has no 16-bit arithmetic type (mediump is a precision hint, which llvmpipe evaluates at 32 "
+        "bits): use --precision fp32, or --lang glsl for fp16");
   const VariantKey key = resolvedFor(requested, options.precision);  // clamp=auto's number
   const Syntax syntax(options.lang, options.precision);
   const TermPlan plan = planFor(key);
@@ -181,7 +192,17 @@ Emitted emitInclude(const VariantKey& requested, const EmitOptions& options) {
     out += "// Entry point: brdf_direct(n, v, l, albedo, roughness, metalness, f0), all " +
            std::string(options.precision == Precision::fp16 ? "16-bit" : "32-bit") + " floats.\n";
   }
-  out += "#ifndef BRDF_DIRECT_INCLUDED\n#define BRDF_DIRECT_INCLUDED\n\n";
+  if (options.lang == Language::glsl_es)
+    out +=
+        "// GLSL ES: #include it after `#version 310 es` (or 300 es) and `precision highp float;` (an ES\n"
+        "// fragment shader has no default float precision); it declares none of its own.\n";
+  if (syntax.hasPreprocessor()) {
+    out += "#ifndef BRDF_DIRECT_INCLUDED\n#define BRDF_DIRECT_INCLUDED\n\n";
+  } else {
+    out +=
+        "// WGSL has no #include: put this text at the top of the module that calls brdf_direct (it\n"
+        "// declares only functions and one const, every name prefixed brdf_; no bindings, no entry point).\n\n";
+  }
   out += syntax.prelude();
 
   std::string body;
@@ -220,7 +241,7 @@ Emitted emitInclude(const VariantKey& requested, const EmitOptions& options) {
   for (const auto& text : used) out += text;
   out += syntax.constant("real", "brdf_PI", syntax.floatLiteral("3.14159265358979")) + "\n";
   out += body;
-  out += "\n#endif  // BRDF_DIRECT_INCLUDED\n";
+  if (syntax.hasPreprocessor()) out += "\n#endif  // BRDF_DIRECT_INCLUDED\n";
   return result;
 }
 

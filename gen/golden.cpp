@@ -10,7 +10,6 @@ namespace brdfgen {
 
 namespace {
 
-constexpr Language kLanguages[] = {Language::glsl, Language::hlsl};
 constexpr Precision kPrecisions[] = {Precision::fp32, Precision::fp16};
 
 // Lines without their '\n'; a text ending in '\n' ends with an empty line, so a missing final
@@ -40,7 +39,8 @@ std::vector<GoldenFile> goldenFiles() {
   std::vector<GoldenFile> out;
   for (const Preset& p : presets())
     for (Language l : kLanguages)
-      for (Precision x : kPrecisions) out.push_back({goldenFileName(p.name, l, x), std::string(p.name), l, x});
+      for (Precision x : kPrecisions)
+        if (hasPrecision(l, x)) out.push_back({goldenFileName(p.name, l, x), std::string(p.name), l, x});
   return out;
 }
 

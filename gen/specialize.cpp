@@ -5,6 +5,7 @@
 // brdf_shade and the light rules; manifest: emit --manifest), run here in order.
 #include "gen/specialize/lights.h"
 #include "gen/specialize/material.h"
+#include "model/error.h"
 
 namespace brdfgen {
 
@@ -15,6 +16,10 @@ bool SceneInclude::exact() const {
 }
 
 SceneInclude emitScene(const Scene& scene, Language lang, Precision precision, bool specialize) {
+  // brdf_shade's light templates take out-parameters and a #define'd light count: GLSL and HLSL.
+  if (lang == Language::wgsl || lang == Language::glsl_es)
+    throw UserError("scenes (brdf_shade) are emitted in GLSL and HLSL only, not yet in " + std::string(name(lang)) +
+                    ": use --lang glsl or hlsl");
   SceneInclude inc;
   inc.lang = lang;
   inc.precision = precision;

@@ -2,9 +2,10 @@
 // in the shape of the Khronos CTS builtin-precision tests (an exact function plus one
 // precision() allowance per builtin): interval.h computes each operation's exact image and
 // widens it by precision(op, F), nothing else. From the Vulkan specification, "Precision and
-// Operation of SPIR-V Instructions" (core SPIR-V and GLSL.std.450). docs/tolerance.md's table
-// is this table, row for row and cell for cell: conformance/tests/test_precision_table.cpp
-// parses the document and compares it with describe() of every row, so the two cannot drift.
+// Operation of SPIR-V Instructions" (core SPIR-V and GLSL.std.450), and WGSL's own columns from
+// the WGSL specification. docs/tolerance.md's two tables are this table, row for row and cell for
+// cell: conformance/tests/test_precision_table.cpp parses the document and compares it with
+// describe() of every row, so the two cannot drift.
 //
 // The warn tier's looseness (warnLooseness) lives here too: it is the only source of it.
 #pragma once
@@ -73,7 +74,11 @@ struct Allowance {
 struct PrecisionRow {
   Op op;
   std::string_view operations;  // docs/tolerance.md's first column, as written there
-  Allowance fp32, fp16;
+  Allowance fp32, fp16;         // Vulkan's rules (GLSL and HLSL through SPIR-V; the GL driver)
+  // WGSL's own table (the WGSL specification, "Floating Point Accuracy", concrete f32 / f16
+  // expressions), under WGSL's names for the operations: docs/tolerance.md's second table.
+  std::string_view wgslOperations;
+  Allowance wgsl32, wgsl16;
 };
 
 namespace precision_detail {
@@ -114,22 +119,32 @@ constexpr Allowance logarithm(int absoluteLog2) {
 inline constexpr std::array<PrecisionRow, kOpCount> kPrecisionTable = [] {
   using namespace precision_detail;
   return std::array<PrecisionRow, kOpCount>{{
-      {Op::arithmetic, "`x + y`, `x - y`, `x * y`", correctlyRounded, correctlyRounded},
-      {Op::conversion, "conversions, literals", correctlyRounded, correctlyRounded},
-      {Op::exact, "`-x`, `abs`, `min`, `max`, `clamp`", exactly, exactly},
-      // 2.5 ULP for |y| in [2^-126, 2^126] (fp32), [2^-14, 2^14] (fp16)
-      {Op::division, "`x / y`", division(126), division(14)},
-      {Op::inversesqrt, "`inversesqrt(x)`", ulps(2), ulps(2)},
-      {Op::sqrt, "`sqrt(x)`", inherited("`1.0 / inversesqrt(x)`"), inherited("`1.0 / inversesqrt(x)`")},
-      // 3 + 2|x| ULP (fp32), 1 + 2|x| ULP (fp16)
-      {Op::exp, "`exp(x)`, `exp2(x)`", ulps(3, 2), ulps(1, 2)},
-      // 3 ULP outside [0.5, 2]; absolute 2^-21 (fp32) / 2^-7 (fp16) inside
-      {Op::log, "`log(x)`, `log2(x)`", logarithm(-21), logarithm(-7)},
-      {Op::pow, "`pow(x, y)`", inherited("`exp2(y * log2(x))`"), inherited("`exp2(y * log2(x))`")},
-      {Op::dot, "`dot`", inherited("multiply and add"), inherited("multiply and add")},
-      {Op::length, "`length(x)`", inherited("`sqrt(dot(x, x))`"), inherited("`sqrt(dot(x, x))`")},
-      {Op::normalize, "`normalize(x)`", inherited("`x / length(x)`"), inherited("`x / length(x)`")},
-      {Op::mix, "`mix(x, y, a)`", inherited("`x * (1 - a) + y * a`"), inherited("`x * (1 - a) + y * a`")},
+      {Op::arithmetic, "`x + y`, `x - y`, `x * y`", correctlyRounded, correctlyRounded, "`x + y`, `x - y`, `x * y`",
+       correctlyRounded, correctlyRounded},
+      {Op::conversion, "conversions, literals", correctlyRounded, correctlyRounded, "conversions, literals",
+       correctlyRounded, correctlyRounded},
+      {Op::exact, "`-x`, `abs`, `min`, `max`, `clamp`", exactly, exactly,
+       "`-x`, `abs`, `min`, `max`, `clamp`, `saturate`", exactly, exactly},
+      // 2.5 ULP for |y| in [2^-126, 2^126] (fp32), [2^-14, 2^14] (fp16); WGSL: the same ranges
+      {Op::division, "`x / y`", division(126), division(14), "`x / y`", division(126), division(14)},
+      {Op::inversesqrt, "`inversesqrt(x)`", ulps(2), ulps(2), "`inverseSqrt(x)`", ulps(2), ulps(2)},
+      {Op::sqrt, "`sqrt(x)`", inherited("`1.0 / inversesqrt(x)`"), inherited("`1.0 / inversesqrt(x)`"), "`sqrt(x)`",
+       inherited("`1.0 / inverseSqrt(x)`"), inherited("`1.0 / inverseSqrt(x)`")},
+      // 3 + 2|x| ULP (fp32), 1 + 2|x| ULP (fp16); WGSL: the same
+      {Op::exp, "`exp(x)`, `exp2(x)`", ulps(3, 2), ulps(1, 2), "`exp(x)`, `exp2(x)`", ulps(3, 2), ulps(1, 2)},
+      // 3 ULP outside [0.5, 2]; absolute 2^-21 (fp32) / 2^-7 (fp16) inside; WGSL: the same
+      {Op::log, "`log(x)`, `log2(x)`", logarithm(-21), logarithm(-7), "`log(x)`, `log2(x)`", logarithm(-21),
+       logarithm(-7)},
+      {Op::pow, "`pow(x, y)`", inherited("`exp2(y * log2(x))`"), inherited("`exp2(y * log2(x))`"), "`pow(x, y)`",
+       inherited("`exp2(y * log2(x))`"), inherited("`exp2(y * log2(x))`")},
+      {Op::dot, "`dot`", inherited("multiply and add"), inherited("multiply and add"), "`dot`",
+       inherited("multiply and add"), inherited("multiply and add")},
+      {Op::length, "`length(x)`", inherited("`sqrt(dot(x, x))`"), inherited("`sqrt(dot(x, x))`"), "`length(x)`",
+       inherited("`sqrt(dot(x, x))`"), inherited("`sqrt(dot(x, x))`")},
+      {Op::normalize, "`normalize(x)`", inherited("`x / length(x)`"), inherited("`x / length(x)`"), "`normalize(x)`",
+       inherited("`x / length(x)`"), inherited("`x / length(x)`")},
+      {Op::mix, "`mix(x, y, a)`", inherited("`x * (1 - a) + y * a`"), inherited("`x * (1 - a) + y * a`"),
+       "`mix(x, y, a)`", inherited("`x * (1 - a) + y * a`"), inherited("`x * (1 - a) + y * a`")},
   }};
 }();
 
@@ -145,6 +160,22 @@ static_assert(
       return true;
     }(),
     "kPrecisionTable is indexed by Op");
+
+// The judge reads one column (precision(op, F), Vulkan's) for every target: that is exact for
+// WGSL only while WGSL's allowance equals Vulkan's in every number of every row (the inherited
+// rows name the same expansion under WGSL's spelling). The day a row differs this fails the
+// build, and the judge must then take the target's column.
+constexpr bool sameNumbers(const Allowance& a, const Allowance& b) {
+  return a.kind == b.kind && a.ulps == b.ulps && a.ulpsPerAbsX == b.ulpsPerAbsX && a.divisorLog2 == b.divisorLog2 &&
+         a.absoluteFrom == b.absoluteFrom && a.absoluteTo == b.absoluteTo && a.absoluteLog2 == b.absoluteLog2;
+}
+static_assert(
+    [] {
+      for (const PrecisionRow& r : kPrecisionTable)
+        if (!sameNumbers(r.fp32, r.wgsl32) || !sameNumbers(r.fp16, r.wgsl16)) return false;
+      return true;
+    }(),
+    "WGSL's precision table differs from Vulkan's: make the judge read the target's column");
 
 // The cell of docs/tolerance.md's table for an allowance, e.g. "2.5 ULP for \|y\| in
 // [2^-126, 2^126]; else unbounded" (a '|' inside a Markdown table cell is written "\|").

@@ -5,13 +5,23 @@
 
 namespace brdfgen {
 
-std::string_view name(Language l) { return l == Language::glsl ? "glsl" : "hlsl"; }
+std::string_view name(Language l) {
+  switch (l) {
+    case Language::glsl: return "glsl";
+    case Language::hlsl: return "hlsl";
+    case Language::wgsl: return "wgsl";
+    case Language::glsl_es: return "glsl-es";
+  }
+  return "?";
+}
 std::string_view name(Precision p) { return p == Precision::fp32 ? "fp32" : "fp16"; }
 
 Language parseLanguage(std::string_view s) {
   if (s == "glsl") return Language::glsl;
   if (s == "hlsl") return Language::hlsl;
-  throw UserError("unknown language '" + std::string(s) + "'; use one of: glsl, hlsl");
+  if (s == "wgsl") return Language::wgsl;
+  if (s == "glsl-es") return Language::glsl_es;
+  throw UserError("unknown language '" + std::string(s) + "'; use one of: glsl, hlsl, wgsl, glsl-es");
 }
 
 Precision parsePrecision(std::string_view s) {
@@ -21,9 +31,11 @@ Precision parsePrecision(std::string_view s) {
 }
 
 namespace {
-// The column of a target in vocabulary.def: glsl fp32, glsl fp16, hlsl fp32, hlsl fp16.
+// The column of a target in vocabulary.def: glsl fp32, glsl fp16, hlsl fp32, hlsl fp16, wgsl fp32,
+// wgsl fp16; GLSL ES reads GLSL's.
 size_t column(Language lang, Precision prec) {
-  return (lang == Language::hlsl ? 2 : 0) + (prec == Precision::fp16 ? 1 : 0);
+  const Language words = lang == Language::glsl_es ? Language::glsl : lang;
+  return 2 * static_cast<size_t>(words) + (prec == Precision::fp16 ? 1 : 0);
 }
 }  // namespace
 
@@ -36,12 +48,14 @@ std::string Syntax::identifier(std::string_view word) const {
 
 std::string Syntax::floatLiteral(std::string_view literal) const {
   std::string out(literal);
-  if (prec_ == Precision::fp16) out += lang_ == Language::glsl ? "hf" : "h";
+  if (prec_ == Precision::fp16) out += isGlsl(lang_) ? "hf" : "h";  // WGSL's f16 suffix is h
   return out;
 }
 
 std::string Syntax::constant(std::string_view type, std::string_view nm, std::string_view value) const {
-  std::string out = lang_ == Language::glsl ? "const " : "static const ";
+  if (lang_ == Language::wgsl)
+    return "const " + std::string(nm) + ": " + identifier(type) + " = " + std::string(value) + ';';
+  std::string out = isGlsl(lang_) ? "const " : "static const ";
   out += identifier(type);
   out += ' ';
   out += nm;
@@ -54,6 +68,7 @@ std::string Syntax::constant(std::string_view type, std::string_view nm, std::st
 std::string Syntax::prelude() const {
   if (lang_ == Language::glsl && prec_ == Precision::fp16)
     return "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n\n";
+  if (lang_ == Language::wgsl && prec_ == Precision::fp16) return "enable f16;\n\n";
   return "";
 }
 

@@ -1,5 +1,5 @@
 // The template vocabulary (model/vocabulary.def) as data: each word's kind, signature, its
-// spelling in the four targets and why a target spells it as it does. Syntax::identifier and
+// spelling in the six targets and why a target spells it as it does. Syntax::identifier and
 // Syntax::helpers read it; docs/architecture.md's table is checked against it. (The
 // compile-time checks of the scalar types: model/vocabulary_check.h, model/vocabulary.cpp.)
 #pragma once
@@ -15,7 +15,7 @@ struct VocabularyWord {
   WordKind kind;
   std::string_view word;
   std::string_view signature;                // "real(real, real)"; a constant's type; "NONE" for a type
-  std::array<std::string_view, 4> spelling;  // glsl fp32, glsl fp16, hlsl fp32, hlsl fp16
+  std::array<std::string_view, 6> spelling;  // glsl fp32, glsl fp16, hlsl fp32, hlsl fp16, wgsl fp32, wgsl fp16
   std::string_view reason;
   // A function spelled brdf_... in a target calls the helper of that name
   // (templates/helpers/<language>/<spelling>.tmpl).
@@ -26,8 +26,8 @@ struct VocabularyWord {
 
 // The rows of vocabulary.def, in order.
 inline constexpr VocabularyWord kVocabulary[] = {
-#define BRDF_WORD(kind, word, signature, glsl32, glsl16, hlsl32, hlsl16, reason) \
-  {WordKind::kind, #word, #signature, {glsl32, glsl16, hlsl32, hlsl16}, reason},
+#define BRDF_WORD(kind, word, signature, glsl32, glsl16, hlsl32, hlsl16, wgsl32, wgsl16, reason) \
+  {WordKind::kind, #word, #signature, {glsl32, glsl16, hlsl32, hlsl16, wgsl32, wgsl16}, reason},
 #include "model/vocabulary.def"
 #undef BRDF_WORD
 };

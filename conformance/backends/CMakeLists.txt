@@ -10,9 +10,16 @@ add_library(brdfgen_backends STATIC
   vulkan/vk_core.cpp
   vulkan_graphics.cpp
   cpu_backend.cpp
+  device_timeout.cpp
+  wgsl/node_worker.cpp
+  wgsl/naga.cpp
+  wgsl/dawn_backend.cpp
   select.cpp)
 target_include_directories(brdfgen_backends PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt brdfgen_gen)
+target_link_libraries(brdfgen_backends PUBLIC Vulkan::Vulkan fmt::fmt brdfgen_gen nlohmann_json::nlohmann_json)
+# The WGSL worker (wgsl/worker.mjs) and its npm packages (package-lock.json, `npm ci` in
+# .ci/setup) are found in the source tree, or under BRDFGEN_NODE_ROOT at run time.
+target_compile_definitions(brdfgen_backends PRIVATE BRDFGEN_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 # The GL backend resolves every GL function through eglGetProcAddress, so libEGL is all
 # it calls. FindOpenGL only defines OpenGL::EGL (which drags in OpenGL::OpenGL) when
 # libopengl-dev is there too; without it the backend is left out instead of failing.

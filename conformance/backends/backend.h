@@ -5,7 +5,8 @@
 // Kernel ABI, shared by every backend and by the compute wrappers the generator emits:
 //   set 0, binding 0: readonly std430 buffer { float data[]; }  inputs
 //   set 0, binding 1: writeonly std430 buffer { float data[]; } outputs
-//   push constants (Vulkan) / uniforms at locations 0 and 1 (GL):
+//   push constants (Vulkan) / uniforms at locations 0, 1, 2 (GL) / a uniform buffer at binding 2
+//   (Dawn), the fields of kernel_abi.h's list:
 //       uint count;  // invocations that do work; the rest of the last workgroup returns
 //       uint seed;   // free for the kernel (timing kernels hash it with the invocation)
 //       uint base;   // Vulkan, optional: the kernel's index is gl_GlobalInvocationID.x + base.
@@ -40,7 +41,7 @@ class DeviceFailure : public std::runtime_error {
 };
 
 struct DeviceInfo {
-  std::string backend;         // "vulkan", "opengl", "cpu"
+  std::string backend;         // "vulkan", "opengl", "dawn", "cpu"
   uint32_t index = 0;          // position in that backend's device list
   std::string name;            // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   std::string type;            // "cpu", "integrated-gpu", "discrete-gpu", "virtual-gpu", "other"
@@ -54,8 +55,10 @@ constexpr unsigned kPastedLineBase = 10000000;  // above any include's line coun
 constexpr size_t kMaxPastedFiles = 200;         // 200 * kPastedLineBase < 2^31
 
 struct KernelSource {
-  std::vector<uint32_t> spirv;  // Vulkan: a validated compute module, entry point "main"
-  std::string glsl;             // OpenGL: a complete "#version 450" compute shader
+  std::vector<uint32_t> spirv;    // Vulkan: a validated compute module, entry point "main"
+  std::string glsl;               // OpenGL: a complete "#version 450" compute shader
+  std::string wgsl;               // Dawn: a complete WGSL module (the include's text, then the kernel)
+  uint32_t wgslIncludeLines = 0;  // WGSL: module lines 1..N are the include's (sourceNames[1])
   uint32_t localSizeX = 64;
   bool usesFloat16 = false;  // needs shaderFloat16 (Vulkan) — the GL backend refuses
   std::string label;         // for error messages and the pipeline cache

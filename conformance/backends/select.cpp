@@ -1,9 +1,9 @@
 #include "conformance/backends/select.h"
 
-#include <atomic>
-
 #include "conformance/backends/cpu_backend.h"
 #include "conformance/backends/vulkan_backend.h"
+#include "conformance/backends/wgsl/dawn_backend.h"
+#include "conformance/backends/wgsl/node_worker.h"
 #include "model/error.h"
 #ifdef BRDFGEN_HAVE_OPENGL
 #include "conformance/backends/opengl_backend.h"
@@ -11,22 +11,19 @@
 
 namespace brdfgen::backends {
 
-namespace {
-std::atomic<double> gDeviceTimeout{kDefaultDeviceTimeout};
-}
-void setDeviceTimeout(double seconds) { gDeviceTimeout.store(seconds); }
-double deviceTimeout() { return gDeviceTimeout.load(); }
-
 std::vector<std::string> backendNames() {
 #ifdef BRDFGEN_HAVE_OPENGL
-  return {"vulkan", "opengl", "cpu"};
+  return {"vulkan", "opengl", "dawn", "naga", "cpu"};
 #else
-  return {"vulkan", "cpu"};
+  return {"vulkan", "dawn", "naga", "cpu"};
 #endif
 }
 
 std::unique_ptr<Backend> openBackend(const std::string& backend, const std::string& device) {
   if (backend == "vulkan") return openVulkan(device);
+  // naga compiles WGSL to SPIR-V (conformance/kernel/wgsl_kernel.cpp); the program runs on the Vulkan device.
+  if (backend == "naga") return openVulkan(device);
+  if (backend == "dawn") return openDawn(device);
   if (backend == "cpu") return openCpu();
 #ifdef BRDFGEN_HAVE_OPENGL
   if (backend == "opengl") return openOpenGL(device);
@@ -54,6 +51,10 @@ std::vector<DeviceListing> listAllDevices() {
 #ifdef BRDFGEN_HAVE_OPENGL
   gather("opengl", [] { return listOpenGLDevices(); });
 #endif
+  gather("dawn", [] {
+    if (std::string why = wgsl::NodeWorker::unavailableReason(); !why.empty()) throw UserError(why);
+    return listDawnDevices();
+  });
   gather("cpu", [] { return listCpuDevices(); });
   return out;
 }

@@ -21,7 +21,9 @@
 #include <thread>
 #include <vector>
 
+#include "conformance/backends/select.h"
 #include "conformance/backends/vulkan_backend.h"
+#include "conformance/backends/wgsl/node_worker.h"
 #include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/judge_lanes.h"
@@ -174,6 +176,55 @@ void TimingKernel(benchmark::State& state, std::string preset) {
   for (auto _ : state) ns += program->time(invocations, invocations, 1)[0];
   state.counters["device_evals_per_s"] =
       double(invocations) * compare::kEvaluationsPerInvocation * double(state.iterations()) / (ns * 1e-9);
+}
+
+// ---- WGSL's compilers beside glslang -------------------------------------------------------------
+
+// One iteration builds and loads each path's pipeline (the include, its kernel, the compiler, the
+// device's pipeline) and runs kVectors through it, side by side: per-pipeline milliseconds and
+// per-vector nanoseconds (the run's wall time, uploads and read-back included) of glslang (GLSL
+// on Vulkan), naga (WGSL to SPIR-V on Vulkan) and Tint (WGSL in Dawn, on its GL ES adapter).
+void WgslPaths(benchmark::State& state, std::string preset) {
+  if (const std::string why = backends::wgsl::NodeWorker::unavailableReason(); !why.empty()) {
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  std::string why;
+  backends::Backend* vulkan = device(&why);
+  if (!vulkan) {
+    state.SkipWithError(("no Vulkan device: " + why).c_str());
+    return;
+  }
+  static std::unique_ptr<backends::Backend> dawn = backends::openBackend("dawn", "");
+  const VariantKey key = presetKey(preset);
+  struct Path {
+    const char* name;
+    Language lang;
+    backends::Backend* backend;
+    conformance::Api api;
+    double pipelineSeconds = 0, runSeconds = 0;
+  };
+  Path paths[] = {{"glslang", Language::glsl, vulkan, conformance::Api::vulkan},
+                  {"naga", Language::wgsl, vulkan, conformance::Api::vulkan},
+                  {"dawn", Language::wgsl, dawn.get(), conformance::Api::dawn}};
+  const auto& in = randomVectors();
+  const std::span<const float> input(&in[0].n[0], kVectors * vectors::kInputFloats);
+  std::vector<float> out(3 * kVectors);
+  for (auto _ : state)
+    for (Path& p : paths) {
+      const auto t0 = Clock::now();
+      const auto include = emitInclude(key, {p.lang, Precision::fp32, preset}).text;
+      auto program = p.backend->load(conformance::buildCheckKernel(include, p.lang, Precision::fp32, p.api, preset));
+      const auto t1 = Clock::now();
+      program->run(input, out, kVectors);
+      p.pipelineSeconds += std::chrono::duration<double>(t1 - t0).count();
+      p.runSeconds += std::chrono::duration<double>(Clock::now() - t1).count();
+    }
+  const double n = double(state.iterations());
+  for (const Path& p : paths) {
+    state.counters[std::string(p.name) + "_pipeline_ms"] = p.pipelineSeconds / n * 1e3;
+    state.counters[std::string(p.name) + "_ns_per_vector"] = p.runSeconds / n / kVectors * 1e9;
+  }
 }
 
 // ---- reference ---------------------------------------------------------------------------------
@@ -364,6 +415,10 @@ int main(int argc, char** argv) {
           ->Iterations(3)
           ->Repetitions(5)
           ->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark(("wgsl/pipeline-and-vector-cost/" + name).c_str(), WgslPaths, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(5);
     benchmark::RegisterBenchmark(("harness/run-wall-vs-device/" + name).c_str(), Harness, name)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

@@ -152,7 +152,7 @@ std::vector<Variant> uniqueVariants(std::vector<Variant> variants) {
 StaticCost staticCost(const Variant& v, Language lang, Precision prec, int repeats) {
   std::vector<double> emit, compileMs, validate, opt;
   StaticCost cost;
-  const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+  const std::string includeName = conformance::includeName(lang);
   const std::string label = fmt::format("{} ({}, {})", v.label, name(lang), name(prec));
   for (int r = 0; r < std::max(1, repeats); ++r) {
     auto t0 = Clock::now();

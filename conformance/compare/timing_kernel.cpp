@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "conformance/kernel/abi.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
+#include "model/error.h"
 
 namespace brdfgen::compare {
 
@@ -20,8 +22,7 @@ std::string timingKernelSource(Language lang, Precision prec, const std::string&
 layout(local_size_x = {ls}) in;
 layout(std430, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
 layout(std430, binding = 1) writeonly buffer BrdfOutputs {{ float brdf_out[]; }};
-layout(push_constant) uniform BrdfPush {{ uint count; uint seed; uint base; }} brdf_push;
-
+{push}
 // PCG hash [Jarzynski and Olano 2020, "Hash Functions for GPU Rendering"]
 uint brdf_pcg(uint v)
 {{
@@ -56,12 +57,11 @@ void main()
 }}
 )",
                        fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize),
-                       fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r));
+                       fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r),
+                       fmt::arg("push", conformance::pushBlock(lang, conformance::Api::vulkan)));
   return fmt::format(R"(#include "{inc}"
 
-struct BrdfPush {{ uint count; uint seed; uint base; }};
-[[vk::push_constant]] ConstantBuffer<BrdfPush> brdf_push;
-[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
+{push}[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
 [[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
 
 // PCG hash [Jarzynski and Olano 2020, "Hash Functions for GPU Rendering"]
@@ -99,12 +99,15 @@ void main(uint3 id : SV_DispatchThreadID)
 }}
 )",
                      fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize),
-                     fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r));
+                     fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r),
+                     fmt::arg("push", conformance::pushBlock(lang, conformance::Api::vulkan)));
 }
 
 backends::KernelSource buildTimingKernel(const std::string& includeText, Language lang, Precision prec,
                                          const std::string& label) {
-  const std::string includeName = lang == Language::glsl ? "brdf_direct.glsl" : "brdf_direct.hlsl";
+  if (lang == Language::wgsl || lang == Language::glsl_es)
+    throw UserError("compare times " + std::string(name(lang)) + " on no backend yet: use --lang glsl or hlsl");
+  const std::string includeName = conformance::includeName(lang);
   CompileRequest req;
   req.lang = lang;
   req.source = timingKernelSource(lang, prec, includeName);

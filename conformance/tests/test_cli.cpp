@@ -23,7 +23,9 @@ void expectUserError(const std::string& args, const std::string& mentions) {
 }
 
 TEST(Cli, UnknownPresetListsThePresets) { expectUserError("emit --preset nope", "presets are: lecture"); }
-TEST(Cli, UnknownLanguageListsTheLanguages) { expectUserError("emit --preset lecture --lang wgsl", "glsl, hlsl"); }
+TEST(Cli, UnknownLanguageListsTheLanguages) {
+  expectUserError("emit --preset lecture --lang msl", "glsl, hlsl, wgsl, glsl-es");
+}
 TEST(Cli, UnknownPrecisionListsThem) { expectUserError("emit --preset lecture --precision fp64", "fp32, fp16"); }
 TEST(Cli, UnknownAxisValueListsTheValues) {
   expectUserError("emit --variant ndf=nope,remap=squared", "unknown value 'nope' for axis ndf; accepted:");

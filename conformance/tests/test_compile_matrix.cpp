@@ -86,7 +86,7 @@ TEST(CompileCli, LimitProjectsTheFullSpace) {
   EXPECT_NE(r.out.find("projected for the whole key space"), std::string::npos) << r.out;
   EXPECT_EQ(testing::runCli("compile --full --pairwise").status, 2);
   EXPECT_EQ(testing::runCli("compile --seed 3").status, 2);
-  EXPECT_EQ(testing::runCli("compile --lang wgsl").status, 2);
+  EXPECT_EQ(testing::runCli("compile --lang msl").status, 2);
 }
 
 }  // namespace

@@ -39,8 +39,9 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
-// The rows of the table under "## The precision table" (header and rule excluded).
-std::vector<std::vector<std::string>> documentedTable() {
+// The rows of the table under "## The precision table" whose header begins `header` (header and
+// rule excluded): "| operation" (Vulkan's), "| WGSL operation" (WGSL's).
+std::vector<std::vector<std::string>> documentedTable(const std::string& header = "| operation") {
   std::ifstream f(std::string(BRDFGEN_SOURCE_DIR) + "/docs/tolerance.md");
   std::string line;
   bool inSection = false, inTable = false;
@@ -48,7 +49,7 @@ std::vector<std::vector<std::string>> documentedTable() {
   while (std::getline(f, line)) {
     if (line.rfind("## ", 0) == 0) inSection = line == "## The precision table";
     if (!inSection) continue;
-    if (line.rfind("| operation", 0) == 0) {
+    if (line.rfind(header, 0) == 0) {
       inTable = true;
       std::getline(f, line);  // the |---| rule
       continue;
@@ -68,6 +69,15 @@ TEST(PrecisionTable, MirrorsDocsToleranceRowForRow) {
     EXPECT_EQ(rows[i][0], kPrecisionTable[i].operations);
     EXPECT_EQ(rows[i][1], describe(kPrecisionTable[i].fp32));
     EXPECT_EQ(rows[i][2], describe(kPrecisionTable[i].fp16));
+  }
+  const auto wgsl = documentedTable("| WGSL operation");
+  ASSERT_EQ(wgsl.size(), kPrecisionTable.size()) << "docs/tolerance.md's WGSL precision table and kPrecisionTable";
+  for (size_t i = 0; i < wgsl.size(); ++i) {
+    SCOPED_TRACE(std::string(kPrecisionTable[i].wgslOperations));
+    ASSERT_EQ(wgsl[i].size(), 3u);
+    EXPECT_EQ(wgsl[i][0], kPrecisionTable[i].wgslOperations);
+    EXPECT_EQ(wgsl[i][1], describe(kPrecisionTable[i].wgsl32));
+    EXPECT_EQ(wgsl[i][2], describe(kPrecisionTable[i].wgsl16));
   }
 }
 

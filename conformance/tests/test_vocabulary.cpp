@@ -60,7 +60,7 @@ TEST(VocabularyTable, WordsAreUniqueAndEveryFunctionHasASignature) {
     if (w.kind == WordKind::function || w.kind == WordKind::clamp) {
       EXPECT_NE(w.signature.find('('), w.signature.npos) << w.word;
     }
-    for (size_t t = 0; t < 4; ++t) {
+    for (size_t t = 0; t < w.spelling.size(); ++t) {
       // a brdf_ spelling that is no helper is the include's own global (brdf_PI)
       if (w.spelling[t].starts_with("brdf_") && !w.helperIn(t)) {
         EXPECT_EQ(w.kind, WordKind::constant) << w.word;

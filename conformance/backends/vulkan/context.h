@@ -8,16 +8,13 @@
 #include <mutex>
 #include <vector>
 
+#include "conformance/backends/kernel_abi.h"
 #include "conformance/backends/vulkan/physical_device.h"
 #include "conformance/backends/vulkan/vk_core.h"
 
 namespace brdfgen::backends::vk {
 
-struct PushConstants {
-  uint32_t count;
-  uint32_t seed;
-  uint32_t base;  // see the ABI comment in backend.h
-};
+using backends::PushConstants;
 
 class DeviceHandle {
  public:

@@ -1,0 +1,40 @@
+// The kernel ABI, written once: every kernel text around an include (check, fragment, and the
+// push block of the scene and timing kernels) is built here from one preamble per language and
+// stage, the push block from backends/kernel_abi.h's list, the record from vectors::BrdfInput.
+// A new language adds its preamble here, not a copy of each kernel.
+#pragma once
+#include <string>
+
+#include "model/syntax.h"
+
+namespace brdfgen::conformance {
+
+// Vulkan (SPIR-V from glslang, or from naga for WGSL), the GL driver, Dawn (WGSL through
+// Tint), the host.
+enum class Api { vulkan, opengl, dawn, cpu };
+
+constexpr uint32_t kLocalSize = 64;
+
+// The name the kernel includes the include by ("brdf_direct.glsl"); `stem` "brdf_shade" for
+// the scene kernel.
+std::string includeName(Language lang, const std::string& stem = "brdf_direct");
+
+// The push block's declaration named brdf_push, with the fields of backends::kPushFields:
+// Vulkan's push constants (a WGSL `var<immediate>` for naga), GL's uniforms at locations 0, 1,
+// 2 (brdf_push_count ...), Dawn's uniform buffer at group 0 binding 2. `push` reads a field
+// ("count" -> "brdf_push.count").
+std::string pushBlock(Language lang, Api api);
+std::string push(Api api, const std::string& field);
+
+// A compute shader evaluating brdf_direct once per input record (vectors::BrdfInput).
+std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& includeName);
+
+// The same evaluation in a fragment shader (Vulkan): vector i is the pixel
+// (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to
+// location 0 (push block { uint count; uint width; }; see backends/vulkan_graphics.h).
+std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName);
+
+// "vec3 brdf_direct(vec3 n, ..., vec3 f0)" spelled for the target.
+std::string entryPointSignature(Language lang, Precision prec);
+
+}  // namespace brdfgen::conformance
