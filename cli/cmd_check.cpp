@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "cli/pipeline_cache.h"
 #include "cli/progress.h"
@@ -540,6 +541,7 @@ int checkKeySpace(const CheckOptions& o) {
                    {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
                    {"failures", failures},
                    {"results", results}});
+    sealResults(report);
     writeFileAtomically(o.json, report.dump(2) + "\n");
   }
   if (!o.junit.empty()) {
@@ -594,10 +596,12 @@ void addCheck(CLI::App& app, Runner& run) {
   cmd->add_flag("--allow-skip", o->allowSkip,
                 "exit 0 when every requested run was skipped (default: exit 3, nothing ran)");
   cmd->add_option("--failures", o->failures, "failing vectors to print (default: 8)")->check(wholeNumber(0, 1000000));
-  cmd->add_option("--json", o->json, "also write the results as JSON to FILE");
-  cmd->add_option("--junit", o->junit,
-                  "also write the results as JUnit XML to FILE: a testsuite per preset/variant x target, a testcase "
-                  "per vector category (per key with --full/--limit)");
+  fileOption(cmd->add_option("--json", o->json, "also write the results as JSON to FILE"), FileRole::outputFile);
+  fileOption(cmd->add_option(
+                 "--junit", o->junit,
+                 "also write the results as JUnit XML to FILE: a testsuite per preset/variant x target, a testcase "
+                 "per vector category (per key with --full/--limit)"),
+             FileRole::outputFile);
   auto* full = cmd->add_flag("--full", o->full,
                              "check every valid key (stiff categories + 1000 random vectors each unless --vectors); "
                              "prints the rate and the projected time");
@@ -615,10 +619,12 @@ void addCheck(CLI::App& app, Runner& run) {
                   "with --full/--limit: check the I-th of N disjoint parts of the keys (every N-th key from the "
                   "I-th, I from 0); --json FILE then records what `brdfgen merge` needs")
       ->type_name("I/N");
-  cmd->add_option("--pipeline-cache", o->pipelineCache,
-                  "with --full/--limit: keep compiled pipelines in DIR between runs (Mesa's shader cache in DIR/mesa, "
-                  "the VkPipelineCache file, written atomically; a corrupt or foreign one is ignored with a note); "
-                  "default: a private, empty cache per run")
+  fileOption(cmd->add_option(
+                 "--pipeline-cache", o->pipelineCache,
+                 "with --full/--limit: keep compiled pipelines in DIR between runs (Mesa's shader cache in DIR/mesa, "
+                 "the VkPipelineCache file, written atomically; a corrupt or foreign one is ignored with a note); "
+                 "default: a private, empty cache per run"),
+             FileRole::outputDir)
       ->type_name("DIR");
   addTimeout(*cmd);
   cmd->add_flag("--timing", o->timing,

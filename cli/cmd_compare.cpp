@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "conformance/backends/vulkan_backend.h"
@@ -74,7 +75,7 @@ std::string commandLine(const CompareOptions& o) {
 }
 
 // Fails now, before a long run, when --out could not be created or written later; creates
-// nothing (writeReports makes the directory once everything is rendered).
+// nothing (the directory is made once everything is rendered).
 void checkOutputDirectory(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -112,11 +113,15 @@ void addCompare(CLI::App& app, Runner& run) {
   auto o = std::make_shared<CompareOptions>();
   cmd->add_option("--preset", o->presets, "preset to compare, repeatable, or 'all' (default: every preset)");
   cmd->add_option("--variant", o->variants, "variant key to compare, repeatable (see `brdfgen list`)");
-  cmd->add_option("--variants", o->variantsFile, "file with one preset name or variant key per line (# comments)");
+  fileOption(
+      cmd->add_option("--variants", o->variantsFile, "file with one preset name or variant key per line (# comments)"),
+      FileRole::inputFile);
   cmd->add_flag("--all", o->all, "compare every preset (also the default when nothing is selected)");
   cmd->add_option("--lang", o->lang, "glsl (default) or hlsl");
   cmd->add_option("--precision", o->precision, "fp32 (default) or fp16");
-  cmd->add_option("--out", o->out, "directory for report.md/.json/.csv and error-vs-time.svg (default: out/compare)");
+  fileOption(cmd->add_option("--out", o->out,
+                             "directory for report.md/.json/.csv and error-vs-time.svg (default: out/compare)"),
+             FileRole::outputDir);
   cmd->add_option("--vectors", o->vectors, "random vectors for the error measurements (default: 20000)")
       ->check(wholeNumber(1, 1000000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
@@ -132,18 +137,27 @@ void addCompare(CLI::App& app, Runner& run) {
                   "rank run times by 'device' timestamps or, on a CPU device, the process's 'cpu' time (default "
                   "'auto': cpu on a CPU device, device elsewhere)");
   cmd->add_option("--dispatch-ms", o->dispatchMs,
-                  "size dispatches so the baseline takes about this many ms (default: 10)");
+                  "size dispatches so the baseline takes about this many ms (default: 10)")
+      ->check(realNumber(0, 60000, /*openLow=*/true));
   // --scene FILE: the scene's unspecialized and specialized includes side by side (docs/scenes.md).
   auto scene = std::make_shared<std::string>();
-  cmd->add_option("--scene", *scene, "compare a scene's unspecialized and specialized include (docs/scenes.md)");
+  fileOption(
+      cmd->add_option("--scene", *scene, "compare a scene's unspecialized and specialized include (docs/scenes.md)"),
+      FileRole::inputFile);
   cmd->callback([&run, o, scene] {
     run = [o, scene] {
       if (!scene->empty()) {
+        const Scene s = loadScene(*scene);
         auto backend = backends::openVulkan(o->device);
-        fmt::print("{}", conformance::formatSceneComparison(
-                             conformance::compareScene(*backend, loadScene(*scene), parseLanguage(o->lang),
-                                                       parsePrecision(o->precision), o->vectors, o->seed)));
-        return 0;
+        const auto c = conformance::compareScene(*backend, s, parseLanguage(o->lang), parsePrecision(o->precision),
+                                                 o->vectors, o->seed);
+        fmt::print("{}", conformance::formatSceneComparison(c));
+        // Both includes are judged against the model: a failing vector is a failed check, as in
+        // `check`, whatever the timing says.
+        if (c.genericFail + c.specializedFail == 0) return 0;
+        fmt::print("FAIL: {} of {} vectors fail on the unspecialized include, {} on the specialized one\n",
+                   c.genericFail, c.vectors, c.specializedFail);
+        return 1;
       }
       compare::CompareRequest req;
       req.variants = selection(*o);
@@ -172,16 +186,26 @@ void addCompare(CLI::App& app, Runner& run) {
       const auto result = compare::runCompare(req, *backend, std::ref(progress));
       progress.finish();
       fmt::print("{}", compare::formatTable(result));
-      compare::writeReports(result, o->out, commandLine(*o));
-      // The sphere grids and difference maps beside report.md, linked from it (docs/pictures.md).
-      const std::string pictures = render::writeComparePictures(result, *backend, o->out);
-      writeFileAtomically((std::filesystem::path(o->out) / "report.md").string(),
-                          compare::toMarkdown(result, commandLine(*o)) + pictures);
+      // The reports, and the sphere grids and difference maps beside report.md and linked from it
+      // (docs/pictures.md), are one set: all renamed into place once every one is complete.
+      OutputSet files;
+      const std::string pictures = render::addComparePictures(result, *backend, o->out, files);
+      compare::addReports(result, o->out, commandLine(*o), pictures, files);
+      ensureDirectory(o->out);
+      files.commit();
       fmt::print(
           "\nwrote {0}/report.md, {0}/report.json, {0}/report.csv, {0}/error-vs-time.svg, and the sphere "
           "grids and difference maps (spheres-*.png, diff-*.png)\n",
           o->out);
-      return 0;
+      // The implementation check of each variant is a check: a failing vector is exit 1.
+      std::string failing;
+      for (const auto& v : result.variants)
+        if (v.implementation && v.implementation->total.fail)
+          failing += fmt::format("{}{} ({} vectors)", failing.empty() ? "" : ", ", v.variant.label,
+                                 v.implementation->total.fail);
+      if (failing.empty()) return 0;
+      fmt::print("FAIL: the implementation check fails for {}\n", failing);
+      return 1;
     };
   });
 }

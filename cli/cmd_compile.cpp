@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/shard.h"
@@ -69,13 +70,16 @@ void addCompile(CLI::App& app, Runner& run) {
   cmd->add_option("-j,--jobs", o->jobs, "compiler threads (default: one per hardware thread)")
       ->check(wholeNumber(0, 1024));
   cmd->add_option("--failures", o->failures, "failures to print (default: 20)")->check(wholeNumber(0, 1000000));
-  cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key");
+  fileOption(
+      cmd->add_option("--junit", o->junit, "also write JUnit XML to FILE: a testsuite per target, a testcase per key"),
+      FileRole::outputFile);
   cmd->add_option("--shard", o->shard,
                   "with --full/--limit: compile the I-th of N disjoint parts of the keys (every N-th key from the "
                   "I-th, I from 0)")
       ->type_name("I/N");
-  cmd->add_option("--json", o->json,
-                  "with --full/--limit: also write per-key results to FILE, for `brdfgen merge` of shards");
+  fileOption(cmd->add_option("--json", o->json,
+                             "with --full/--limit: also write per-key results to FILE, for `brdfgen merge` of shards"),
+             FileRole::outputFile);
   cmd->callback([&run, o] {
     run = [o] {
       const auto targets = targetsOf(*o);
@@ -172,6 +176,7 @@ void addCompile(CLI::App& app, Runner& run) {
                        {"seconds", s.seconds},
                        {"threads", s.threads},
                        {"results", results}});
+        sealResults(report);
         writeFileAtomically(o->json, report.dump(2) + "\n");
       }
       if (!o->junit.empty()) {

@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/scene_kernel.h"
 #include "gen/compiler.h"
@@ -55,13 +56,17 @@ void addEmit(CLI::App& app, Runner& run) {
   auto noCompile = std::make_shared<bool>(false);
   auto sceneOpts = std::make_shared<SceneOptions>();
   opts->add(*cmd, /*multiple=*/false);
-  cmd->add_option("--scene", sceneOpts->scene,
-                  "specialize to a scene file (TOML, docs/scenes.md): brdf_shade over its lights, leaving out what "
-                  "the scene never uses");
-  cmd->add_option("--manifest", sceneOpts->manifest, "with --scene: write what was left out and why to FILE (JSON)");
+  fileOption(
+      cmd->add_option("--scene", sceneOpts->scene,
+                      "specialize to a scene file (TOML, docs/scenes.md): brdf_shade over its lights, leaving out what "
+                      "the scene never uses"),
+      FileRole::inputFile);
+  fileOption(cmd->add_option("--manifest", sceneOpts->manifest,
+                             "with --scene: write what was left out and why to FILE (JSON)"),
+             FileRole::outputFile);
   cmd->add_flag("--no-specialize", sceneOpts->noSpecialize,
                 "with --scene: the unspecialized scene include (every light type, every light at run time)");
-  cmd->add_option("-o,--output", *out, "write the include to FILE (default: stdout)");
+  fileOption(cmd->add_option("-o,--output", *out, "write the include to FILE (default: stdout)"), FileRole::outputFile);
   cmd->add_flag("--spirv-dis", *dis, "print the SPIR-V disassembly of the include's check kernel instead");
   cmd->add_flag("--no-compile", *noCompile, "skip the glslang + SPIRV-Tools check of the include");
   cmd->callback([&run, opts, out, dis, noCompile, sceneOpts] {

@@ -3,13 +3,13 @@
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "gen/golden.h"
+#include "gen/input_file.h"
 #include "gen/io.h"
 #include "model/error.h"
 #include "model/presets.h"
@@ -21,11 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::optional<std::string> readIfExists(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return readInputFileIfExists(path.string(), InputKind::golden);
 }
 
 // Files in dir that follow the naming scheme but belong to no current golden file.
@@ -131,10 +127,14 @@ void addGolden(CLI::App& app, Runner& run) {
   auto* cmd =
       app.add_subcommand("golden", "check or rewrite the golden includes (every preset x language x precision)");
   auto checkDir = std::make_shared<std::string>(), updateDir = std::make_shared<std::string>();
-  auto* c = cmd->add_option("--check", *checkDir, "compare DIR with freshly emitted includes; exit 1 on a difference");
-  auto* u = cmd->add_option("--update", *updateDir,
-                            "rewrite DIR's golden files (each atomically) and remove those of presets that no longer "
-                            "exist");
+  auto* c = fileOption(
+      cmd->add_option("--check", *checkDir, "compare DIR with freshly emitted includes; exit 1 on a difference"),
+      FileRole::inputDir);
+  auto* u = fileOption(
+      cmd->add_option("--update", *updateDir,
+                      "rewrite DIR's golden files (each atomically) and remove those of presets that no longer "
+                      "exist"),
+      FileRole::outputDir);
   c->excludes(u);
   cmd->require_option(1);
   cmd->callback([&run, c, checkDir, updateDir] {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/identify.h"
@@ -89,7 +90,7 @@ void addIdentify(CLI::App& app, Runner& run) {
   cmd->add_option("--vectors", o->count, "random vectors besides the stiff categories (default: 4000)")
       ->check(wholeNumber(1, 10000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
-  cmd->add_option("--json", o->json, "also write the ranking as JSON to FILE");
+  fileOption(cmd->add_option("--json", o->json, "also write the ranking as JSON to FILE"), FileRole::outputFile);
   cmd->add_option("--inputs", o->inputs,
                   "where f0 comes from: auto (default: workflow when the include's outputs do not depend on f0, "
                   "measured on the device), given (f0 is an input), workflow (f0 = mix(0.04, albedo, metalness))")

@@ -10,8 +10,10 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "cli/shard.h"
+#include "gen/input_file.h"
 #include "gen/io.h"
 #include "gen/version.h"
 #include "model/error.h"
@@ -36,7 +38,7 @@ struct ShardFile {
 ShardFile readShard(const std::string& path) {
   ShardFile f;
   f.path = path;
-  const std::string text = readTextFile(path, "shard results");
+  const std::string text = readInputFile(path, InputKind::shard);
   try {
     f.doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
@@ -55,6 +57,15 @@ ShardFile readShard(const std::string& path) {
   } catch (const std::exception&) {
     throw UserError(path + ": its shard or results fields are missing or malformed");
   }
+  // The file is what the run wrote: its results match their digest, and their statuses agree
+  // with their counts and with the file's totals (cli/shard.h says what this cannot detect).
+  const auto digest = f.doc.find("results_digest");
+  if (digest == f.doc.end() || !digest->is_string())
+    throw UserError(path + ": no results_digest; give the files `check --json FILE` or `compile --json FILE` wrote");
+  if (*digest != resultsDigest(f.doc["results"]))
+    throw UserError(path + ": its results do not match their results_digest (edited or cut short?); rerun its shard");
+  if (const std::string why = resultsInconsistency(f.doc); !why.empty())
+    throw UserError(path + ": " + why + "; the file was edited: rerun its shard");
   return f;
 }
 
@@ -185,6 +196,7 @@ int runMerge(const MergeOptions& o) {
     results.push_back(res);
   }
   out["results"] = results;
+  out["results_digest"] = resultsDigest(results);
   out["checks"] = checks;
   out["passed"] = passed;
   out["failed"] = failed;
@@ -232,8 +244,10 @@ void addMerge(CLI::App& app, Runner& run) {
                                  "combine the --json results of `check --full/--limit --shard I/N` (or compile's) "
                                  "into one run's");
   auto o = std::make_shared<MergeOptions>();
-  cmd->add_option("files", o->files, "the shards' results files (check/compile --json FILE)")->required();
-  cmd->add_option("-o,--output", o->output, "the merged results file")->required();
+  fileOption(cmd->add_option("files", o->files, "the shards' results files (check/compile --json FILE)"),
+             FileRole::inputFile)
+      ->required();
+  fileOption(cmd->add_option("-o,--output", o->output, "the merged results file"), FileRole::outputFile)->required();
   cmd->add_flag("--allow-partial", o->allowPartial,
                 "merge although shards are missing (default: missing shards are an error, exit 2); the file says "
                 "which are missing");

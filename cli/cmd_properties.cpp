@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/junit.h"
@@ -175,10 +176,12 @@ void addProperties(CLI::App& app, Runner& run) {
       ->check(wholeNumber(1, 1000000000));
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   addTimeout(*cmd);
-  cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE");
-  cmd->add_option("--junit", o->junit,
-                  "also write JUnit XML to FILE: a testsuite per preset/variant x target, a testcase per property "
-                  "(unclaimed ones skipped, as measurements)");
+  fileOption(cmd->add_option("--json", o->json, "also write the measurements as JSON to FILE"), FileRole::outputFile);
+  fileOption(
+      cmd->add_option("--junit", o->junit,
+                      "also write JUnit XML to FILE: a testsuite per preset/variant x target, a testcase per property "
+                      "(unclaimed ones skipped, as measurements)"),
+      FileRole::outputFile);
   o->include.add(*cmd,
                  "measure your own include (defining brdf_direct) against --preset/--variant's claims and reference");
   cmd->add_flag("--allow-skip", o->allowSkip,

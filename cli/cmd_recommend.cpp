@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "conformance/backends/vulkan_backend.h"
@@ -129,8 +130,9 @@ void addRecommend(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand(
       "recommend", "the cheapest variant within an error budget that is stable for a scene, specialized and emitted");
   auto o = std::make_shared<RecommendOptions>();
-  cmd->add_option("--scene", o->scene,
-                  "the scene file (TOML, docs/scenes.md): its lights and materials are the domain");
+  fileOption(cmd->add_option("--scene", o->scene,
+                             "the scene file (TOML, docs/scenes.md): its lights and materials are the domain"),
+             FileRole::inputFile);
   cmd->add_option("--preset", o->preset, "without a scene: the contract's whole domain, compared with this preset");
   cmd->add_option("--budget", o->budget,
                   "METRIC:BOUND[:LOBE], repeatable, all must hold on the domain's draws: p99-rel, mean-rel, max-abs; "
@@ -151,10 +153,14 @@ void addRecommend(CLI::App& app, Runner& run) {
   cmd->add_option("--seed", o->seed, "seed of the random vectors (default: 1)")->check(wholeNumber(0, kAnyUint64));
   cmd->add_option("--rounds", o->rounds, "timing rounds over the finalists, 0 for none (default: 9)")
       ->check(wholeNumber(0, 100000));
-  cmd->add_option("--json", o->json, "also write the recommendation, the budget and every candidate as JSON to FILE");
-  cmd->add_option("--emit", o->emit,
-                  "write the winner's include to FILE (scene-specialized, with FILE.manifest.json of what was left "
-                  "out)");
+  fileOption(cmd->add_option("--json", o->json,
+                             "also write the recommendation, the budget and every candidate as JSON to FILE"),
+             FileRole::outputFile);
+  fileOption(
+      cmd->add_option("--emit", o->emit,
+                      "write the winner's include to FILE (scene-specialized, with FILE.manifest.json of what was left "
+                      "out)"),
+      FileRole::outputFile);
   cmd->add_option("--device", o->device, "Vulkan device name substring or index (see `brdfgen devices`)");
   addTimeout(*cmd);
   cmd->footer(

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/kernel.h"
@@ -20,7 +21,8 @@ namespace {
 
 struct RenderOptions {
   VariantOptions variants;
-  std::string scene, include, versus, out, device, stage = "compute";
+  IncludeOptions include;
+  std::string scene, versus, out, device, stage = "compute";
   int size = 48;
   float roughness = 0.3f;
   double exposure = 1.0;
@@ -32,12 +34,14 @@ Stage stageOf(const std::string& s) {
   throw UserError("unknown stage '" + s + "'; --stage takes compute or fragment (the spheres always use fragment)");
 }
 
-// Both files or neither: each goes to a temporary file and is renamed (writeFileAtomically).
-void writePicture(const std::string& dir, const std::string& stem, const render::Canvas& png,
-                  const render::FloatImage& pfm, std::vector<std::string>& written) {
+// Each picture is a PNG and a PFM of its exact floats; every picture of a run is one set
+// (gen/io.h), written only once the last is drawn: an error, a refusal or a signal on the way
+// leaves no picture of this run beside an older run's.
+void addPicture(OutputSet& set, const std::string& dir, const std::string& stem, const render::Canvas& png,
+                const render::FloatImage& pfm, std::vector<std::string>& written) {
   const std::string base = (std::filesystem::path(dir) / stem).string();
-  writeFileAtomically(base + ".pfm", render::encodePfm(pfm));
-  writeFileAtomically(base + ".png", render::encodePng(png));
+  set.add(base + ".pfm", render::encodePfm(pfm));
+  set.add(base + ".png", render::encodePng(png));
   written.push_back(base + ".png");
 }
 
@@ -108,12 +112,12 @@ int runRender(const RenderOptions& o) {
     target.lang = s.lang;
     target.precision = s.precision;
   }
-  if (!o.include.empty()) {
-    target.includeText = readTextFile(o.include, "include");
-    includeStem = std::filesystem::path(o.include).stem().string();
-    target.label += " (" + std::filesystem::path(o.include).filename().string() + ")";
+  if (o.include.given()) {
+    // Read and compiled (in a child first) as every command reads a user's include.
+    target.includeText = o.include.load({target.key, target.label, target.lang, target.precision}).text;
+    includeStem = std::filesystem::path(o.include.file).stem().string();
+    target.label += " (" + std::filesystem::path(o.include.file).filename().string() + ")";
   }
-  ensureDirectory(o.out);
   auto backend = backends::openBackend("vulkan", o.device);
   const std::string device = backend->device().name;
   const std::string who =
@@ -121,36 +125,37 @@ int runRender(const RenderOptions& o) {
   const std::string stem =
       safe(includeStem.empty() ? target.label : target.label.substr(0, target.label.find(" (")) + "-" + includeStem);
   std::vector<std::string> written;
+  OutputSet pictures;
 
   // 1. roughness x metalness grid, 2. the lecture's F0 chart: fragment shader, ray-sphere.
   const auto shaded = render::shadeSpheres(*backend, target, grid, o.size, lights);
-  writePicture(o.out, stem + "-spheres",
-               render::layoutChart(grid, shaded, o.size, {who, "fragment stage, " + lightNote}, o.exposure),
-               shaded.radiance, written);
+  addPicture(pictures, o.out, stem + "-spheres",
+             render::layoutChart(grid, shaded, o.size, {who, "fragment stage, " + lightNote}, o.exposure),
+             shaded.radiance, written);
   const render::SphereChart f0 = render::f0Chart(o.roughness);
   const int f0Cell = std::max(o.size, 60);  // room for "Aluminium" under each sphere
   const auto f0Shaded = render::shadeSpheres(*backend, target, f0, f0Cell, lights);
-  writePicture(o.out, stem + "-f0-chart",
-               render::layoutChart(f0, f0Shaded, f0Cell, {who, "fragment stage, " + lightNote}, o.exposure),
-               f0Shaded.radiance, written);
+  addPicture(pictures, o.out, stem + "-f0-chart",
+             render::layoutChart(f0, f0Shaded, f0Cell, {who, "fragment stage, " + lightNote}, o.exposure),
+             f0Shaded.radiance, written);
 
   // 3. lobes: f_r cos(theta) in the plane of incidence.
   render::Material metal;
   metal.albedo = metal.f0 = {0.95f, 0.95f, 0.95f};
   metal.metalness = 1;
   const auto lobes = render::computeLobes(*backend, target, stage, metal, {0.1f, 0.25f, 0.5f, 0.75f, 1.0f});
-  writePicture(o.out, stem + "-lobes",
-               render::layoutLobes(lobes, {who, fmt::format("{} stage; metal, F0 0.95, luminance of brdf_direct",
-                                                            conformance::name(stage))}),
-               lobes.asImage(), written);
+  addPicture(pictures, o.out, stem + "-lobes",
+             render::layoutLobes(lobes, {who, fmt::format("{} stage; metal, F0 0.95, luminance of brdf_direct",
+                                                          conformance::name(stage))}),
+             lobes.asImage(), written);
 
   // 4. the check's error in tolerance units over (theta_v, theta_l).
   render::Material plastic;
   plastic.albedo = {0.8f, 0.3f, 0.2f};
   plastic.roughness = o.roughness;
   const auto errors = render::computeErrorMap(*backend, target, stage, plastic);
-  writePicture(
-      o.out, stem + "-error-map",
+  addPicture(
+      pictures, o.out, stem + "-error-map",
       render::layoutErrorMap(errors, {who, fmt::format("{} stage; albedo (0.8 0.3 0.2), F0 0.04, roughness {:.2f}",
                                                        conformance::name(stage), o.roughness)}),
       errors.asImage(), written);
@@ -163,13 +168,15 @@ int runRender(const RenderOptions& o) {
     other.includeText.clear();
     const auto b = render::shadeSpheres(*backend, other, grid, o.size, lights);
     const auto diff = render::relativeDifference(shaded, b);
-    writePicture(o.out, stem + "-vs-" + safe(o.versus),
-                 render::layoutVersus(grid, shaded, b, diff, o.size, target.label, o.versus,
-                                      {fmt::format("{} vs {} ({} {}) on {}", target.label, o.versus, name(target.lang),
-                                                   name(target.precision), device),
-                                       grid.title + "; " + lightNote}),
-                 diff, written);
+    addPicture(pictures, o.out, stem + "-vs-" + safe(o.versus),
+               render::layoutVersus(grid, shaded, b, diff, o.size, target.label, o.versus,
+                                    {fmt::format("{} vs {} ({} {}) on {}", target.label, o.versus, name(target.lang),
+                                                 name(target.precision), device),
+                                     grid.title + "; " + lightNote}),
+               diff, written);
   }
+  ensureDirectory(o.out);
+  pictures.commit();
   for (const auto& w : written) fmt::print("wrote {} (and .pfm)\n", w);
   fmt::print("error map: {} inside, {} warn, {} fail of {} vectors ({} stage){}\n", errors.pass, errors.warn,
              errors.fail, errors.units.size(), conformance::name(stage),
@@ -184,13 +191,20 @@ void addRender(CLI::App& app, Runner& run) {
       app.add_subcommand("render", "pictures drawn by the device: sphere charts, lobes, error and difference maps");
   auto o = std::make_shared<RenderOptions>();
   o->variants.add(*cmd, /*multiple=*/false);
-  cmd->add_option("--scene", o->scene, "take the BRDF, the lights and the material ranges from a scene file (TOML)");
-  cmd->add_option("--include", o->include, "draw your own include (defining brdf_direct) instead of the emitted one");
+  fileOption(cmd->add_option("--scene", o->scene,
+                             "take the BRDF, the lights and the material ranges from a scene file (TOML)"),
+             FileRole::inputFile);
+  o->include.add(*cmd, "draw your own include (defining brdf_direct) instead of the emitted one", /*nested=*/false);
   cmd->add_option("--versus", o->versus, "also draw PRESET's grid beside this one and their relative difference");
-  cmd->add_option("--out", o->out, "directory for the PNG and PFM files (created)")->required();
-  cmd->add_option("--size", o->size, "pixels per sphere (default: 48)");
-  cmd->add_option("--roughness", o->roughness, "roughness of the F0 chart and the error map (default: 0.3)");
-  cmd->add_option("--exposure", o->exposure, "exposure before tone mapping the sphere charts (default: 1)");
+  fileOption(cmd->add_option("--out", o->out, "directory for the PNG and PFM files (created)"), FileRole::outputDir)
+      ->required();
+  // The numbers are checked on their text (nan, negative, huge: exit 2), so a picture is
+  // never drawn from a value that makes it meaningless.
+  cmd->add_option("--size", o->size, "pixels per sphere (default: 48)")->check(wholeNumber(4, 1024));
+  cmd->add_option("--roughness", o->roughness, "roughness of the F0 chart and the error map (default: 0.3)")
+      ->check(realNumber(0, 1));
+  cmd->add_option("--exposure", o->exposure, "exposure before tone mapping the sphere charts (default: 1)")
+      ->check(realNumber(0, 1e6, /*openLow=*/true));
   cmd->add_option("--stage", o->stage, "stage of the lobe plot and the error map: compute (default) or fragment");
   cmd->add_option("--device", o->device, "Vulkan device name substring or index (see `brdfgen devices`)");
   cmd->callback([&run, o] { run = [o] { return runRender(*o); }; });

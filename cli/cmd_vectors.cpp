@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/io.h"
@@ -18,7 +19,7 @@ void addVectors(CLI::App& app, Runner& run) {
   cmd->add_option("--count", *count, "vectors of an unbounded (random) category (default: 16)")
       ->check(wholeNumber(0, 100000000));
   cmd->add_option("--seed", *seed, "seed (default: 1)")->check(wholeNumber(0, kAnyUint64));
-  cmd->add_option("-o,--output", *out, "write the CSV to FILE (default: stdout)");
+  fileOption(cmd->add_option("-o,--output", *out, "write the CSV to FILE (default: stdout)"), FileRole::outputFile);
   cmd->add_flag("--list", *listOnly, "list the categories instead");
   cmd->callback([&run, category, count, seed, out, listOnly] {
     run = [category, count, seed, out, listOnly] {

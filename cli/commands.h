@@ -7,6 +7,10 @@ namespace brdfgen::cli {
 
 using Runner = std::function<int()>;
 
+// Every command, with its footer: the whole CLI definition (main parses with it; the file
+// options test walks it).
+void defineCommands(CLI::App& app, Runner& run);
+
 void addEmit(CLI::App& app, Runner& run);
 void addList(CLI::App& app, Runner& run);
 void addCheck(CLI::App& app, Runner& run);

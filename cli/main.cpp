@@ -1,12 +1,15 @@
 // brdfgen: generate, compile, run and check BRDF shader includes.
 #include <fmt/core.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string_view>
 
 #include "cli/commands.h"
+#include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/backend.h"
 #include "gen/io.h"
@@ -41,26 +44,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", brdfgen::kVersion);
   app.require_subcommand(1);
   brdfgen::cli::Runner run;
-  brdfgen::cli::addEmit(app, run);
-  brdfgen::cli::addList(app, run);
-  brdfgen::cli::addCheck(app, run);
-  brdfgen::cli::addDevices(app, run);
-  brdfgen::cli::addVectors(app, run);
-  brdfgen::cli::addCompare(app, run);
-  brdfgen::cli::addCompile(app, run);
-  brdfgen::cli::addGolden(app, run);
-  brdfgen::cli::addProperties(app, run);
-  brdfgen::cli::addRender(app, run);
-  brdfgen::cli::addIdentify(app, run);
-  brdfgen::cli::addMerge(app, run);
-  brdfgen::cli::addRecommend(app, run);
-  app.footer(brdfgen::cli::kExitCodesHelp);
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_footer().empty())
-      sub->footer(sub->get_name() == "compile" || sub->get_name() == "golden" || sub->get_name() == "compare"
-                      ? "Exit status: 0 done and every check passed; 1 a check failed; 2 bad input or error (one "
-                        "line on stderr, nothing written)."
-                      : "Exit status: 0 done; 2 bad input or error (one line on stderr, nothing written).");
+  brdfgen::cli::defineCommands(app, run);
   // The first word that is not an option must be a command (CLI11 alone would say "A
   // subcommand is required").
   if (argc > 1 && argv[1][0] != '-') {
@@ -89,7 +73,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return run();
+    // The one rule for file options (cli/file_options.h), before any work.
+    for (const CLI::App* sub : app.get_subcommands()) brdfgen::cli::checkFileOptions(*sub);
+    const int status = run();
+    // stdout is an output too: a report that did not reach it is an error, not a pass.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      const int err = errno;
+      std::clearerr(stdout);
+      error("error: ", std::string("cannot write to standard output: ") + std::strerror(err ? err : EIO) +
+                           "; redirect it to a writable file");
+      return 2;
+    }
+    return status;
   } catch (const brdfgen::backends::DeviceFailure& e) {
     // The watchdog fired or the device was lost: a failed run (exit 1). The driver's threads
     // may still be running the kernel, so skip exit-time destructors (the backend already

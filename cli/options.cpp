@@ -5,17 +5,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
-#include <functional>
 #include <random>
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <csignal>
-#include <cstring>
-
+#include "cli/compile_first.h"
+#include "cli/file_options.h"
 #include "conformance/kernel.h"
-#include "gen/crash_location.h"
 #include "model/error.h"
 #include "model/presets.h"
 
@@ -145,6 +139,21 @@ CLI::Validator wholeNumber(uint64_t lo, uint64_t hi) {
       "UINT in " + range);
 }
 
+CLI::Validator realNumber(double lo, double hi, bool openLow) {
+  const std::string range = fmt::format("{}{:g}, {:g}]", openLow ? "(" : "[", lo, hi);
+  return CLI::Validator(
+      [lo, hi, openLow, range](std::string& text) -> std::string {
+        double v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        const bool inside = openLow ? v > lo && v <= hi : v >= lo && v <= hi;  // false for NaN
+        if (text.empty() || ec != std::errc() || ptr != end || !inside)
+          return fmt::format("{} is not a number in {}", text.size() > 24 ? text.substr(0, 24) + "..." : text, range);
+        return "";
+      },
+      "NUMBER in " + range);
+}
+
 void addTimeout(CLI::App& cmd) {
   cmd.add_option_function<double>(
          "--timeout", [](double s) { backends::setDeviceTimeout(s); },
@@ -169,60 +178,16 @@ std::string formatDuration(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
-void IncludeOptions::add(CLI::App& cmd, const std::string& help) {
-  cmd.add_option("--include", file, help);
-  cmd.add_option("-I", dirs,
-                 "directory for the #include \"x\" of your include, repeatable; nothing outside these directories "
-                 "is read")
+void IncludeOptions::add(CLI::App& cmd, const std::string& help, bool nested) {
+  fileOption(cmd.add_option("--include", file, help), FileRole::inputFile);
+  if (!nested) return;
+  fileOption(
+      cmd.add_option("-I", dirs,
+                     "directory for the #include \"x\" of your include, repeatable; nothing outside these directories "
+                     "is read"),
+      FileRole::inputDir)
       ->type_name("DIR");
 }
-
-namespace {
-// glslang 12 can crash, on malformed input (the include fuzzer found a SEGV in its HLSL parser:
-// fuzz/known-crashes/) and on valid code (the constant folding of Unity URP's
-// half4(0.04, 0.04, 0.04, 1.0 - 0.04).a). A user's include is therefore compiled once in a
-// child process first, while this process is still single-threaded (no device is open yet):
-// a crash there is a located one-line error, never a crash of brdfgen. A child that compiles
-// or throws exits normally, and the compile is then repeated here for its result or error.
-// The way a child that crashed ended ("Segmentation fault"), "" when it compiled (or could not
-// be started: the compile then runs in-process only). A quiet child's output goes to /dev/null.
-std::string crashInChild(const std::function<void()>& compile, bool quiet) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) return "";
-  if (pid == 0) {
-    if (quiet) {
-      const int null = open("/dev/null", O_WRONLY);
-      if (null >= 0) dup2(null, 1), dup2(null, 2);
-    }
-    try {
-      compile();
-    } catch (...) {}
-    _exit(0);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-  // The child ends with 0 unless it crashed. A crash is a signal, or, in a sanitizer build,
-  // the sanitizer's exit status (AddressSanitizer catches the SIGSEGV, reports it and exits
-  // with 1), so any other end counts as a crash too.
-  if (WIFSIGNALED(status)) return strsignal(WTERMSIG(status));
-  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) return fmt::format("exit status {}", WEXITSTATUS(status));
-  return "";
-}
-
-// On a crash, the line that causes it: the include's prefixes are compiled in children too,
-// bisecting for the first line whose inclusion crashes (gen/crash_location.h).
-void compileInChildFirst(const std::string& file, const std::string& text,
-                         const std::function<void(const std::string&)>& compile) {
-  const std::string how = crashInChild([&] { compile(text); }, false);
-  if (how.empty()) return;
-  // quiet: a sanitizer's report of each probe's crash would bury the one line
-  const size_t line = firstCrashingLine(
-      text, [&](const std::string& prefix) { return !crashInChild([&] { compile(prefix); }, true).empty(); });
-  throw UserError(crashMessage(file, text, line, how));
-}
-}  // namespace
 
 UserInclude IncludeOptions::load(const Selected& sel) const {
   UserInclude u = loadUserInclude(file, dirs);

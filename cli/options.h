@@ -46,13 +46,14 @@ std::string formatDuration(double seconds);
 // on its device, or "" when it can.
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
 
-// --include FILE and -I DIR (check, properties): the user's include, read and compiled
-// up front (gen/include_file.h, conformance/kernel.h), so bad input is exit 2 before any
+// --include FILE and -I DIR (check, properties, identify, render): the user's include, read
+// and compiled up front, in a child first (cli/compile_first.h) (gen/include_file.h, conformance/kernel.h), so bad input is exit 2 before any
 // device work, even when every run would be skipped.
 struct IncludeOptions {
   std::string file;
   std::vector<std::string> dirs;
-  void add(CLI::App& cmd, const std::string& help);
+  // nested: also -I DIR (commands whose kernels resolve the include's own #include files)
+  void add(CLI::App& cmd, const std::string& help, bool nested = true);
   bool given() const { return !file.empty(); }
   // Reads FILE, prints its notes on stderr, and compiles it for `sel`'s target.
   UserInclude load(const Selected& sel) const;
@@ -70,6 +71,9 @@ extern const char* const kExitCodesHelp;
 // values past 2^64 are refused with the range, never wrapped to a huge unsigned number.
 CLI::Validator wholeNumber(uint64_t lo, uint64_t hi);
 constexpr uint64_t kAnyUint64 = ~uint64_t(0);
+// A finite real number in [lo, hi] (or (lo, hi] when `openLow`), checked on the option's text:
+// nan, inf and out-of-range values are refused with the range (exit 2), never used.
+CLI::Validator realNumber(double lo, double hi, bool openLow = false);
 
 // --timeout S (device watchdog, conformance/backends/backend.h) on a command that runs a device.
 void addTimeout(CLI::App& cmd);

@@ -1,13 +1,19 @@
 #include "cli/pipeline_cache.h"
 
+#include <fcntl.h>
 #include <fmt/core.h>
 #include <stdlib.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "conformance/backends/vulkan_backend.h"
+#include "gen/input_file.h"
 #include "gen/io.h"
 #include "gen/version.h"
 #include "model/error.h"
@@ -19,6 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 constexpr const char* kIndexName = "brdfgen-pipelines.txt";
 constexpr const char* kIndexMagic = "brdfgen-pipeline-index 1";
+constexpr const char* kLockName = "brdfgen-pipelines.lock";
 
 std::string indexHeader(const backends::DeviceInfo& d) {
   return fmt::format("{}\t{}\t{}\t{}\t{}", kIndexMagic, kVersion, d.name, d.driverInfo, d.apiVersion);
@@ -27,9 +34,15 @@ std::string indexHeader(const backends::DeviceInfo& d) {
 
 PipelineCacheDir::PipelineCacheDir(const std::string& dir) {
   if (dir.empty()) {
-    std::string pattern = (fs::temp_directory_path() / "brdfgen-pipelines-XXXXXX").string();
+    // $TMPDIR (or /tmp): one that is not a directory is bad input, named, not an internal error.
+    std::error_code ec;
+    const fs::path tmp = fs::temp_directory_path(ec);
+    if (ec)
+      throw UserError("no directory for temporary files (" + ec.message() + "); set TMPDIR to a writable directory");
+    std::string pattern = (tmp / "brdfgen-pipelines-XXXXXX").string();
     if (!mkdtemp(pattern.data()))
-      throw UserError("cannot create a private pipeline cache directory in " + fs::temp_directory_path().string());
+      throw UserError("cannot create a private pipeline cache directory in " + tmp.string() + ": " +
+                      std::strerror(errno) + "; set TMPDIR to a writable directory");
     dir_ = pattern;
     private_ = true;
   } else {
@@ -57,39 +70,83 @@ PipelineCacheDir::~PipelineCacheDir() {
   }
 }
 
-void PipelineCacheDir::load(const backends::DeviceInfo& device) {
-  index_.clear();
-  if (private_) return;
-  const fs::path file = fs::path(dir_) / kIndexName;
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return;
-  std::ifstream in(file);
-  std::string header, line;
-  std::getline(in, header);
-  if (header != indexHeader(device)) {
-    fmt::print(stderr, "brdfgen: note: ignoring {}: {}; every pipeline counts as cold\n", file.string(),
-               header.rfind(kIndexMagic, 0) == 0 ? "it was written by another brdfgen version or for another device"
-                                                 : "not a brdfgen pipeline index");
-    return;
+namespace {
+// The index's (target, key) pairs, nullopt when the file is absent, foreign or malformed
+// (`why` then says which, for a note).
+std::optional<std::set<std::pair<std::string, std::string>>> readIndex(const fs::path& file, const std::string& header,
+                                                                       std::string& why) {
+  const std::optional<std::string> text = readInputFileIfExists(file.string(), InputKind::pipelineIndex);
+  if (!text) return std::nullopt;
+  std::istringstream in(*text);
+  std::string first, line;
+  std::getline(in, first);
+  if (first != header) {
+    why = first.rfind(kIndexMagic, 0) == 0 ? "it was written by another brdfgen version or for another device"
+                                           : "not a brdfgen pipeline index";
+    return std::nullopt;
   }
   std::set<std::pair<std::string, std::string>> entries;
   while (std::getline(in, line)) {
     const size_t tab = line.find('\t');
     if (tab == std::string::npos || line.find('\t', tab + 1) != std::string::npos) {
-      fmt::print(stderr, "brdfgen: note: ignoring {}: a malformed line; every pipeline counts as cold\n",
-                 file.string());
-      return;
+      why = "a malformed line";
+      return std::nullopt;
     }
     entries.insert({line.substr(0, tab), line.substr(tab + 1)});
   }
-  index_ = std::move(entries);
+  return entries;
+}
+
+// An exclusive flock on DIR/brdfgen-pipelines.lock while held: runs that share a cache merge
+// their index under it, so none loses another's entries.
+class IndexLock {
+ public:
+  explicit IndexLock(const fs::path& dir) {
+    const std::string path = (dir / kLockName).string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0666);
+    if (fd_ < 0)
+      throw UserError("--pipeline-cache: cannot open " + path + ": " + std::strerror(errno) +
+                      "; give a writable cache directory");
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) {
+        const int err = errno;
+        ::close(fd_);
+        throw UserError("--pipeline-cache: cannot lock " + path + ": " + std::strerror(err));
+      }
+  }
+  ~IndexLock() { ::close(fd_); }  // closing releases the lock
+  IndexLock(const IndexLock&) = delete;
+  IndexLock& operator=(const IndexLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+}  // namespace
+
+void PipelineCacheDir::load(const backends::DeviceInfo& device) {
+  index_.clear();
+  if (private_) return;
+  const fs::path file = fs::path(dir_) / kIndexName;
+  std::string why;
+  if (auto entries = readIndex(file, indexHeader(device), why)) {
+    index_ = std::move(*entries);
+    return;
+  }
+  if (!why.empty())
+    fmt::print(stderr, "brdfgen: note: ignoring {}: {}; every pipeline counts as cold\n", file.string(), why);
 }
 
 void PipelineCacheDir::save(const backends::DeviceInfo& device) const {
   if (private_) return;
+  const fs::path file = fs::path(dir_) / kIndexName;
+  // Read, merge and replace under the lock: what another run saved since this one loaded is kept.
+  IndexLock lock{fs::path(dir_)};
+  std::string why;
+  std::set<std::pair<std::string, std::string>> merged = index_;
+  if (auto onDisk = readIndex(file, indexHeader(device), why)) merged.insert(onDisk->begin(), onDisk->end());
   std::string text = indexHeader(device) + "\n";
-  for (const auto& [target, key] : index_) text += target + "\t" + key + "\n";
-  writeFileAtomically((fs::path(dir_) / kIndexName).string(), text);
+  for (const auto& [target, key] : merged) text += target + "\t" + key + "\n";
+  writeFileAtomically(file.string(), text);
 }
 
 }  // namespace brdfgen::cli

@@ -70,4 +70,54 @@ nlohmann::json resultsHeader(const KeySpaceRun& run) {
           {"device", run.device}};
 }
 
+std::string resultsDigest(const nlohmann::json& results) {
+  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64's offset basis
+  for (const unsigned char c : results.dump()) {
+    h ^= c;
+    h *= 0x100000001b3ull;  // FNV-1a 64's prime
+  }
+  return fmt::format("{:016x}", h);
+}
+
+void sealResults(nlohmann::json& doc) { doc["results_digest"] = resultsDigest(doc.at("results")); }
+
+std::string resultsInconsistency(const nlohmann::json& doc) {
+  const nlohmann::json& results = doc.at("results");
+  size_t pass = 0, fail = 0, error = 0;
+  for (size_t i = 0; i < results.size(); ++i) {
+    const nlohmann::json& r = results[i];
+    if (!r.is_object()) return fmt::format("result {} is not an object", i);
+    const std::string status = r.value("status", "");
+    const auto count = [&](const char* field) -> uint64_t {
+      const auto it = r.find(field);
+      return it != r.end() && it->is_number_unsigned() ? it->get<uint64_t>() : 0;
+    };
+    if (status == "pass") {
+      ++pass;
+      if (count("fail") > 0 || r.contains("error"))
+        return fmt::format("result {} ({} {}) says pass with {} failing vectors{}", i, r.value("target", "?"),
+                           r.value("key", "?"), count("fail"), r.contains("error") ? " and an error" : "");
+    } else if (status == "fail") {
+      ++fail;
+    } else if (status == "error") {
+      ++error;
+      if (!r.contains("error")) return fmt::format("result {} says error but gives none", i);
+    } else {
+      return fmt::format("result {} has status '{}' (pass, fail or error)", i, status);
+    }
+    if (r.contains("vectors") && count("pass") + count("warn") + count("fail") > count("vectors"))
+      return fmt::format("result {} counts more pass, warn and fail than its {} vectors", i, count("vectors"));
+  }
+  const auto says = [&](const char* field, size_t actual) -> std::string {
+    const auto it = doc.find(field);
+    if (it == doc.end() || (it->is_number_unsigned() && it->get<uint64_t>() == actual)) return "";
+    return fmt::format("it says {} {} but its results hold {}", it->dump(), field, actual);
+  };
+  for (const std::string& why :
+       {says("checks", results.size()), says("passed", pass),
+        says("failed", doc.value("command", "") == "compile" ? fail + error : fail), says("errors", error)})
+    if (!why.empty()) return why;
+  return "";
+}
+
 }  // namespace brdfgen::cli

@@ -48,4 +48,15 @@ constexpr int kResultsFormatVersion = 1;
 // The header fields of a results file (format, version, key space, selection, shard).
 nlohmann::json resultsHeader(const KeySpaceRun& run);
 
+// The digest of a results file's "results" array (FNV-1a 64 over its compact JSON text, as 16
+// hex digits), stored beside it as "results_digest" by sealResults and recomputed by merge: a
+// result edited by hand, or a file cut short and re-closed, no longer matches. It is not a
+// signature: whoever can edit the file can recompute it (docs/ci.md).
+std::string resultsDigest(const nlohmann::json& results);
+void sealResults(nlohmann::json& doc);
+
+// Why the results of a file do not agree with their statuses or with its counts (a "pass"
+// with failing vectors, a "failed" count that is not the number of "fail" results), or "".
+std::string resultsInconsistency(const nlohmann::json& doc);
+
 }  // namespace brdfgen::cli

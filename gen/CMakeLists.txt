@@ -16,7 +16,9 @@ add_library(brdfgen_gen STATIC
   emitter.cpp
   sections.cpp
   golden.cpp
+  comment.cpp
   include_file.cpp
+  input_file.cpp
   io.cpp
   pairwise.cpp
   scene.cpp

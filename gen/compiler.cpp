@@ -8,8 +8,10 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -60,6 +62,21 @@ class KernelIncluder : public glslang::TShader::Includer {
   }
   std::string lastError;                                    // the reason of the last include that failed
   std::vector<std::pair<std::string, std::string>> nested;  // (shown path, text) read
+  // glslang writes the name into a `#line N "name"` of its own: a name it cannot quote (a `"`,
+  // a backslash, a control character) would end that directive's string, so glslang is given
+  // a stand-in, and its messages are mapped back to the file's real name (compileError).
+  std::map<std::string, std::string> aliases;  // stand-in -> the real name
+  std::string nameFor(const std::string& path) {
+    const bool quotable = std::none_of(path.begin(), path.end(), [](char c) {
+      return c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (quotable) return path;
+    for (const auto& [alias, real] : aliases)
+      if (real == path) return alias;
+    const std::string alias = "brdfgen-include-" + std::to_string(aliases.size() + 1);
+    aliases.emplace(alias, path);
+    return alias;
+  }
 
  private:
   IncludeResult* find(const char* name, size_t depth) {
@@ -67,7 +84,8 @@ class KernelIncluder : public glslang::TShader::Includer {
       auto it = req_.includes.find(name);
       if (it != req_.includes.end()) {
         const bool user = req_.userFile && req_.userFile->name == it->first;
-        return new IncludeResult(user ? req_.userFile->path : it->first, it->second.data(), it->second.size(), nullptr);
+        return new IncludeResult(nameFor(user ? req_.userFile->path : it->first), it->second.data(), it->second.size(),
+                                 nullptr);
       }
     }
     if (!resolver_ || depth <= 1)
@@ -79,7 +97,7 @@ class KernelIncluder : public glslang::TShader::Includer {
     if (!r.error.empty()) return fail(r.error);
     nested.emplace_back(r.path, r.text);
     auto* text = new std::string(std::move(r.text));
-    return new IncludeResult(r.path, text->data(), text->size(), text);
+    return new IncludeResult(nameFor(r.path), text->data(), text->size(), text);
   }
   IncludeResult* fail(std::string why) {
     lastError = why;
@@ -91,7 +109,8 @@ class KernelIncluder : public glslang::TShader::Includer {
 };
 
 // "ERROR: NAME:LINE: message" -> (NAME, LINE, message).
-CompileError compileError(const std::string& label, const std::string& first, const std::string& includeError) {
+CompileError compileError(const std::string& label, const std::string& first, const std::string& includeError,
+                          const std::map<std::string, std::string>& aliases = {}) {
   std::string body = first;
   if (body.rfind("ERROR: ", 0) == 0) body.erase(0, 7);
   std::string file;
@@ -107,6 +126,7 @@ CompileError compileError(const std::string& label, const std::string& first, co
       break;
     }
   }
+  if (const auto it = aliases.find(file); it != aliases.end()) file = it->second;
   // An include that failed: our reason, not glslang's "Could not process include directive".
   if (!includeError.empty() && body.find("#include") != std::string::npos) body = includeError;
   const std::string where = file.empty() ? label : (line ? file + ":" + std::to_string(line) : file);
@@ -124,8 +144,11 @@ SpirvModule compile(const CompileRequest& req) {
                             : req.stage == Stage::fragment ? EShLangFragment
                                                            : EShLangVertex;
   glslang::TShader shader(stage);
+  KernelIncluder includer(req);
   const char* text = req.source.c_str();
-  const char* name = req.label.c_str();
+  // The label names the kernel in glslang's `#line` directives too (a scene's path: quoted as any name).
+  const std::string sourceName = includer.nameFor(req.label);
+  const char* name = sourceName.c_str();
   shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
   const bool hlsl = req.lang == Language::hlsl;
   shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
@@ -135,15 +158,14 @@ SpirvModule compile(const CompileRequest& req) {
   int messages = EShMsgSpvRules | EShMsgVulkanRules;
   if (hlsl) messages |= EShMsgReadHlsl | EShMsgHlslLegalization;
   if (hlsl && req.hlsl16BitTypes) messages |= EShMsgHlslEnable16BitTypes;
-  KernelIncluder includer(req);
   if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 450, ENoProfile, false, false,
                     static_cast<EShMessages>(messages), includer)) {
-    throw compileError(req.label, firstError(shader.getInfoLog()), includer.lastError);
+    throw compileError(req.label, firstError(shader.getInfoLog()), includer.lastError, includer.aliases);
   }
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(static_cast<EShMessages>(messages)))
-    throw compileError(req.label, firstError(program.getInfoLog()), "");
+    throw compileError(req.label, firstError(program.getInfoLog()), "", includer.aliases);
   SpirvModule out;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions options;

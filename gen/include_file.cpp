@@ -1,14 +1,9 @@
 #include "gen/include_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 
+#include "gen/input_file.h"
 #include "model/error.h"
 
 namespace brdfgen {
@@ -16,58 +11,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int lineOf(const std::string& text, size_t at) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
-
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
 }  // namespace
 
 std::string readIncludeFile(const std::string& path) {
-  // Open first, then look at what was opened (no race between the check and the read);
-  // O_NONBLOCK so that opening a FIFO does not wait for a writer.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0)
-    throw UserError("cannot read include " + path + ": " + std::strerror(errno) +
-                    "; give the path of your include file");
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    const char* what = S_ISDIR(st.st_mode) ? "a directory" : "not a regular file";
-    throw UserError("include " + path + " is " + what + "; give the path of your include file");
-  }
-  if (static_cast<uint64_t>(st.st_size) > kMaxIncludeBytes) {
-    ::close(fd);
-    throw UserError("include " + path + " is larger than 1 MiB (" + std::to_string(st.st_size) +
-                    " bytes); an include of a BRDF is a few KiB: is it the right file?");
-  }
-  std::string text(static_cast<size_t>(st.st_size), '\0');
-  size_t got = 0;
-  // Read at most the cap (+1 to see a file that grew): never more.
-  text.resize(kMaxIncludeBytes + 1);
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int e = errno;
-      ::close(fd);
-      throw UserError("cannot read include " + path + ": " + std::strerror(e));
-    }
-    if (n == 0) break;
-    got += static_cast<size_t>(n);
-  }
-  ::close(fd);
-  if (got > kMaxIncludeBytes)
-    throw UserError("include " + path +
-                    " is larger than 1 MiB; an include of a BRDF is a few KiB: is it the right file?");
-  text.resize(got);
+  std::string text = readInputFile(path, InputKind::include);
   if (std::all_of(text.begin(), text.end(), isBlank))
     throw UserError(path + " is empty" + (text.empty() ? std::string() : std::string(" (whitespace only)")) +
                     "; it must define brdf_direct (see README: the include contract)");
-  if (const size_t nul = text.find('\0'); nul != std::string::npos)
-    throw UserError(path + ":" + std::to_string(lineOf(text, nul)) +
-                    ": not text (a NUL byte); give the path of your GLSL or HLSL include");
   return text;
 }
 

@@ -10,20 +10,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #include "model/error.h"
 
 namespace brdfgen {
-
-std::string readTextFile(const std::string& path, std::string_view what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read " + std::string(what) + " " + path + ": no such file or not readable");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text;
-}
 
 namespace {
 
@@ -41,7 +32,19 @@ std::string kindOf(const struct stat& st) {
 
 // The file a write to `path` replaces: `path` itself, or for a symbolic link the regular
 // file it resolves to. Throws UserError for anything else.
+fs::path resolveTarget(const std::string& path);
+
+// The target, once its directory is known to take the temporary a write stages there.
 fs::path resolveOutput(const std::string& path) {
+  const fs::path target = resolveTarget(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw UserError("cannot write " + path + ": directory " + dir.string() + " is not writable (" +
+                    std::strerror(errno) + "); choose a writable location");
+  return target;
+}
+
+fs::path resolveTarget(const std::string& path) {
   const fs::path target(path);
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) {
@@ -216,6 +219,10 @@ void OutputSet::commit(const std::function<void(size_t)>& beforeRename) {
     targets.push_back(resolveOutput(f.path));
     temps.push_back(stage.temporaryFor(targets.back(), f.path));
     writeAll(temps.back(), f.path, f.contents);
+    // A file replaced keeps its permissions (a 0640 report stays 0640).
+    struct stat st {};
+    if (::stat(targets.back().c_str(), &st) == 0 && ::chmod(temps.back().c_str(), st.st_mode & 07777) != 0)
+      writeFailed(f.path, errno);
   }
   // Every file is complete: rename them into place with signals held until the last.
   if (beforeRename) beforeRename(0);

@@ -47,8 +47,7 @@ class OutputSet {
 
 // One file as a set of one.
 void writeFileAtomically(const std::string& path, std::string_view contents);
-// The whole file; throws UserError "cannot read <what> <path>: no such file or not readable".
-std::string readTextFile(const std::string& path, std::string_view what);
+// Inputs are read through gen/input_file.h (one reader for every kind of input file).
 
 // Creates the directory (and parents) or throws UserError.
 void ensureDirectory(const std::string& path);

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "gen/io.h"
+#include "gen/input_file.h"
 #include "model/error.h"
 #include "model/presets.h"
 
@@ -405,7 +405,7 @@ Scene parseScene(std::string_view text, const std::string& path) {
   return scene;
 }
 
-Scene loadScene(const std::string& path) { return parseScene(readTextFile(path, "scene file"), path); }
+Scene loadScene(const std::string& path) { return parseScene(readInputFile(path, InputKind::scene), path); }
 
 std::string describe(const Scene& s) {
   std::string out;

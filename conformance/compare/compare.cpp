@@ -14,6 +14,7 @@
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/kernel.h"
 #include "gen/emitter.h"
+#include "gen/input_file.h"
 #include "model/error.h"
 #include "model/precision.h"
 #include "model/presets.h"
@@ -128,11 +129,7 @@ std::vector<Variant> parseVariantsList(std::string_view text, const std::string&
 }
 
 std::vector<Variant> readVariantsFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read variants file " + path + ": no such file or not readable");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseVariantsList(ss.str(), path);
+  return parseVariantsList(readInputFile(path, InputKind::variantList), path);
 }
 
 std::vector<Variant> uniqueVariants(std::vector<Variant> variants) {

@@ -617,12 +617,18 @@ std::string toSvg(const CompareResult& r) {
   return svg + "</svg>\n";
 }
 
+void addReports(const CompareResult& r, const std::string& dir, const std::string& command, const std::string& appendix,
+                OutputSet& set) {
+  const std::string contents[] = {toMarkdown(r, command) + appendix, toJson(r, command).dump(2) + "\n", toCsv(r),
+                                  toSvg(r)};
+  for (size_t i = 0; i < std::size(kReportFiles); ++i) set.add(dir + "/" + kReportFiles[i], contents[i]);
+}
+
 void writeReports(const CompareResult& r, const std::string& dir, const std::string& command) {
-  const std::string contents[] = {toMarkdown(r, command), toJson(r, command).dump(2) + "\n", toCsv(r), toSvg(r)};
-  ensureDirectory(dir);
   // One set (gen/io.h): a failure or a signal never leaves old and new reports mixed.
   OutputSet set;
-  for (size_t i = 0; i < std::size(kReportFiles); ++i) set.add(dir + "/" + kReportFiles[i], contents[i]);
+  addReports(r, dir, command, "", set);
+  ensureDirectory(dir);
   set.commit();
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "conformance/compare/compare.h"
+#include "gen/io.h"
 
 namespace brdfgen::compare {
 
@@ -20,5 +21,9 @@ inline constexpr const char* kReportFiles[] = {"report.md", "report.json", "repo
 // Renders all four, then writes each atomically into dir (created when missing): nothing is
 // written unless everything rendered. Throws UserError when dir cannot be written.
 void writeReports(const CompareResult& r, const std::string& dir, const std::string& command = "");
+// The four, report.md ending in `appendix`, added to `set`: the caller commits them with the
+// rest of the run's outputs (the pictures), one set.
+void addReports(const CompareResult& r, const std::string& dir, const std::string& command, const std::string& appendix,
+                OutputSet& set);
 
 }  // namespace brdfgen::compare

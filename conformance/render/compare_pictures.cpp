@@ -21,6 +21,14 @@ std::string fileSafe(std::string s) {
 
 std::string writeComparePictures(const compare::CompareResult& result, backends::Backend& backend,
                                  const std::string& dir, int cell) {
+  OutputSet set;
+  const std::string md = addComparePictures(result, backend, dir, set, cell);
+  set.commit();
+  return md;
+}
+
+std::string addComparePictures(const compare::CompareResult& result, backends::Backend& backend, const std::string& dir,
+                               OutputSet& set, int cell) {
   const SphereChart grid = roughnessMetalnessGrid();
   const std::vector<Light> lights = defaultLights();
   const Precision precision = parsePrecision(result.precision);
@@ -46,18 +54,18 @@ std::string writeComparePictures(const compare::CompareResult& result, backends:
   for (size_t i = 0; i < shaded.size(); ++i) {
     const std::string stem = "spheres-" + fileSafe(labels[i]);
     const std::string who = fmt::format("{} (glsl {}) on {}", labels[i], result.precision, result.device.name);
-    writeFileAtomically(path(stem + ".pfm"), encodePfm(shaded[i].radiance));
-    writeFileAtomically(path(stem + ".png"), encodePng(layoutChart(grid, shaded[i], cell, {who})));
+    set.add(path(stem + ".pfm"), encodePfm(shaded[i].radiance));
+    set.add(path(stem + ".png"), encodePng(layoutChart(grid, shaded[i], cell, {who})));
     std::string diffCell = "baseline";
     if (i != result.baseline) {
       const std::string diffStem = "diff-" + fileSafe(labels[i]) + "-vs-" + fileSafe(labels[result.baseline]);
       const FloatImage diff = relativeDifference(shaded[i], shaded[result.baseline]);
-      writeFileAtomically(path(diffStem + ".pfm"), encodePfm(diff));
-      writeFileAtomically(path(diffStem + ".png"),
-                          encodePng(layoutVersus(
-                              grid, shaded[i], shaded[result.baseline], diff, cell, labels[i], labels[result.baseline],
-                              {fmt::format("{} vs {} (glsl {}) on {}", labels[i], labels[result.baseline],
-                                           result.precision, result.device.name)})));
+      set.add(path(diffStem + ".pfm"), encodePfm(diff));
+      set.add(path(diffStem + ".png"),
+              encodePng(layoutVersus(grid, shaded[i], shaded[result.baseline], diff, cell, labels[i],
+                                     labels[result.baseline],
+                                     {fmt::format("{} vs {} (glsl {}) on {}", labels[i], labels[result.baseline],
+                                                  result.precision, result.device.name)})));
       double worst = 0;
       size_t nonFinite = 0;
       for (size_t p = 0; p < diff.rgb.size(); p += 3) {

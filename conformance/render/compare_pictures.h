@@ -6,6 +6,7 @@
 
 #include "conformance/backends/backend.h"
 #include "conformance/compare/compare.h"
+#include "gen/io.h"
 
 namespace brdfgen::render {
 
@@ -13,5 +14,8 @@ namespace brdfgen::render {
 // non-baseline variant into dir (atomically, each), and returns the "## Pictures" section.
 std::string writeComparePictures(const compare::CompareResult& result, backends::Backend& backend,
                                  const std::string& dir, int cell = 40);
+// The same files added to `set` instead (the caller commits them with the reports, one set).
+std::string addComparePictures(const compare::CompareResult& result, backends::Backend& backend, const std::string& dir,
+                               OutputSet& set, int cell = 40);
 
 }  // namespace brdfgen::render

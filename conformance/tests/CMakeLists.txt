@@ -1,7 +1,7 @@
 # One GoogleTest binary; every test_*.cpp in this folder joins it.
 file(GLOB BRDFGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(brdfgen_tests ${BRDFGEN_TEST_SOURCES})
-target_link_libraries(brdfgen_tests PRIVATE brdfgen_conformance GTest::gtest GTest::gtest_main)
+target_link_libraries(brdfgen_tests PRIVATE brdfgen_cli brdfgen_conformance GTest::gtest GTest::gtest_main)
 target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BRDFGEN_GOLDEN_DIR="${BRDFGEN_GOLDEN_DIR}"
@@ -9,8 +9,7 @@ target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_CXX="${CMAKE_CXX_COMPILER}"
   BRDFGEN_CMAKE="${CMAKE_COMMAND}")
 add_dependencies(brdfgen_tests brdfgen)
-# --shard parsing and splitting (cli/shard.cpp, part of the CLI) are tested directly too.
-target_sources(brdfgen_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/shard.cpp)
+# The CLI's own parts (--shard parsing, the file options of every command) are tested directly too.
 brdfgen_glslang_unit(${CMAKE_CURRENT_SOURCE_DIR}/test_vulkan_backend.cpp)
 
 # CTest runs one process per GoogleTest *suite* (not per case): the device suites share a

@@ -183,8 +183,13 @@ TEST(ShardMerge, AFailingCheckInAShardFailsTheMerge) {
                   .status,
               0);
   nlohmann::json s = readJson(dir / "s1.json");
+  // As a run whose first check failed would have written it: its counts and digest agree.
   s["results"][0]["status"] = "fail";
   s["results"][0]["fail"] = 3;
+  s["results"][0]["pass"] = s["results"][0]["pass"].get<uint64_t>() - 3;
+  s["passed"] = s["passed"].get<uint64_t>() - 1;
+  s["failed"] = s["failed"].get<uint64_t>() + 1;
+  cli::sealResults(s);
   std::ofstream(dir / "s1.json") << s.dump();
   const auto r = testing::runCli("merge " + (dir / "s0.json").string() + " " + (dir / "s1.json").string() + " -o " +
                                  (dir / "all.json").string());

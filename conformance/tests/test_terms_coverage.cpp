@@ -533,9 +533,9 @@ int main() {
   // The translation units that read terms.def or the templates, compiled in parallel.
   std::string compile = "cd " + d + " && (", link = std::string(BRDFGEN_CXX) + " -o probe";
   int unit = 0;
-  for (const char* f :
-       {"probe.cpp", "model/terms.cpp", "model/variant_key.cpp", "model/syntax.cpp", "gen/emitter.cpp",
-        "gen/sections.cpp", "model/presets.cpp", "model/auto_clamp.cpp", "generated/templates_embedded.cpp"}) {
+  for (const char* f : {"probe.cpp", "model/terms.cpp", "model/variant_key.cpp", "model/syntax.cpp", "gen/emitter.cpp",
+                        "gen/sections.cpp", "gen/comment.cpp", "model/presets.cpp", "model/auto_clamp.cpp",
+                        "generated/templates_embedded.cpp"}) {
     const std::string object = "unit" + std::to_string(unit++) + ".o";
     compile += std::string(BRDFGEN_CXX) + " -std=c++20 -O0 -g0 -I. -Igenerated -c " + f + " -o " + object + " & ";
     link += " " + object;

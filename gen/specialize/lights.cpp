@@ -2,12 +2,14 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <map>
 
 #include "gen/emitter.h"
 #include "gen/sections.h"
 #include "gen/specialize/expr.h"
 #include "gen/template_store.h"
+#include "model/error.h"
 #include "model/precision.h"
 
 namespace brdfgen::specializer {
@@ -135,9 +137,21 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
     }
     return std::string();
   };
-  auto lit = [&](double v) { return literal(inputValue(v, F), F); };
-  auto lit3 = [&](const std::array<double, 3>& v) {
-    return "real3(" + lit(v[0]) + ", " + lit(v[1]) + ", " + lit(v[2]) + ")";
+  // A fixed light's number becomes a literal of the include's format: one that format cannot
+  // hold (above 65504 in fp16) would be an inf literal, which no compiler takes and no device
+  // computes the scene with. Refused at the scene's line.
+  auto lit = [&](double v, const SceneLight& l, const char* field) {
+    const double in = inputValue(v, F);
+    if (!std::isfinite(in))
+      throw UserError(scene.path + ":" + std::to_string(l.line) + ": " + lightLabel(scene, l) + "." + field + ": " +
+                      formatNumber(v) + " is above the " + std::string(name(syntax.precision())) + " maximum " +
+                      formatNumber(ref::traits(F).maxFinite) +
+                      " the include computes in; scale the scene's units down or "
+                      "emit it for fp32");
+    return literal(in, F);
+  };
+  auto lit3 = [&](const std::array<double, 3>& v, const SceneLight& l, const char* field) {
+    return "real3(" + lit(v[0], l, field) + ", " + lit(v[1], l, field) + ", " + lit(v[2], l, field) + ")";
   };
   auto fixedCall = [&](const SceneLight& l) {
     // The position stays 32-bit: a literal of the 32-bit type, spelled without a suffix.
@@ -149,13 +163,15 @@ Tail buildShade(const Scene& scene, const Syntax& syntax, bool specialize, std::
     };
     switch (l.type) {
       case LightType::directional:
-        return "Light_Directional(" + lit3(l.direction) + ", " + lit3(l.color) + ", " + lit(l.intensity) + ", l)";
+        return "Light_Directional(" + lit3(l.direction, l, "direction") + ", " + lit3(l.color, l, "color") + ", " +
+               lit(l.intensity, l, "intensity") + ", l)";
       case LightType::point:
-        return "Light_Point(" + toLightOf() + ", " + lit3(l.color) + ", " + lit(l.intensity) + ", " + lit(l.range) +
-               ", l)";
+        return "Light_Point(" + toLightOf() + ", " + lit3(l.color, l, "color") + ", " +
+               lit(l.intensity, l, "intensity") + ", " + lit(l.range, l, "range") + ", l)";
       case LightType::spot:
-        return "Light_Spot(" + toLightOf() + ", " + lit3(l.direction) + ", " + lit3(l.color) + ", " + lit(l.intensity) +
-               ", " + lit(l.range) + ", " + lit(l.cosInner) + ", " + lit(l.cosOuter) + ", l)";
+        return "Light_Spot(" + toLightOf() + ", " + lit3(l.direction, l, "direction") + ", " +
+               lit3(l.color, l, "color") + ", " + lit(l.intensity, l, "intensity") + ", " + lit(l.range, l, "range") +
+               ", " + lit(l.cosInner, l, "cos_inner") + ", " + lit(l.cosOuter, l, "cos_outer") + ", l)";
     }
     return std::string();
   };

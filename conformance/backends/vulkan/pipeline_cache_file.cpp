@@ -6,8 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <mutex>
+
+#include "gen/input_file.h"
 
 namespace brdfgen::backends::vk {
 namespace fs = std::filesystem;
@@ -67,19 +68,20 @@ std::string cacheMismatch(const std::vector<char>& data, const VkPhysicalDeviceP
 
 std::vector<char> readCache(const std::vector<fs::path>& files, const VkPhysicalDeviceProperties& props,
                             bool noteMismatch) noexcept {
-  try {
-    for (const fs::path& file : files) {
-      std::error_code ec;
-      if (!fs::exists(file, ec)) continue;
-      std::ifstream in(file, std::ios::binary);
-      std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      const std::string why = in.bad() ? "unreadable" : cacheMismatch(data, props);
+  for (const fs::path& file : files) {
+    std::string why;
+    try {
+      const std::optional<std::string> bytes = readInputFileIfExists(file.string(), InputKind::pipelineData);
+      if (!bytes) continue;
+      std::vector<char> data(bytes->begin(), bytes->end());
+      why = cacheMismatch(data, props);
       if (why.empty()) return data;
-      if (noteMismatch)
-        fmt::print(stderr, "brdfgen: note: ignoring pipeline cache {}: {}; starting with an empty one\n", file.string(),
-                   why);
+      why = file.string() + ": " + why;
+    } catch (const std::exception& e) {  // unreadable, not a regular file, too large: an empty cache
+      why = e.what();
     }
-  } catch (...) {  // an unreadable cache is an empty one
+    if (noteMismatch)
+      fmt::print(stderr, "brdfgen: note: ignoring pipeline cache {}; starting with an empty one\n", why);
   }
   return {};
 }
