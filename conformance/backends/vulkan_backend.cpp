@@ -52,17 +52,20 @@ class VulkanProgram final : public Program {
                       "with spirv-val",
                       label_, resultString(r)));
     const UniqueShaderModule moduleOwner(dev, module);  // the pipeline no longer needs it
-    const VkComputePipelineCreateInfo pipelineInfo{
-        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                  .module = module,
-                  .pName = "main"},
-        .layout = ctx_->layout.get(),
-        .basePipelineIndex = -1};
+    // Built on the watchdog's thread from copies of the handles (vk_core.h).
+    const auto create = [dev, cache = ctx_->cache.get(), module, layout = ctx_->layout.get()](VkPipeline* out) {
+      const VkComputePipelineCreateInfo pipelineInfo{
+          .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+          .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                    .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                    .module = module,
+                    .pName = "main"},
+          .layout = layout,
+          .basePipelineIndex = -1};
+      return vkCreateComputePipelines(dev, cache, 1, &pipelineInfo, nullptr, out);
+    };
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateComputePipelines(dev, ctx_->cache.get(), 1, &pipelineInfo, nullptr, &pipeline);
-        r != VK_SUCCESS)
+    if (VkResult r = createPipelineWithWatchdog(create, pipeline, label_, ctx_->probe.info.name); r != VK_SUCCESS)
       throw UserError(
           fmt::format("device '{}' could not build kernel '{}' (vkCreateComputePipelines: {}); check the "
                       "features it needs against `brdfgen devices`",

@@ -289,58 +289,64 @@ class VulkanGraphicsProgram final : public GraphicsProgram {
       return UShader(dev, m);
     };
     const UShader vs = module(src.vertexSpirv, "vertex"), fs = module(src.fragmentSpirv, "fragment");
-    const VkPipelineShaderStageCreateInfo stages[2] = {{.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                                                        .stage = VK_SHADER_STAGE_VERTEX_BIT,
-                                                        .module = vs.get(),
-                                                        .pName = "main"},
-                                                       {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                                                        .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-                                                        .module = fs.get(),
-                                                        .pName = "main"}};
-    const VkPipelineVertexInputStateCreateInfo vertexInput{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    const VkPipelineInputAssemblyStateCreateInfo assembly{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-        .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-    const VkPipelineViewportStateCreateInfo viewport{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
-    const VkPipelineRasterizationStateCreateInfo raster{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-        .polygonMode = VK_POLYGON_MODE_FILL,
-        .cullMode = VK_CULL_MODE_NONE,
-        .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-        .lineWidth = 1.0f};
-    const VkPipelineMultisampleStateCreateInfo multisample{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
-    const std::vector<VkPipelineColorBlendAttachmentState> blend(
-        targets_,
-        VkPipelineColorBlendAttachmentState{.blendEnable = VK_FALSE,
-                                            .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                                              VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT});
-    const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-                                                     .attachmentCount = targets_,
-                                                     .pAttachments = blend.data()};
-    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    const VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                                   .dynamicStateCount = 2,
-                                                   .pDynamicStates = dynamics};
-    const VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-                                            .stageCount = 2,
-                                            .pStages = stages,
-                                            .pVertexInputState = &vertexInput,
-                                            .pInputAssemblyState = &assembly,
-                                            .pViewportState = &viewport,
-                                            .pRasterizationState = &raster,
-                                            .pMultisampleState = &multisample,
-                                            .pColorBlendState = &colour,
-                                            .pDynamicState = &dynamic,
-                                            .layout = layout_.get(),
-                                            .renderPass = renderPass_.get(),
-                                            .subpass = 0,
-                                            .basePipelineIndex = -1};
+    // Built on the watchdog's thread from copies of the handles (vk_core.h).
+    const auto create = [dev, cache = v_.cache, vsModule = vs.get(), fsModule = fs.get(), targets = targets_,
+                         layout = layout_.get(), renderPass = renderPass_.get()](VkPipeline* out) {
+      const VkPipelineShaderStageCreateInfo stages[2] = {{.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                          .stage = VK_SHADER_STAGE_VERTEX_BIT,
+                                                          .module = vsModule,
+                                                          .pName = "main"},
+                                                         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                          .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+                                                          .module = fsModule,
+                                                          .pName = "main"}};
+      const VkPipelineVertexInputStateCreateInfo vertexInput{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+      const VkPipelineInputAssemblyStateCreateInfo assembly{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+          .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+      const VkPipelineViewportStateCreateInfo viewport{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
+      const VkPipelineRasterizationStateCreateInfo raster{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+          .polygonMode = VK_POLYGON_MODE_FILL,
+          .cullMode = VK_CULL_MODE_NONE,
+          .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+          .lineWidth = 1.0f};
+      const VkPipelineMultisampleStateCreateInfo multisample{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+          .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+      const std::vector<VkPipelineColorBlendAttachmentState> blend(
+          targets,
+          VkPipelineColorBlendAttachmentState{.blendEnable = VK_FALSE,
+                                              .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT});
+      const VkPipelineColorBlendStateCreateInfo colour{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+          .attachmentCount = targets,
+          .pAttachments = blend.data()};
+      const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+      const VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+                                                     .dynamicStateCount = 2,
+                                                     .pDynamicStates = dynamics};
+      const VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                                              .stageCount = 2,
+                                              .pStages = stages,
+                                              .pVertexInputState = &vertexInput,
+                                              .pInputAssemblyState = &assembly,
+                                              .pViewportState = &viewport,
+                                              .pRasterizationState = &raster,
+                                              .pMultisampleState = &multisample,
+                                              .pColorBlendState = &colour,
+                                              .pDynamicState = &dynamic,
+                                              .layout = layout,
+                                              .renderPass = renderPass,
+                                              .subpass = 0,
+                                              .basePipelineIndex = -1};
+      return vkCreateGraphicsPipelines(dev, cache, 1, &info, nullptr, out);
+    };
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateGraphicsPipelines(dev, v_.cache, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
+    if (VkResult r = vk::createPipelineWithWatchdog(create, pipeline, label_, v_.info->name); r != VK_SUCCESS)
       throw UserError(
           fmt::format("device '{}' could not build the graphics pipeline of '{}' "
                       "(vkCreateGraphicsPipelines: VkResult {}); check its features with `brdfgen devices`",

@@ -3,7 +3,12 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "conformance/backends/backend.h"
 #include "model/error.h"
@@ -78,6 +83,39 @@ void waitWithWatchdog(VkDevice device, VkFence fence, std::string_view label, st
                     seconds, label, deviceName));
   }
   check(r, "vkWaitForFences", label);
+}
+
+VkResult createPipelineWithWatchdog(std::function<VkResult(VkPipeline*)> create, VkPipeline& pipeline,
+                                    std::string_view label, std::string_view deviceName) {
+  // Shared with the builder thread, which may outlive this call.
+  struct Build {
+    std::mutex mutex;
+    std::condition_variable doneSignal;
+    bool done = false;
+    VkResult result = VK_ERROR_UNKNOWN;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+  };
+  auto build = std::make_shared<Build>();
+  std::thread([build, create = std::move(create)] {
+    VkPipeline p = VK_NULL_HANDLE;
+    const VkResult r = create(&p);
+    const std::lock_guard<std::mutex> lock(build->mutex);
+    build->result = r;
+    build->pipeline = p;
+    build->done = true;
+    build->doneSignal.notify_all();
+  }).detach();
+  const double seconds = deviceTimeout();
+  std::unique_lock<std::mutex> lock(build->mutex);
+  if (!build->doneSignal.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return build->done; })) {
+    abandon();
+    throw DeviceFailure(
+        fmt::format("device did not build kernel '{}' in {:g} s on '{}' (vkCreate*Pipelines, where the driver "
+                    "compiles it); the run failed (a kernel too large to compile? raise --timeout for a slow device)",
+                    label, seconds, deviceName));
+  }
+  pipeline = build->pipeline;
+  return build->result;
 }
 
 std::string versionString(uint32_t v) {

@@ -3,6 +3,8 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <functional>
+
 #include <string>
 #include <string_view>
 #include <utility>
@@ -33,6 +35,15 @@ void failIfAbandoned(std::string_view device, std::string_view label);
 // DeviceFailure thrown, "device did not finish in S s running kernel 'LABEL' on 'DEVICE'; ...".
 // VK_ERROR_DEVICE_LOST is deviceLost().
 void waitWithWatchdog(VkDevice device, VkFence fence, std::string_view label, std::string_view deviceName);
+
+// The watchdog on pipeline creation, where a driver compiles the kernel (a 60 000-element
+// constant array kept lavapipe's compiler busy for minutes): `create` runs on a thread of its
+// own and is waited for at most deviceTimeout() seconds. On expiry the device is abandoned (its
+// compiler may still be running; nothing is destroyed) and DeviceFailure is thrown, "device did
+// not build kernel 'LABEL' in S s on 'DEVICE'; ...". `create` must own everything it reads (it
+// builds its create info from copies of handles), since this thread unwinds while it may run.
+VkResult createPipelineWithWatchdog(std::function<VkResult(VkPipeline*)> create, VkPipeline& pipeline,
+                                    std::string_view label, std::string_view deviceName);
 
 // Failures after a successful load (lost device, out of memory) are not the user's doing:
 // VK_ERROR_DEVICE_LOST is deviceLost(), any other error a std::runtime_error naming the call.
