@@ -84,10 +84,18 @@ void sealResults(nlohmann::json& doc) { doc["results_digest"] = resultsDigest(do
 std::string resultsInconsistency(const nlohmann::json& doc) {
   const nlohmann::json& results = doc.at("results");
   size_t pass = 0, fail = 0, error = 0;
+  if (!results.is_array()) return "its results are not a list";
   for (size_t i = 0; i < results.size(); ++i) {
     const nlohmann::json& r = results[i];
     if (!r.is_object()) return fmt::format("result {} is not an object", i);
-    const std::string status = r.value("status", "");
+    // The types first, so that what reads a result later (merge) reads what it expects.
+    for (const char* field : {"key", "target", "status"})
+      if (!r.contains(field) || !r[field].is_string()) return fmt::format("result {} has no string \"{}\"", i, field);
+    if (r.contains("error") && !r["error"].is_string()) return fmt::format("result {}'s error is not a string", i);
+    for (const char* field : {"vectors", "pass", "warn", "fail"})
+      if (r.contains(field) && !r[field].is_number_unsigned())
+        return fmt::format("result {}'s {} is not a whole number", i, field);
+    const std::string status = r["status"].get<std::string>();
     const auto count = [&](const char* field) -> uint64_t {
       const auto it = r.find(field);
       return it != r.end() && it->is_number_unsigned() ? it->get<uint64_t>() : 0;

@@ -24,7 +24,7 @@ endif()
 # Every library the targets use is built with the fuzzer's coverage instrumentation and
 # the sanitizers (set BRDFGEN_SANITIZE=address,undefined with it; .ci/fuzz does).
 set(BRDFGEN_FUZZ_RUNS 10000 CACHE STRING "executions of each fuzzer in its CTest test")
-set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include)
+set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include shard)
 foreach(t ${BRDFGEN_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   if(t STREQUAL "include")
@@ -32,6 +32,11 @@ foreach(t ${BRDFGEN_FUZZ_TARGETS})
     # suite: compiled in here, so a fuzz tree builds brdfgen_gen and nothing of the rest
     # (the CTest test that builds one, fuzz/build_and_run.cmake, stays short).
     target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel.cpp)
+  endif()
+  if(t STREQUAL "shard")
+    # merge's checks of a shard (cli/shard.cpp) need nothing of the CLI but that file.
+    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/cli/shard.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
   endif()
   target_link_libraries(fuzz_${t} PRIVATE brdfgen_gen)
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)

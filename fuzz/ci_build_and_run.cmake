@@ -1,4 +1,4 @@
-# FuzzersBrief (the default CTest run, so CI runs it): builds the four libFuzzer targets in a
+# FuzzersBrief (the default CTest run, so CI runs it): builds the five libFuzzer targets in a
 # clang sub-build of their own (WORK/build: clang, ASan + UBSan, only brdfgen_gen and the
 # targets, -O1 with line tables to keep the build short) and runs each briefly through
 # run_fuzzer.cmake: RUNS executions or MAX_TIME seconds, whichever comes first. Any crash,
@@ -33,7 +33,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENE
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "FuzzersBrief: configuring the clang fuzz tree ${WORK}/build failed:\n${out}")
 endif()
-set(targets variant_key scene sections include)
+set(targets variant_key scene sections include shard)
 set(exes "")
 foreach(t ${targets})
   list(APPEND exes fuzz_${t})
