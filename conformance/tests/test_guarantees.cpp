@@ -68,6 +68,33 @@ TEST_F(Guarantees, AGoldenFileThatIsAFifoIsRefused) {
               "golden file " + path("golden/lecture.glsl.fp32.glsl") + " is not a regular file (a FIFO)");
 }
 
+// The pipeline caches were read with ifstreams: one FIFO in the default cache hung every plain
+// `check`, and one as --pipeline-cache's index hung the run that used it.
+TEST_F(Guarantees, AFifoInAPipelineCacheHangsNothing) {
+  const std::string env = "XDG_CACHE_HOME=" + path("xdg") + " HOME=" + path("home") + " timeout 120";
+  const std::string quick = "check --preset lecture --lang glsl --precision fp32 --vectors 0 --category roughness-zero";
+  ASSERT_EQ(runCli(quick, env).status, 0);  // fills the default VkPipelineCache file
+  size_t fifos = 0;
+  for (const auto& e : fs::recursive_directory_iterator(path("xdg")))
+    if (e.is_regular_file() && e.path().filename().string().rfind("vk-pipeline-cache-", 0) == 0) {
+      const std::string file = e.path().string();
+      fs::remove(file);
+      ASSERT_EQ(::mkfifo(file.c_str(), 0666), 0);
+      ++fifos;
+    }
+  ASSERT_GT(fifos, 0u) << "no default pipeline cache file was written: the reproduction needs another path";
+  // The default cache is an optimisation: ignored, and the check runs.
+  EXPECT_EQ(runCli(quick, env).status, 0);
+  // An explicit cache directory whose index is not a regular file is bad input.
+  fs::create_directories(path("cache"));
+  ASSERT_EQ(::mkfifo(path("cache/brdfgen-pipelines.txt").c_str(), 0666), 0);
+  expectError(runCli("check --limit 2 --lang glsl --precision fp32 --vectors 0 --category roughness-zero "
+                     "--pipeline-cache " +
+                         path("cache"),
+                     env),
+              "brdfgen-pipelines.txt is not a regular file (a FIFO)");
+}
+
 // Text is read the same way by every reader: a scene with a byte order mark and CRLF line ends
 // is the same scene.
 TEST_F(Guarantees, ABomAndCrlfAreReadTheSameEverywhere) {
