@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli/pipeline_cache.h"
 #include "cli/shard.h"
@@ -170,22 +169,21 @@ TEST_F(Guarantees, PipelineCreationIsUnderTheWatchdog) {
 
 // --- One exit rule ----------------------------------------------------------------------------
 
-// A spot light of range 1e-45 folded into the specialized include makes it fail most vectors
-// (the unspecialized one passes); compare --scene printed the failures and a speed-up, exit 0.
-TEST_F(Guarantees, CompareSceneExitsOneWhenAnIncludeFails) {
+// A spot light of range 1e-45 folded into the specialized include made it fail most vectors
+// (the unspecialized one passes), while compare --scene printed a speed-up and exited 0. The
+// literal is a subnormal number, which the device flushes to 0 or not (the failures came and went
+// between runs): such a scene is refused at its line, never specialized wrongly.
+TEST_F(Guarantees, ASceneTheSpecializationWouldGetWrongIsRefused) {
   const std::string scene = write("spot.toml",
                                   "preset = \"lecture\"\nlang = \"glsl\"\nprecision = \"fp32\"\n[material]\n"
                                   "roughness = { min = 0.2, max = 1.0 }\n[[lights]]\ntype = \"spot\"\n"
                                   "position = [0.0, 0.0, 1.0]\ndirection = [0.0, 0.0, -1.0]\nrange = 1e-45\n"
                                   "cos_inner = 0.9\ncos_outer = 0.8\ncolor = [1.0, 1.0, 1.0]\nintensity = 1.0\n");
-  const auto r = runCli("compare --scene " + scene + " --vectors 200", "timeout 300");
-  ASSERT_NE(r.out.find("check, 200 vectors: fail / warn"), std::string::npos) << r.out << r.err;
-  const std::regex fails(R"(check, 200 vectors: fail / warn\s+(\d+) / \d+\s+(\d+) / \d+)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, fails)) << r.out;
-  const bool anyFail = std::stoi(m[1]) + std::stoi(m[2]) > 0;
-  ASSERT_TRUE(anyFail) << "the scene no longer fails: the reproduction needs another one\n" << r.out;
-  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  expectError(runCli("compare --scene " + scene + " --vectors 200", "timeout 300"),
+              scene + ":7: lights[0].range: 1.401298464324817e-45 is below the smallest normal fp32 number");
+  expectError(runCli("emit --scene " + scene), scene + ":7: lights[0].range");
+  // Passed at run time, the same light is the engine's business: the unspecialized include.
+  EXPECT_EQ(runCli("emit --no-specialize --scene " + scene).status, 0);
 }
 
 // A command rejecting its own numbers is exit 2 before it draws: `--roughness nan` drew an
