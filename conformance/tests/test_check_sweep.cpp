@@ -41,7 +41,7 @@ TEST_F(CheckSweep, ACheckThatCannotRunIsAFailureWithItsReason) {
   EXPECT_EQ(r.errors, 1u);
   EXPECT_EQ(r.passed, 0u);
   ASSERT_EQ(r.failures.size(), 1u);
-  EXPECT_NE(r.failures[0].error.find("GLSL only"), std::string::npos) << r.failures[0].error;
+  EXPECT_NE(r.failures[0].error.find("GLSL and GLSL ES only"), std::string::npos) << r.failures[0].error;
 }
 
 TEST_F(CheckSweep, CliPrintsTheRateAndTheProjectedFullSpaceTime) {
