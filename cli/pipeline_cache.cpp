@@ -10,8 +10,8 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
-#include <sstream>
 
+#include "cli/pipeline_index.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "gen/input_file.h"
 #include "gen/io.h"
@@ -24,7 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kIndexName = "brdfgen-pipelines.txt";
-constexpr const char* kIndexMagic = "brdfgen-pipeline-index 1";
 constexpr const char* kLockName = "brdfgen-pipelines.lock";
 
 std::string indexHeader(const backends::DeviceInfo& d) {
@@ -73,28 +72,10 @@ PipelineCacheDir::~PipelineCacheDir() {
 namespace {
 // The index's (target, key) pairs, nullopt when the file is absent, foreign or malformed
 // (`why` then says which, for a note).
-std::optional<std::set<std::pair<std::string, std::string>>> readIndex(const fs::path& file, const std::string& header,
-                                                                       std::string& why) {
+std::optional<IndexEntries> readIndex(const fs::path& file, const std::string& header, std::string& why) {
   const std::optional<std::string> text = readInputFileIfExists(file.string(), InputKind::pipelineIndex);
   if (!text) return std::nullopt;
-  std::istringstream in(*text);
-  std::string first, line;
-  std::getline(in, first);
-  if (first != header) {
-    why = first.rfind(kIndexMagic, 0) == 0 ? "it was written by another brdfgen version or for another device"
-                                           : "not a brdfgen pipeline index";
-    return std::nullopt;
-  }
-  std::set<std::pair<std::string, std::string>> entries;
-  while (std::getline(in, line)) {
-    const size_t tab = line.find('\t');
-    if (tab == std::string::npos || line.find('\t', tab + 1) != std::string::npos) {
-      why = "a malformed line";
-      return std::nullopt;
-    }
-    entries.insert({line.substr(0, tab), line.substr(tab + 1)});
-  }
-  return entries;
+  return parseIndex(*text, header, why);
 }
 
 // An exclusive flock on DIR/brdfgen-pipelines.lock while held: runs that share a cache merge
@@ -142,11 +123,9 @@ void PipelineCacheDir::save(const backends::DeviceInfo& device) const {
   // Read, merge and replace under the lock: what another run saved since this one loaded is kept.
   IndexLock lock{fs::path(dir_)};
   std::string why;
-  std::set<std::pair<std::string, std::string>> merged = index_;
+  IndexEntries merged = index_;
   if (auto onDisk = readIndex(file, indexHeader(device), why)) merged.insert(onDisk->begin(), onDisk->end());
-  std::string text = indexHeader(device) + "\n";
-  for (const auto& [target, key] : merged) text += target + "\t" + key + "\n";
-  writeFileAtomically(file.string(), text);
+  writeFileAtomically(file.string(), formatIndex(indexHeader(device), merged));
 }
 
 }  // namespace brdfgen::cli

@@ -24,7 +24,7 @@ endif()
 # Every library the targets use is built with the fuzzer's coverage instrumentation and
 # the sanitizers (set BRDFGEN_SANITIZE=address,undefined with it; .ci/fuzz does).
 set(BRDFGEN_FUZZ_RUNS 10000 CACHE STRING "executions of each fuzzer in its CTest test")
-set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include shard)
+set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include shard pipeline_index)
 foreach(t ${BRDFGEN_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   if(t STREQUAL "include")
@@ -44,6 +44,10 @@ foreach(t ${BRDFGEN_FUZZ_TARGETS})
     # merge's checks of a shard (cli/shard.cpp) need nothing of the CLI but that file.
     target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/cli/shard.cpp)
     target_link_libraries(fuzz_${t} PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+  endif()
+  if(t STREQUAL "pipeline_index")
+    # The index's text (cli/pipeline_index.cpp) needs nothing else of the CLI.
+    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/cli/pipeline_index.cpp)
   endif()
   target_link_libraries(fuzz_${t} PRIVATE brdfgen_gen)
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)

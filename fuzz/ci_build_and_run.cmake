@@ -33,7 +33,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENE
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "FuzzersBrief: configuring the clang fuzz tree ${WORK}/build failed:\n${out}")
 endif()
-set(targets variant_key scene sections include shard)
+set(targets variant_key scene sections include shard pipeline_index)
 set(exes "")
 foreach(t ${targets})
   list(APPEND exes fuzz_${t})

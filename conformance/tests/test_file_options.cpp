@@ -18,6 +18,7 @@
 #include "cli/commands.h"
 #include "cli/file_options.h"
 #include "conformance/tests/cli_runner.h"
+#include "conformance/tests/scratch_dir.h"
 
 namespace brdfgen {
 namespace {
@@ -51,12 +52,11 @@ std::vector<FileOpt> fileOptions() {
   return out;
 }
 
-class FileOptions : public ::testing::Test {
+class FileOptions : public testing::ScratchDirTest {
  protected:
+  FileOptions() : ScratchDirTest("file-options") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("brdfgen-file-options-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     fs::create_directories(dir_ / "fixtures");
     // Valid inputs of each kind, so that only the option under test is wrong.
     const auto lecture =
@@ -74,7 +74,6 @@ class FileOptions : public ::testing::Test {
     std::ofstream(work("empty"));
     before_ = snapshot();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string fixture(const std::string& name) const { return (dir_ / "fixtures" / name).string(); }
   std::string work(const std::string& name) const { return (dir_ / "work" / name).string(); }
@@ -158,7 +157,6 @@ class FileOptions : public ::testing::Test {
     return true;
   }
 
-  fs::path dir_;
   std::map<std::string, std::string> before_;
 };
 

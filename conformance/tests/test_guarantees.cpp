@@ -15,6 +15,7 @@
 #include "cli/pipeline_cache.h"
 #include "cli/shard.h"
 #include "conformance/tests/cli_runner.h"
+#include "conformance/tests/scratch_dir.h"
 
 namespace brdfgen {
 namespace {
@@ -24,20 +25,9 @@ using testing::lineCount;
 using testing::runCli;
 using testing::slurp;
 
-class Guarantees : public ::testing::Test {
+class Guarantees : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("brdfgen-guarantees-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
-  }
+  Guarantees() : ScratchDirTest("guarantees") {}
   // The lecture preset's include, with `function` defined before brdf_direct and its result
   // multiplied by `call`(NdotL), so that glslang compiles it (dead code it would not).
   std::string lectureUsing(const std::string& function, const std::string& call) const {
@@ -54,7 +44,6 @@ class Guarantees : public ::testing::Test {
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(mentions), std::string::npos) << "expected '" << mentions << "' in: " << r.err;
   }
-  fs::path dir_;
 };
 
 // --- One reader -------------------------------------------------------------------------------

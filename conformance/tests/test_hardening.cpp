@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "conformance/tests/cli_runner.h"
+#include "conformance/tests/scratch_dir.h"
 #include "gen/io.h"
 #include "gen/scene.h"
 #include "model/error.h"
@@ -24,18 +25,9 @@ namespace fs = std::filesystem;
 using testing::lineCount;
 using testing::runCli;
 
-// A fresh directory per test, removed at the end.
-class Hardening : public ::testing::Test {
+class Hardening : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("brdfgen-hardening-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  Hardening() : ScratchDirTest("hardening") {}
   // Entries of the test directory (temporaries included).
   std::vector<std::string> entries() const {
     std::vector<std::string> out;
@@ -43,7 +35,6 @@ class Hardening : public ::testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-  fs::path dir_;
 };
 
 // Bad input: exit 2, one line naming `mentions`, within 60 s (no hang).
