@@ -60,7 +60,9 @@ TEST(WgslInclude, HasNoPreprocessorAndEveryGlobalIsPrefixed) {
       for (std::string line; std::getline(lines, line);) {
         EXPECT_NE(line.rfind("#", 0), 0u) << preset.name << ": " << line;
         if (line.empty() || line.rfind("//", 0) == 0) continue;
-        if (!seenCode && p == Precision::fp16) EXPECT_EQ(line, "enable f16;") << preset.name;
+        if (!seenCode && p == Precision::fp16) {
+          EXPECT_EQ(line, "enable f16;") << preset.name;
+        }
         seenCode = true;
         std::smatch m;
         if (std::regex_search(line, m, std::regex(R"(^(?:fn|const) (\w+))"))) {
