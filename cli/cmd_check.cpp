@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "cli/check_options.h"
 #include "cli/commands.h"
 #include "cli/file_options.h"
 #include "cli/options.h"
@@ -15,47 +16,17 @@
 #include "cli/progress.h"
 #include "cli/shard.h"
 #include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "conformance/check_report.h"
-#include "conformance/explain.h"
-#include "conformance/judge_lanes.h"
-#include "conformance/junit.h"
-#include "conformance/sweep.h"
+#include "conformance/check/check.h"
+#include "conformance/check/explain.h"
+#include "conformance/check/sweep.h"
+#include "conformance/judge/judge_lanes.h"
+#include "conformance/report/check_report.h"
+#include "conformance/report/junit.h"
+#include "conformance/report/key_space.h"
 #include "gen/io.h"
 #include "model/error.h"
 
 namespace brdfgen::cli {
-
-namespace {
-struct CheckOptions {
-  VariantOptions variants;
-  std::string backend = "vulkan", device, json, junit;
-  bool backendGiven = false;      // without --backend, WGSL runs on naga (Vulkan) and on Dawn
-  std::string stage = "compute";  // compute, fragment or all
-  IncludeOptions include;
-  bool allowSkip = false;
-  std::vector<std::string> categories;
-  uint64_t count = 100000, seed = 1;
-  size_t failures = 8;
-  // --full / --limit: the key space (conformance/sweep.h)
-  bool full = false;
-  size_t limit = 0;
-  std::optional<uint64_t> keySeed;
-  unsigned jobs = 1;
-  bool countGiven = false;
-  std::string shard, pipelineCache;  // --shard I/N, --pipeline-cache DIR
-  // the contract's domain, stability, include mode (docs/tolerance.md)
-  bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
-  std::string inputs = "given";
-  bool timing = false;  // --timing: where each check's time went
-};
-
-// More random vectors than a check could run in a day on any device.
-constexpr uint64_t kMaxVectors = 10'000'000'000ull;
-
-// The default random vectors of one check in a sweep: the stiff categories carry the
-// edge cases; a few random ones keep the bulk of the domain in view.
-constexpr uint64_t kSweepRandomVectors = 1000;
 
 vectors::Selection selectionOf(const CheckOptions& o) {
   vectors::Selection sel = vectors::defaultSelection();
@@ -68,6 +39,10 @@ vectors::Selection selectionOf(const CheckOptions& o) {
   return sel;
 }
 
+namespace {
+// More random vectors than a check could run in a day on any device.
+constexpr uint64_t kMaxVectors = 10'000'000'000ull;
+
 // --stage: unknown names are bad input.
 std::vector<Stage> stagesOf(const CheckOptions& o) {
   if (o.stage == "compute") return {Stage::compute};
@@ -76,12 +51,12 @@ std::vector<Stage> stagesOf(const CheckOptions& o) {
   throw UserError("unknown stage '" + o.stage + "'; --stage takes compute, fragment or all");
 }
 
-conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, conformance::Api api,
+conformance::CheckRequest requestFor(const CheckOptions& o, const VariantUnderTest& s, conformance::Api api,
                                      const std::string& include, Stage stage = Stage::compute) {
   conformance::CheckRequest req;
   req.stage = stage;
   req.key = s.key;
-  req.label = s.label();
+  req.label = s.label;
   req.lang = s.lang;
   req.precision = s.precision;
   req.api = api;
@@ -100,10 +75,10 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const Selected& s, c
 // this device first. Where it has no warning, a warning on the user's include is the include's
 // doing, so it counts as a failure; where the user's include is unstable on more vectors of a
 // category than it, that fails too (--lenient: both stay findings).
-void holdToOwnInclude(const CheckOptions& o, const Selected& s, conformance::Api api, backends::Backend& backend,
-                      Stage stage, conformance::CheckRequest& req) {
+void holdToOwnInclude(const CheckOptions& o, const VariantUnderTest& s, conformance::Api api,
+                      backends::Backend& backend, Stage stage, conformance::CheckRequest& req) {
   conformance::CheckRequest own = requestFor(o, s, api, "", stage);
-  Progress bar(fmt::format("{} [{}, {}] (the preset's own include first)", s.label(), name(s.lang), name(s.precision)));
+  Progress bar(fmt::format("{} [{}, {}] (the preset's own include first)", s.label, name(s.lang), name(s.precision)));
   const auto r = conformance::runCheck(own, backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
   bar.finish();
   conformance::holdToOwnInclude(req, r, o.lenient);
@@ -111,36 +86,36 @@ void holdToOwnInclude(const CheckOptions& o, const Selected& s, conformance::Api
     fmt::print(
         "include mode: --lenient: warnings on your include stay warnings, and more NaN/inf than {}'s own include "
         "is a finding\n",
-        s.label());
+        s.label);
     return;
   }
   if (req.warnIsFail) {
     fmt::print(
         "include mode: {}'s own include runs these vectors on this device with no warning, so a warning on "
         "your include counts as a failure (--lenient: warnings pass)\n",
-        s.label());
+        s.label);
     return;
   }
   fmt::print(
       "include mode: {}'s own include has {} warnings and {} failures on this device: warnings on your include "
       "stay warnings\n",
-      s.label(), r.total.warn, r.total.fail);
+      s.label, r.total.warn, r.total.fail);
 }
 
 // --stage all: compute and fragment over one vector stream, side by side, with how far
 // apart the two stages land on the same vectors.
-bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& backend, const std::string& include,
-                 nlohmann::json& report) {
+bool checkStages(const CheckOptions& o, const VariantUnderTest& s, backends::Backend& backend,
+                 const std::string& include, nlohmann::json& report) {
   const auto api = conformance::apiOf(o.backend);
   const std::vector<conformance::CheckRequest> requests = {requestFor(o, s, api, include, Stage::compute),
                                                            requestFor(o, s, api, include, Stage::fragment)};
   const std::vector<std::string> names = {"compute shader", "fragment shader"};
-  Progress bar(fmt::format("{} [{}, {}] compute vs fragment", s.label(), name(s.lang), name(s.precision)));
+  Progress bar(fmt::format("{} [{}, {}] compute vs fragment", s.label, name(s.lang), name(s.precision)));
   const auto cross =
       conformance::runCross(requests, {&backend, &backend}, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
   bar.finish();
   fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}, {}] compute vs fragment stage\n  variant {}",
-                                                             s.label(), name(s.lang), name(s.precision), s.key.str()),
+                                                             s.label, name(s.lang), name(s.precision), s.key.str()),
                                                  cross, names, {}));
   const double apart = cross.maxDisagreementUlps.back().second;
   if (apart > 0) {
@@ -167,7 +142,7 @@ bool checkStages(const CheckOptions& o, const Selected& s, backends::Backend& ba
 // One backend's selections (check's default runs WGSL's on a second backend, Dawn).
 struct BackendRun {
   std::string backend;
-  std::vector<Selected> selections;
+  std::vector<VariantUnderTest> selections;
 };
 
 // A table per preset x language x precision, on each run's backend in turn; one report, one
@@ -192,17 +167,17 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
       // The default's second backend (Dawn for WGSL) is a skip, not an error, where it cannot open.
       for (const auto& s : run.selections)
         skipped.push_back(
-            fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, e.what()));
+            fmt::format("{} [{}, {}] on {}: {}", s.label, name(s.lang), name(s.precision), o.backend, e.what()));
       fmt::print("{} runs skipped on {}: {}\n\n", run.selections.size(), o.backend, e.what());
       continue;
     }
     const auto api = conformance::apiOf(o.backend);
     for (const auto& s : run.selections) {
       if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
-        fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label(), name(s.lang), name(s.precision), why);
-        junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, o.backend, selectionOf(o), why);
+        fmt::print("{} [{}, {}]: skipped: {}\n\n", s.label, name(s.lang), name(s.precision), why);
+        junit.addSkippedCheck(s, o.backend, selectionOf(o), why);
         skipped.push_back(
-            fmt::format("{} [{}, {}] on {}: {}", s.label(), name(s.lang), name(s.precision), o.backend, why));
+            fmt::format("{} [{}, {}] on {}: {}", s.label, name(s.lang), name(s.precision), o.backend, why));
         continue;
       }
       if (stages.size() > 1) {
@@ -212,7 +187,7 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
       conformance::CheckRequest req = requestFor(o, s, api, include, stages[0]);
       if (!include.empty()) holdToOwnInclude(o, s, api, *backend, stages[0], req);
       const std::string stageNote = stages[0] == Stage::compute ? "" : ", fragment stage";
-      Progress bar(fmt::format("{} [{}, {}{}]", s.label(), name(s.lang), name(s.precision), stageNote));
+      Progress bar(fmt::format("{} [{}, {}{}]", s.label, name(s.lang), name(s.precision), stageNote));
       const auto result = conformance::runCheck(req, *backend, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
       bar.finish();
       const auto reportStart = std::chrono::steady_clock::now();
@@ -253,7 +228,7 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
 }
 
 // --backend all: every path side by side, per preset x precision.
-int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& selections) {
+int checkAcrossBackends(const CheckOptions& o, const std::vector<VariantUnderTest>& selections) {
   struct Path {
     std::string backend;
     Language lang;
@@ -270,11 +245,11 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
                                       {"naga", Language::wgsl, "wgsl -> naga -> vulkan"},
                                       {"dawn", Language::wgsl, "wgsl -> dawn"}};
   // Each language's paths when the selections have it (GLSL's and HLSL's together).
-  const bool wgsl =
-      std::any_of(selections.begin(), selections.end(), [](const Selected& s) { return s.lang == Language::wgsl; });
-  const bool glslEs =
-      std::any_of(selections.begin(), selections.end(), [](const Selected& s) { return s.lang == Language::glsl_es; });
-  const bool others = std::any_of(selections.begin(), selections.end(), [](const Selected& s) {
+  const bool wgsl = std::any_of(selections.begin(), selections.end(),
+                                [](const VariantUnderTest& s) { return s.lang == Language::wgsl; });
+  const bool glslEs = std::any_of(selections.begin(), selections.end(),
+                                  [](const VariantUnderTest& s) { return s.lang == Language::glsl_es; });
+  const bool others = std::any_of(selections.begin(), selections.end(), [](const VariantUnderTest& s) {
     return s.lang == Language::glsl || s.lang == Language::hlsl;
   });
   std::vector<Path> paths;
@@ -294,7 +269,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
   if (opened.size() <= 1 && opened.count("cpu"))
     throw UserError("no device backend is available (" + unavailable["vulkan"] + ")");
   // One table per key x precision; the language of a selection is replaced by the paths'.
-  std::vector<std::pair<Selected, std::string>> seen;
+  std::vector<std::pair<VariantUnderTest, std::string>> seen;
   std::vector<std::string> allSkipped;
   bool allPassed = true;
   nlohmann::json report = nlohmann::json::array();
@@ -307,24 +282,24 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
     std::vector<backends::Backend*> devices;
     std::vector<std::string> names, skipped;
     for (const auto& p : paths) {
-      Selected s = sel;
+      VariantUnderTest s = sel;
       s.lang = p.lang;
       std::string why = unavailable.count(p.backend) ? unavailable[p.backend]
                                                      : whyCannotRun(p.backend, *opened[p.backend], s.lang, s.precision);
       if (!why.empty()) {
         skipped.push_back(p.name + ": " + why);
-        junit.addSkippedCheck(s.label(), s.key, s.lang, s.precision, p.backend, selectionOf(o), why);
-        allSkipped.push_back(fmt::format("{} [{}] {}", sel.label(), name(sel.precision), skipped.back()));
+        junit.addSkippedCheck(s, p.backend, selectionOf(o), why);
+        allSkipped.push_back(fmt::format("{} [{}] {}", sel.label, name(sel.precision), skipped.back()));
         continue;
       }
       requests.push_back(requestFor(o, s, conformance::apiOf(p.backend), "", p.stage));
       devices.push_back(opened[p.backend].get());
       names.push_back(p.name);
     }
-    Progress bar(fmt::format("{} [{}] across paths", sel.label(), name(sel.precision)));
+    Progress bar(fmt::format("{} [{}] across paths", sel.label, name(sel.precision)));
     const auto cross = conformance::runCross(requests, devices, [&](uint64_t d, uint64_t t) { bar.update(d, t); });
     bar.finish();
-    fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}] across paths\n  variant {}", sel.label(),
+    fmt::print("{}", conformance::formatCrossTable(fmt::format("{} [{}] across paths\n  variant {}", sel.label,
                                                                name(sel.precision), sel.key.str()),
                                                    cross, names, skipped));
     for (size_t p = 0; p < cross.paths.size(); ++p) {
@@ -342,254 +317,6 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
   if (!o.json.empty()) writeFileAtomically(o.json, report.dump(2) + "\n");
   if (!o.junit.empty()) junit.write(o.junit);
   return allPassed ? 0 : 1;
-}
-
-// The cost of a check's pipeline, cold and warm: a sample of the run's checks again, in a
-// fresh private cache (cli/pipeline_cache.h), once cold and once after reopening the
-// device on the cache that first pass filled. CPU seconds per check, the same vectors as the run.
-struct PipelineCost {
-  double cold = 0, warm = 0;
-  size_t sample = 0;
-};
-
-PipelineCost measurePipelineCost(const CheckOptions& o, const conformance::SweepRequest& run) {
-  conformance::SweepRequest req = run;
-  // a twentieth of the run's checks, at least 4 and at most 16 (whole keys, every target)
-  const size_t checks = std::clamp<size_t>(run.keys.size() * run.targets.size() / 20, 4, 16);
-  const size_t keys = std::min(run.keys.size(), (checks + run.targets.size() - 1) / run.targets.size());
-  req.keys.resize(keys);
-  req.jobs = 1;
-  req.keepFailures = 0;
-  PipelineCacheDir scratch("");
-  // The process's CPU time, not the wall clock: the JIT and the judge run on this process's
-  // threads, and CPU time does not stretch when other processes take the cores, as the
-  // wall clock of a loaded machine does between the two passes.
-  auto cpuSeconds = [] {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-  };
-  auto perCheck = [&](backends::Backend& backend) {
-    const double t0 = cpuSeconds();
-    const auto r = conformance::runSweep(req, backend);
-    return r.checks ? (cpuSeconds() - t0) / double(r.checks) : 0.0;
-  };
-  PipelineCost cost;
-  {
-    auto backend = backends::openBackend(o.backend, o.device);
-    cost.cold = perCheck(*backend);
-  }  // closing the device lets Mesa finish writing its cache
-  auto backend = backends::openBackend(o.backend, o.device);
-  cost.warm = perCheck(*backend);
-  cost.sample = keys * run.targets.size();
-  return cost;
-}
-
-std::string targetName(const conformance::SweepTarget& t) {
-  return fmt::format("{} {}", name(t.lang), name(t.precision));
-}
-
-// --full / --limit N: every (key, target) checked on several threads; the rate and the
-// projected time for the whole key space, cold and warm; --shard I/N takes every N-th key.
-int checkKeySpace(const CheckOptions& o) {
-  if (!o.variants.presetNames.empty() || !o.variants.variants.empty() || o.include.given())
-    throw UserError("--full/--limit pick the keys themselves: drop --preset, --variant and --include");
-  if (o.backend == "all") throw UserError("--full/--limit run on one backend: use --backend vulkan, opengl or cpu");
-  const std::optional<Shard> shard = o.shard.empty() ? std::nullopt : std::optional(parseShard(o.shard));
-  std::string what;
-  const std::vector<VariantKey> selected = keySpace(o.full, o.limit, o.keySeed, what);
-  conformance::SweepRequest req;
-  req.keys = shard ? shardKeys(selected, *shard) : selected;  // before any device work: bad input first
-  PipelineCacheDir cache(o.pipelineCache);                    // before the Vulkan instance exists
-  auto backend = backends::openBackend(o.backend, o.device);
-  cache.load(backend->device());
-  req.api = conformance::apiOf(o.backend);
-  req.jobs = o.jobs;
-  // JUnit has a case per key: keep every failing check (only --failures of them are printed).
-  req.keepFailures = o.junit.empty() && o.json.empty() ? o.failures : req.keys.size() * 4;
-  CheckOptions sel = o;
-  if (!o.countGiven) sel.count = kSweepRandomVectors;
-  req.selection = selectionOf(sel);
-  std::vector<std::string> skipped;
-  std::string names;
-  conformance::junit::Report junit("check");
-  for (Language lang : o.variants.languageList())
-    for (Precision prec : o.variants.precisionList()) {
-      const std::string t = fmt::format("{} {}", name(lang), name(prec));
-      if (const std::string why = whyCannotRun(o.backend, *backend, lang, prec); !why.empty()) {
-        skipped.push_back(t + ": " + why);
-        junit.addSkippedSweepTarget(req, lang, prec, o.backend, why);
-        continue;
-      }
-      req.targets.push_back({lang, prec});
-      names += (names.empty() ? "" : ", ") + t;
-    }
-  if (req.targets.empty()) {
-    for (auto& s : skipped) s += " on " + backend->device().name;
-    return nothingRan(skipped, o.allowSkip);
-  }
-  size_t warmBefore = 0;  // checks whose pipelines an earlier run put in --pipeline-cache DIR
-  for (const auto& k : req.keys)
-    for (const auto& t : req.targets) warmBefore += cache.has(targetName(t), k.str());
-  const uint64_t perCheck = vectors::VectorStream(req.selection).total();
-  const std::string shardNote =
-      shard ? fmt::format("shard {}: {} of {} keys", shard->str(), req.keys.size(), selected.size())
-            : fmt::format("{} keys", req.keys.size());
-  const size_t validKeys = countValidKeys();
-  fmt::print("check: {} ({}; {} valid keys in all) x {} targets ({}) on {}, {} vectors per check\n", shardNote, what,
-             validKeys, req.targets.size(), names, backend->device().name, perCheck);
-  for (const auto& s : skipped) fmt::print("  skipped {}\n", s);
-  std::fflush(stdout);
-  Progress bar("check");
-  const auto r = conformance::runSweep(req, *backend, [&](size_t d, size_t t) { bar.update(d, t); });
-  bar.finish();
-  const size_t shown = std::min(r.failures.size(), o.failures);
-  for (const auto& f : std::span(r.failures).first(shown)) {
-    const std::string target = fmt::format("{} {}", name(f.target.lang), name(f.target.precision));
-    if (!f.error.empty()) {
-      fmt::print("ERROR {} {}: {}\n", target, f.key.str(), f.error);
-      continue;
-    }
-    std::string cats;
-    for (const auto& c : f.result.categories)
-      if (c.fail) cats += fmt::format("{}{} ({} of {})", cats.empty() ? "" : ", ", c.category, c.fail, c.vectors);
-    fmt::print("FAIL {} {}: {}\n{}", target, f.key.str(), cats, conformance::formatFailures(f.result));
-  }
-  if (r.failed + r.errors > shown)
-    fmt::print("... and {} more failing checks (--failures N prints more)\n", r.failed + r.errors - shown);
-  const double perMinute = r.checksPerMinute(), keysPerMinute = perMinute / req.targets.size();
-  fmt::print(
-      "checked {} keys x {} targets = {} checks ({} vectors) on {} threads in {}: {} passed, {} failed, {} "
-      "could not run\n",
-      req.keys.size(), req.targets.size(), r.checks, r.vectors, r.threads, formatDuration(r.seconds), r.passed,
-      r.failed, r.errors);
-  fmt::print("rate: {:.0f} checks/min = {:.1f} keys/min with all {} targets\n", perMinute, keysPerMinute,
-             req.targets.size());
-  if (keysPerMinute > 0)
-    fmt::print("projected for the whole key space ({} valid keys x {} targets) at this rate: {}\n", validKeys,
-               req.targets.size(), formatDuration(validKeys / keysPerMinute * 60));
-
-  // Cold and warm pipelines (cli/pipeline_cache.h). The run's own checks give its mean
-  // time per check; the sample gives what a pipeline costs cold over warm.
-  for (size_t i = 0; i < r.results.size(); ++i)
-    if (r.results[i].status != conformance::SweepCheck::Status::error)
-      cache.add(targetName(req.targets[i % req.targets.size()]), req.keys[i / req.targets.size()].str());
-  // The cpu backend builds no pipeline: its checks cost the same cold or warm.
-  const PipelineCost cost = o.backend == "cpu" ? PipelineCost{} : measurePipelineCost(o, req);
-  const double warmShare = r.checks ? double(warmBefore) / double(r.checks) : 0;
-  const double perCheck_ = r.checks ? r.seconds / double(r.checks) : 0;
-  // A warm check costs `ratio` of a cold one (the sample's ratio: a ratio, not a difference,
-  // so that the machine's load, which scales both, cancels); the run's mean is the mix of
-  // its warm and cold checks.
-  const double ratio = cost.cold > 0 ? std::clamp(cost.warm / cost.cold, 0.0, 1.0) : 1.0;
-  const double coldPer = perCheck_ / (warmShare * ratio + 1 - warmShare), warmPer = coldPer * ratio;
-  const double allChecks = double(validKeys) * double(req.targets.size());
-  const std::string state = warmBefore == 0          ? "cold"
-                            : warmBefore == r.checks ? "warm"
-                                                     : fmt::format("mixed ({:.0f} % warm)", 100 * warmShare);
-  fmt::print("pipelines: this run's were {}: {} of {} checks had their pipeline in {}\n", state, warmBefore, r.checks,
-             cache.kept() ? "--pipeline-cache " + cache.dir()
-                          : std::string("the cache (a private, empty one: --pipeline-cache DIR keeps pipelines "
-                                        "between runs)"));
-  if (cost.sample == 0)
-    fmt::print("pipeline cost: none (the cpu backend runs the reference itself, no pipeline is built)\n");
-  else
-    fmt::print(
-        "pipeline cost, measured on {} checks in a fresh cache: {:.1f} ms of CPU per check cold, {:.1f} ms warm, "
-        "a warm check {:.0f} % of a cold one ({})\n",
-        cost.sample, cost.cold * 1e3, cost.warm * 1e3, 100 * ratio,
-        o.backend == "opengl"                    ? "the GL driver's shader cache"
-        : backend->device().driver == "llvmpipe" ? "Mesa's shader cache; lavapipe's VkPipelineCache holds nothing"
-                                                 : "the driver's shader cache and brdfgen's VkPipelineCache");
-  const std::string coldNote = warmBefore == 0 ? " <- this run" : "";
-  const std::string warmNote = warmBefore == r.checks ? " <- this run" : "";
-  fmt::print(
-      "projected for the whole key space ({} checks), cold pipelines (an empty cache, e.g. a fresh CI machine): "
-      "{}{}\n",
-      static_cast<uint64_t>(allChecks), formatDuration(coldPer * allChecks), coldNote);
-  fmt::print(
-      "projected for the whole key space ({} checks), warm pipelines (--pipeline-cache DIR kept from an "
-      "earlier --full run): {}{}\n",
-      static_cast<uint64_t>(allChecks), formatDuration(warmPer * allChecks), warmNote);
-  fmt::print("which applies: {}\n",
-             warmBefore == r.checks
-                 ? "warm, for a run whose keys are all in the cache, as this one's were; cold for keys it has not seen"
-                 : "cold, unless --pipeline-cache DIR holds every key's pipeline from an earlier run of this brdfgen "
-                   "on this driver");
-  if (shard)
-    fmt::print("per shard of {} (the whole key space split {} ways, at this rate): cold {}, warm {}\n", shard->count,
-               shard->count, formatDuration(coldPer * allChecks / double(shard->count)),
-               formatDuration(warmPer * allChecks / double(shard->count)));
-  cache.save(backend->device());
-
-  if (!o.json.empty()) {
-    nlohmann::json failures = nlohmann::json::array();
-    for (const auto& f : r.failures) {
-      nlohmann::json j = f.error.empty() ? conformance::toJson(f.result) : nlohmann::json::object();
-      j.update({{"key", f.key.str()}, {"lang", name(f.target.lang)}, {"precision", name(f.target.precision)}});
-      if (!f.error.empty()) j["error"] = f.error;
-      failures.push_back(j);
-    }
-    KeySpaceRun run;
-    run.command = "check";
-    run.full = o.full;
-    run.limit = o.limit;
-    run.keySeed = o.keySeed;
-    run.selectedKeys = selected.size();
-    std::vector<std::string> categories;
-    for (size_t c : req.selection.categories) categories.push_back(std::string(vectors::categories()[c].name));
-    run.vectors = {{"seed", req.selection.seed},
-                   {"random", req.selection.randomCount},
-                   {"categories", categories},
-                   {"per_check", perCheck},
-                   {"api", o.backend}};
-    for (const auto& t : req.targets) run.targets.push_back(targetName(t));
-    run.shard = shard.value_or(Shard{});
-    run.device = backend->device().name;
-    nlohmann::json report = resultsHeader(run);
-    nlohmann::json results = nlohmann::json::array();
-    for (size_t i = 0; i < r.results.size(); ++i) {
-      const auto& c = r.results[i];
-      nlohmann::json j = {{"key", req.keys[i / req.targets.size()].str()},
-                          {"target", targetName(req.targets[i % req.targets.size()])},
-                          {"status", conformance::name(c.status)}};
-      if (c.status == conformance::SweepCheck::Status::error) {
-        j["error"] = c.error;
-      } else {
-        j.update({{"vectors", c.vectors}, {"pass", c.pass}, {"warn", c.warn}, {"fail", c.fail}});
-      }
-      results.push_back(j);
-    }
-    report.update({{"keys", req.keys.size()},
-                   {"targets", req.targets.size()},
-                   {"checks", r.checks},
-                   {"passed", r.passed},
-                   {"failed", r.failed},
-                   {"errors", r.errors},
-                   {"vectors", r.vectors},
-                   {"seconds", r.seconds},
-                   {"threads", r.threads},
-                   {"checks_per_minute", perMinute},
-                   {"valid_keys", validKeys},
-                   {"pipelines",
-                    {{"state", state},
-                     {"warm_checks", warmBefore},
-                     {"sample", cost.sample},
-                     {"cold_cpu_seconds_per_check", cost.cold},
-                     {"warm_cpu_seconds_per_check", cost.warm},
-                     {"warm_over_cold", ratio},
-                     {"cache", cache.kept() ? cache.dir() : ""}}},
-                   {"projection", {{"cold_seconds", coldPer * allChecks}, {"warm_seconds", warmPer * allChecks}}},
-                   {"failures", failures},
-                   {"results", results}});
-    sealResults(report);
-    writeFileAtomically(o.json, report.dump(2) + "\n");
-  }
-  if (!o.junit.empty()) {
-    junit.addSweep(req, r, o.backend, backend->device().name);
-    junit.write(o.junit);
-  }
-  return r.failed + r.errors == 0 ? 0 : 1;
 }
 
 int runChecks(const CheckOptions& o) {
@@ -621,7 +348,7 @@ int runChecks(const CheckOptions& o) {
   }
   std::vector<BackendRun> runs = {{o.backend, selections}};
   if (!o.backendGiven && !o.include.given()) {
-    std::vector<Selected> wgsl;
+    std::vector<VariantUnderTest> wgsl;
     for (const auto& s : selections)
       if (s.lang == Language::wgsl) wgsl.push_back(s);
     if (!wgsl.empty()) runs.push_back({"dawn", wgsl});

@@ -12,8 +12,8 @@
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/shard.h"
-#include "conformance/compile_matrix.h"
-#include "conformance/junit.h"
+#include "conformance/check/compile_matrix.h"
+#include "conformance/report/junit.h"
 #include "gen/io.h"
 #include "gen/pairwise.h"
 #include "model/error.h"
@@ -33,14 +33,14 @@ struct CompileOptions {
 };
 
 // --lang x --precision ("all" or nothing: both), in allTargets() order.
-std::vector<conformance::CompileTarget> targetsOf(const CompileOptions& o) {
+std::vector<conformance::Target> targetsOf(const CompileOptions& o) {
   auto wanted = [](const std::vector<std::string>& names, auto parse, auto value) {
     if (names.empty()) return true;
     for (const auto& n : names)
       if (n == "all" || parse(n) == value) return true;
     return false;
   };
-  std::vector<conformance::CompileTarget> out;
+  std::vector<conformance::Target> out;
   for (const auto& t : conformance::allTargets())
     if (wanted(o.langs, parseLanguage, t.lang) && wanted(o.precisions, parsePrecision, t.precision)) out.push_back(t);
   // WGSL (naga, in the Node worker) only when named: the default matrix is glslang's.

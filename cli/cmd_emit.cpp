@@ -3,7 +3,7 @@
 #include "cli/commands.h"
 #include "cli/file_options.h"
 #include "cli/options.h"
-#include "conformance/scene_kernel.h"
+#include "conformance/kernel/scene_kernel.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
 #include "gen/io.h"
@@ -75,8 +75,8 @@ void addEmit(CLI::App& app, Runner& run) {
       if (!sceneOpts->manifest.empty() || sceneOpts->noSpecialize)
         throw UserError("--manifest and --no-specialize go with --scene FILE");
       if (!out->empty()) requireOutputFile(*out);  // before any work
-      const Selected sel = opts->single();
-      const Emitted e = emitInclude(sel.key, {sel.lang, sel.precision, sel.presetName});
+      const VariantUnderTest sel = opts->single();
+      const Emitted e = emitInclude(sel.key, {sel.lang, sel.precision, opts->presetNames.empty() ? "" : sel.label});
       // An include that does not compile is never written.
       std::string text = e.text;
       if (!*noCompile || *dis) {

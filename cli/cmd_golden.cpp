@@ -85,7 +85,7 @@ int update(const std::string& dirName) {
   for (const GoldenFile& g : files) {
     texts.push_back(goldenText(g));
     try {
-      compileInclude(texts.back(), {presetKey(g.presetName), g.presetName, g.lang, g.precision});
+      compileInclude(texts.back(), variantUnderTest(presetKey(g.presetName), g.presetName, g.lang, g.precision));
     } catch (const UserError& e) {
       fmt::print("FAIL {}: {}\n", g.name, e.what());
       ++failed;

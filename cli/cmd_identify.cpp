@@ -1,5 +1,5 @@
 // `brdfgen identify --include FILE --lang L --precision P [-I DIR]`: which variant the
-// include computes (conformance/identify.h, docs/identify.md).
+// include computes (conformance/check/identify.h, docs/identify.md).
 #include <fmt/core.h>
 
 #include <nlohmann/json.hpp>
@@ -8,7 +8,7 @@
 #include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
-#include "conformance/identify.h"
+#include "conformance/check/identify.h"
 #include "gen/io.h"
 #include "model/error.h"
 #include "model/presets.h"
@@ -25,9 +25,9 @@ struct IdentifyOptions {
 int runIdentify(const IdentifyOptions& o) {
   if (!o.include.given()) throw UserError("identify needs --include FILE (the include to identify)");
   if (!o.json.empty()) requireOutputFile(o.json);
-  Selected sel;
+  VariantUnderTest sel;
   sel.key = presetKey("lecture");  // the kernel does not depend on the key
-  sel.presetName = "identify";
+  sel.label = "identify";
   sel.lang = parseLanguage(o.lang);
   sel.precision = parsePrecision(o.precision);
   conformance::IdentifyRequest req;

@@ -2,14 +2,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "conformance/properties/claims.h"
+#include "conformance/judge/claims.h"
 #include "model/presets.h"
 #include "model/variant_key.h"
 
 namespace brdfgen::cli {
 
 namespace {
-// The physical properties a key claims (conformance/properties/claims.h), by name.
+// The physical properties a key claims (conformance/judge/claims.h), by name.
 std::vector<std::pair<std::string, const conformance::Claim*>> claimList(const conformance::Claims& c) {
   return {{"non-negative", &c.nonNegative},
           {"reciprocal", &c.reciprocal},

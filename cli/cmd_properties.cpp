@@ -9,8 +9,8 @@
 #include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
-#include "conformance/junit.h"
 #include "conformance/properties/properties.h"
+#include "conformance/report/junit.h"
 #include "gen/io.h"
 #include "model/error.h"
 
@@ -116,17 +116,17 @@ int runProperties(const PropertiesOptions& o) {
   std::vector<std::string> skipped;
   size_t ran = 0;
   for (const auto& s : selections) {
-    const std::string title = fmt::format("{} [{}, {}]", s.label(), name(s.lang), name(s.precision));
+    const std::string title = fmt::format("{} [{}, {}]", s.label, name(s.lang), name(s.precision));
     if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
       fmt::print("{}: skipped: {}\n\n", title, why);
-      junit.addSkippedProperties(s.label(), s.key, s.lang, s.precision, o.backend, why);
+      junit.addSkippedProperties(s, o.backend, why);
       skipped.push_back(title + " on " + o.backend + ": " + why);
       continue;
     }
     ++ran;
     conformance::PropertyTarget target;
     target.key = s.key;
-    target.label = s.label();
+    target.label = s.label;
     target.lang = s.lang;
     target.precision = s.precision;
     target.api = api;
@@ -135,7 +135,7 @@ int runProperties(const PropertiesOptions& o) {
     target.hasProbe = include.empty();
     conformance::PropertyRun run(target, *backend);
     const auto rows = conformance::measureProperties(run, points);
-    junit.addProperties(s.label(), s.key, s.lang, s.precision, o.backend, backend->device().name, rows);
+    junit.addProperties(s, o.backend, backend->device().name, rows);
     fmt::print("{} on {}\n  variant {}\n", title, backend->device().name, s.key.str());
     std::vector<std::string> notes;
     for (const auto& r : rows) {
@@ -145,7 +145,7 @@ int runProperties(const PropertiesOptions& o) {
       if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
       allHold = allHold && !r.failsClaim();
       nlohmann::json j = toJson(r);
-      j.update({{"label", s.label()}, {"key", s.key.str()}, {"lang", name(s.lang)}, {"precision", name(s.precision)}});
+      j.update({{"label", s.label}, {"key", s.key.str()}, {"lang", name(s.lang)}, {"precision", name(s.precision)}});
       report.push_back(j);
     }
     if (!target.hasProbe)

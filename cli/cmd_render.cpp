@@ -9,7 +9,7 @@
 #include "cli/file_options.h"
 #include "cli/options.h"
 #include "conformance/backends/select.h"
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/render/render.h"
 #include "gen/io.h"
 #include "gen/scene.h"
@@ -106,9 +106,9 @@ int runRender(const RenderOptions& o) {
         if (x == 0) grid.rowLabels[y] = fmt::format("M {:.2f}", m.metalness);
       }
   } else {
-    const Selected s = o.variants.single();
+    const VariantUnderTest s = o.variants.single();
     target.key = s.key;
-    target.label = s.label();
+    target.label = s.label;
     target.lang = s.lang;
     target.precision = s.precision;
   }

@@ -10,7 +10,7 @@
 #include "cli/compile_first.h"
 #include "cli/file_options.h"
 #include "conformance/backends/wgsl/node_worker.h"
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "model/error.h"
 #include "model/presets.h"
 
@@ -66,27 +66,37 @@ std::vector<std::pair<std::string, VariantKey>> keysOf(const VariantOptions& o, 
   for (const auto& v : o.variants) {
     VariantKey key = VariantKey::parse(v);
     requireValid(key);
-    out.emplace_back("", key);
+    out.emplace_back("variant", key);
   }
   return out;
 }
 
 }  // namespace
 
-Selected VariantOptions::single() const {
+VariantUnderTest variantUnderTest(const VariantKey& key, const std::string& label, Language lang, Precision precision) {
+  VariantUnderTest v;
+  v.key = key;
+  v.label = label;
+  v.lang = lang;
+  v.precision = precision;
+  return v;
+}
+
+VariantUnderTest VariantOptions::single() const {
   if (presetNames.empty() == variants.empty())
     throw UserError("give exactly one of --preset NAME or --variant KEY (see `brdfgen list`)");
   auto keys = keysOf(*this, false);
-  return {keys[0].second, keys[0].first, languages(langs, false)[0], precisionsOf(precisions, false)[0]};
+  return variantUnderTest(keys[0].second, keys[0].first, languages(langs, false)[0],
+                          precisionsOf(precisions, false)[0]);
 }
 
-std::vector<Selected> VariantOptions::expand() const {
-  std::vector<Selected> out;
+std::vector<VariantUnderTest> VariantOptions::expand() const {
+  std::vector<VariantUnderTest> out;
   const auto ls = languages(langs, true);
   const auto ps = precisionsOf(precisions, true);
   for (const auto& [name, key] : keysOf(*this, true))
     for (Language l : ls)
-      for (Precision p : ps) out.push_back({key, name, l, p});
+      for (Precision p : ps) out.push_back(variantUnderTest(key, name, l, p));
   return out;
 }
 
@@ -200,13 +210,13 @@ void IncludeOptions::add(CLI::App& cmd, const std::string& help, bool nested) {
       ->type_name("DIR");
 }
 
-UserInclude IncludeOptions::load(const Selected& sel) const {
+UserInclude IncludeOptions::load(const VariantUnderTest& sel) const {
   UserInclude u = loadUserInclude(file, dirs);
   for (const auto& n : u.notes) fmt::print(stderr, "brdfgen: {}\n", n);
   const conformance::IncludeOrigin o = origin();
   auto compile = [&](const std::string& text) {
     conformance::buildCheckKernel(text, sel.lang, sel.precision, conformance::Api::vulkan,
-                                  fmt::format("{} ({}, {})", sel.label(), name(sel.lang), name(sel.precision)), &o);
+                                  fmt::format("{} ({}, {})", sel.label, name(sel.lang), name(sel.precision)), &o);
   };
   // WGSL compiles in the Node worker, a process of its own already: no child needed.
   if (sel.lang != Language::wgsl) compileInChildFirst(file, u.text, compile);
@@ -232,9 +242,9 @@ const char* const kExitCodesHelp =
     "tolerance, a claimed property that does not hold); 2 bad input or error (one line on stderr, nothing "
     "written); 3 nothing ran: every requested run was skipped (--allow-skip makes that 0).";
 
-std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel) {
+std::vector<uint32_t> compileInclude(const std::string& includeText, const VariantUnderTest& sel) {
   return conformance::buildCheckKernel(includeText, sel.lang, sel.precision, conformance::Api::vulkan,
-                                       sel.label() + "." + std::string(name(sel.lang)))
+                                       sel.label + "." + std::string(name(sel.lang)))
       .spirv;
 }
 

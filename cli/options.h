@@ -7,28 +7,26 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
+#include "conformance/variant_under_test.h"
 #include "gen/include_file.h"
 #include "model/syntax.h"
 #include "model/variant_key.h"
 
 namespace brdfgen::cli {
 
-struct Selected {
-  VariantKey key;
-  std::string presetName;  // empty for --variant
-  Language lang = Language::glsl;
-  Precision precision = Precision::fp32;
-  std::string label() const { return presetName.empty() ? "variant" : presetName; }
-};
+// A preset (labelled by its name) or a --variant key (labelled "variant") in a language and
+// precision: conformance/variant_under_test.h's type, the one every stage tests.
+using conformance::VariantUnderTest;
+VariantUnderTest variantUnderTest(const VariantKey& key, const std::string& label, Language lang, Precision precision);
 
 struct VariantOptions {
   std::vector<std::string> presetNames, variants, langs, precisions;
   // multiple: --preset/--lang/--precision may repeat, and "all" is accepted; the
   // defaults are then every preset, both languages, both precisions.
   void add(CLI::App& cmd, bool multiple);
-  Selected single() const;               // exactly one (emit)
-  std::vector<Selected> expand() const;  // the cross product (check)
+  VariantUnderTest single() const;               // exactly one (emit)
+  std::vector<VariantUnderTest> expand() const;  // the cross product (check)
 
   // The --lang / --precision lists (multiple form: "all" or nothing gives both).
   std::vector<Language> languageList() const;
@@ -47,7 +45,7 @@ std::string formatDuration(double seconds);
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision);
 
 // --include FILE and -I DIR (check, properties, identify, render): the user's include, read
-// and compiled up front, in a child first (cli/compile_first.h) (gen/include_file.h, conformance/kernel.h), so bad input is exit 2 before any
+// and compiled up front, in a child first (cli/compile_first.h) (gen/include_file.h, conformance/kernel/kernel.h), so bad input is exit 2 before any
 // device work, even when every run would be skipped.
 struct IncludeOptions {
   std::string file;
@@ -56,7 +54,7 @@ struct IncludeOptions {
   void add(CLI::App& cmd, const std::string& help, bool nested = true);
   bool given() const { return !file.empty(); }
   // Reads FILE, prints its notes on stderr, and compiles it for `sel`'s target.
-  UserInclude load(const Selected& sel) const;
+  UserInclude load(const VariantUnderTest& sel) const;
   conformance::IncludeOrigin origin() const { return {file, dirs}; }
 };
 
@@ -79,6 +77,6 @@ CLI::Validator realNumber(double lo, double hi, bool openLow = false);
 void addTimeout(CLI::App& cmd);
 
 // Wraps the include in the check kernel and compiles + validates it (no device needed).
-std::vector<uint32_t> compileInclude(const std::string& includeText, const Selected& sel);
+std::vector<uint32_t> compileInclude(const std::string& includeText, const VariantUnderTest& sel);
 
 }  // namespace brdfgen::cli

@@ -1,4 +1,4 @@
-# CTest LanesObjectIsSelfContained (conformance/judge_lanes_impl.h): the lanes judge's objects
+# CTest LanesObjectIsSelfContained (conformance/judge/judge_lanes_impl.h): the lanes judge's objects
 # (judge_lanes_avx2.cpp, judge_lanes_avx512.cpp) are the only ones compiled for AVX2 and AVX-512,
 # and each must define no code that another object may also define. An inline function emitted
 # there (weak, shared by name) could be the copy the linker keeps for every unit, and a CPU

@@ -28,11 +28,15 @@ set(BRDFGEN_FUZZ_TARGETS variant_key scene sections include shard pipeline_index
 foreach(t ${BRDFGEN_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   if(t STREQUAL "include")
-    # The check kernel around the include (conformance/kernel.cpp and kernel/, with the WGSL
+    # The check kernel around the include (conformance/kernel/, with the WGSL
     # worker's client that kernel/wgsl_kernel.cpp calls) is all it needs of the suite: compiled
     # in here, so a fuzz tree builds brdfgen_gen and nothing of the rest (the CTest test that
     # builds one, fuzz/build_and_run.cmake, stays short).
-    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel.cpp
+    target_sources(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/conformance/kernel/kernel.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/kernel/include_scan.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/kernel/include_abi.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/kernel/compile_user.cpp
+                   ${PROJECT_SOURCE_DIR}/conformance/kernel/gl_paste.cpp
                    ${PROJECT_SOURCE_DIR}/conformance/kernel/abi.cpp ${PROJECT_SOURCE_DIR}/conformance/kernel/wgsl_kernel.cpp
                    ${PROJECT_SOURCE_DIR}/conformance/backends/device_timeout.cpp
                    ${PROJECT_SOURCE_DIR}/conformance/backends/wgsl/naga.cpp

@@ -1,5 +1,5 @@
 // The include front end: include text in, wrapped in the check kernel and compiled with
-// glslang + validated with SPIRV-Tools (conformance/kernel.h) -> a kernel or one UserError
+// glslang + validated with SPIRV-Tools (conformance/kernel/kernel.h) -> a kernel or one UserError
 // (the compile error), never a crash. HLSL when the text mentions float3, fp16 when it
 // mentions float16_t or half (so the golden includes are seeds of their own language).
 //
@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "model/error.h"
 
 namespace {

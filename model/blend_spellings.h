@@ -4,7 +4,7 @@
 // (plain algebra: no condition), and engines write every one of them, but in fp16 they round
 // apart: x + (y - x) a, one legal lowering of mix(x, y, a), is x - x a, which with a near 1
 // loses 2^-11 / (1 - a) of x - x a. `check --include` admits the hull of the forms' intervals
-// (conformance/verdict.cpp; docs/tolerance.md, "Spellings of a blend"); a driver running
+// (conformance/judge/verdict.cpp; docs/tolerance.md, "Spellings of a blend"); a driver running
 // brdfgen's own include is held to the include's own spelling, and the lanes judge never
 // evaluates these.
 #pragma once

@@ -46,7 +46,7 @@ struct Locals {
 // vocabulary (model/vocabulary.def) is math.h's and interval.h's; PI is the include's
 // brdf_PI, the literal 3.14159265358979 rounded to real, as the shader declares it (a member
 // rather than a static: a static's initializer runs at start-up, on any CPU, and the judge's
-// Lanes<F> is compiled for AVX2, conformance/judge_lanes.cpp).
+// Lanes<F> is compiled for AVX2, conformance/judge/judge_lanes.cpp).
 // The data members are brdf_direct's inputs and locals, the names terms.def's expressions
 // read: row() computes one row's slot from them, as the shader's line does.
 template <class T>

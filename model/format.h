@@ -33,7 +33,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // than the rounding) and branch-free on the common path.
 #define BRDFGEN_INLINE [[gnu::always_inline]] inline
 // The same for a lambda inside such a function: a lambda's call operator is otherwise an inline
-// function of its own, which the compiler may emit out of line (conformance/judge_lanes.cpp
+// function of its own, which the compiler may emit out of line (conformance/judge/judge_lanes.cpp
 // compiles the model for AVX2 and must emit no code another unit may share).
 #define BRDFGEN_LAMBDA_INLINE __attribute__((always_inline))
 

@@ -11,7 +11,7 @@
 //
 // Speed comes only where the lanes are in vector registers: judge_lanes_avx512.cpp (eight lanes)
 // and judge_lanes_avx2.cpp (four) instantiate the BRDF on Lanes in units compiled for that
-// instruction set (conformance/judge_lanes_impl.h), chosen at run time where the CPU has it;
+// instruction set (conformance/judge/judge_lanes_impl.h), chosen at run time where the CPU has it;
 // elsewhere the judge uses Interval<F> one vector at a time. The operations here are forced
 // inline; the vocabulary's vector operations and the term functions are left to the compiler's
 // inlining heuristics (some stay out of line: docs/performance.md). These operations assume

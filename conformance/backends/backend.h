@@ -99,7 +99,7 @@ class Program {
     return hostOut_;
   }
 
-  // Double buffering for a pipelined caller (conformance/check.cpp): slots() pairs of input
+  // Double buffering for a pipelined caller (conformance/check/check.cpp): slots() pairs of input
   // and output memory, each used like mapInput/runMapped above, so that one thread can write
   // chunk k+1's inputs into one slot and another judge chunk k-1's outputs in a second while
   // chunk k runs in a third. A slot's spans stay valid until that slot is mapped or run

@@ -99,7 +99,7 @@ std::string lower(std::string s) {
 }
 
 // Mesa's "S:LINE(COL): error: message" where LINE (or S) comes from the #line directives
-// around the kernel's include (conformance/kernel.cpp, backend.h's kPastedLineBase): "FILE:LINE: message". Empty when the
+// around the kernel's include (conformance/kernel/kernel.cpp, backend.h's kPastedLineBase): "FILE:LINE: message". Empty when the
 // first error is in the kernel itself or the log has another form.
 std::string locatedError(std::string_view log, const std::vector<std::string>& names) {
   const size_t at = log.find("error:");

@@ -26,11 +26,11 @@
 #include "conformance/backends/wgsl/node_worker.h"
 #include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/compare/timing_kernel.h"
-#include "conformance/judge_lanes.h"
-#include "conformance/kernel.h"
+#include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/verdict.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/parallel.h"  // threadCpuSeconds: what the judge costs, whatever else the machine runs
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
 #include "model/brdf_direct.h"

@@ -5,4 +5,5 @@ target_sources(brdfgen_conformance PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/model_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/timing_kernel.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/compare.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/report.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/error_chart.cpp)

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "conformance/compare/timing_kernel.h"
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "gen/emitter.h"
 #include "gen/input_file.h"
 #include "model/error.h"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
-#include "conformance/check.h"
+#include "conformance/check/check.h"
 #include "conformance/compare/model_error.h"
 #include "conformance/properties/properties.h"
 #include "conformance/vectors/vectors.h"

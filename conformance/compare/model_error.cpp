@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "conformance/compare/ground_truth.h"
+#include "conformance/judge/verdict.h"
 #include "conformance/parallel.h"
-#include "conformance/verdict.h"
 #include "model/terms.h"
 
 namespace brdfgen::compare {

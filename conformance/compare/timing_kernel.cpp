@@ -15,14 +15,10 @@ std::string timingKernelSource(Language lang, Precision prec, const std::string&
   // v and l are n * 1.1 plus an offset of length < 0.87: always above the surface, as a
   // renderer shades them. f0 follows the metalness workflow.
   if (lang == Language::glsl)
-    return fmt::format(R"(#version 450
-#extension GL_GOOGLE_include_directive : require
-#include "{inc}"
+    return fmt::format(
+        R"({version}#include "{inc}"
 
-layout(local_size_x = {ls}) in;
-layout(std430, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
-layout(std430, binding = 1) writeonly buffer BrdfOutputs {{ float brdf_out[]; }};
-{push}
+{resources}
 // PCG hash [Jarzynski and Olano 2020, "Hash Functions for GPU Rendering"]
 uint brdf_pcg(uint v)
 {{
@@ -56,14 +52,14 @@ void main()
     brdf_out[i] = acc.x + acc.y + acc.z;
 }}
 )",
-                       fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize),
-                       fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r),
-                       fmt::arg("push", conformance::pushBlock(lang, conformance::Api::vulkan)));
-  return fmt::format(R"(#include "{inc}"
+        fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize), fmt::arg("evals", kEvaluationsPerInvocation),
+        fmt::arg("r3", r3), fmt::arg("r", r),
+        fmt::arg("version", conformance::versionLines(lang, conformance::Api::vulkan)),
+        fmt::arg("resources", conformance::computeResources(lang, conformance::Api::vulkan, kTimingLocalSize)));
+  return fmt::format(
+      R"(#include "{inc}"
 
-{push}[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
-[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
-
+{resources}
 // PCG hash [Jarzynski and Olano 2020, "Hash Functions for GPU Rendering"]
 uint brdf_pcg(uint v)
 {{
@@ -98,9 +94,9 @@ void main(uint3 id : SV_DispatchThreadID)
     brdf_out[i] = acc.x + acc.y + acc.z;
 }}
 )",
-                     fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize),
-                     fmt::arg("evals", kEvaluationsPerInvocation), fmt::arg("r3", r3), fmt::arg("r", r),
-                     fmt::arg("push", conformance::pushBlock(lang, conformance::Api::vulkan)));
+      fmt::arg("inc", includeName), fmt::arg("ls", kTimingLocalSize), fmt::arg("evals", kEvaluationsPerInvocation),
+      fmt::arg("r3", r3), fmt::arg("r", r),
+      fmt::arg("resources", conformance::computeResources(lang, conformance::Api::vulkan, kTimingLocalSize)));
 }
 
 backends::KernelSource buildTimingKernel(const std::string& includeText, Language lang, Precision prec,

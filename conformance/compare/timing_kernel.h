@@ -4,7 +4,7 @@
 // from an LCG step per evaluation, and writes the sum of the results: one float per
 // invocation, so no evaluation can be optimized away. Nothing is read from memory.
 // The include is used byte for byte, #included through glslang's virtual includes as
-// conformance/kernel.cpp does for the check kernel.
+// conformance/kernel/kernel.cpp does for the check kernel.
 #pragma once
 #include <string>
 

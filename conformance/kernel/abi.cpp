@@ -84,6 +84,39 @@ std::string pushBlock(Language lang, Api api) {
   return "";
 }
 
+std::string versionLines(Language lang, Api api) {
+  if (!isGlsl(lang)) return "";
+  // GLSL ES 3.10: compute shaders and SSBOs; highp stated before the include, which relies on
+  // the shader around it for its precision (#extension lines come before any statement).
+  const bool es = lang == Language::glsl_es;
+  const std::string version = es ? "#version 310 es\n" : "#version 450\n";
+  const std::string precision = es ? "precision highp float;\nprecision highp int;\n" : "";
+  // The GL driver has no #include: the include is pasted there (kernel/gl_paste.h).
+  return version + (api == Api::vulkan ? "#extension GL_GOOGLE_include_directive : require\n" : "") + precision;
+}
+
+std::string computeResources(Language lang, Api api, uint32_t localSize) {
+  switch (lang) {
+    case Language::glsl:
+    case Language::glsl_es:
+      return fmt::format(
+                 "layout(local_size_x = {}) in;\n"
+                 "layout(std430, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};\n"
+                 "layout(std430, binding = 1) writeonly buffer BrdfOutputs {{ float brdf_out[]; }};\n",
+                 localSize) +
+             pushBlock(lang, api);
+    case Language::hlsl:
+      return pushBlock(lang, api) +
+             "[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;\n"
+             "[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;\n";
+    case Language::wgsl:
+      return "@group(0) @binding(0) var<storage, read> brdf_in: array<f32>;\n"
+             "@group(0) @binding(1) var<storage, read_write> brdf_out: array<f32>;\n" +
+             pushBlock(lang, api);
+  }
+  return "";
+}
+
 std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& inc) {
   const unsigned record = vectors::kInputFloats, out = vectors::kOutputFloats;
   static_assert(vectors::kOutputFloats == 3, "the kernels store x, y, z");
@@ -95,20 +128,9 @@ std::string checkKernelSource(Language lang, Precision prec, Api api, const std:
   switch (lang) {
     case Language::glsl:
     case Language::glsl_es: {
-      // GLSL ES 3.10: compute shaders and SSBOs; highp stated before the include, which relies on
-      // the shader around it for its precision (#extension lines come before any statement).
-      const bool es = lang == Language::glsl_es;
-      const std::string version = es ? "#version 310 es\n" : "#version 450\n";
-      const std::string precision = es ? "precision highp float;\nprecision highp int;\n" : "";
-      const std::string head = api == Api::vulkan
-                                   ? version + "#extension GL_GOOGLE_include_directive : require\n" + precision +
-                                         "#include \"" + inc + "\"\n"
-                                   : version + precision + "#include \"" + inc + "\"\n";  // pasted by buildCheckKernel
+      const std::string head = versionLines(lang, api) + "#include \"" + inc + "\"\n";
       return head + fmt::format(R"(
-layout(local_size_x = {ls}) in;
-layout(std430, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
-layout(std430, binding = 1) writeonly buffer BrdfOutputs {{ float brdf_out[]; }};
-{push}
+{resources}
 {load3}
 void main()
 {{
@@ -121,7 +143,7 @@ void main()
     brdf_out[i * {out}u + 2u] = c.z;
 }}
 )",
-                                fmt::arg("ls", kLocalSize), fmt::arg("push", pushBlock(lang, api)),
+                                fmt::arg("resources", computeResources(lang, api)),
                                 fmt::arg("load3", load3(lang, prec)), fmt::arg("base", push(api, "base")),
                                 fmt::arg("count", push(api, "count")), fmt::arg("record", record), fmt::arg("out", out),
                                 fmt::arg("call", call));
@@ -129,9 +151,7 @@ void main()
     case Language::hlsl:
       return fmt::format(R"(#include "{inc}"
 
-{push}[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
-[[vk::binding(1, 0)]] RWStructuredBuffer<float> brdf_out;
-
+{resources}
 {load3}
 [numthreads({ls}, 1, 1)]
 void main(uint3 id : SV_DispatchThreadID)
@@ -145,15 +165,13 @@ void main(uint3 id : SV_DispatchThreadID)
     brdf_out[i * {out} + 2] = c.z;
 }}
 )",
-                         fmt::arg("inc", inc), fmt::arg("push", pushBlock(lang, api)),
+                         fmt::arg("inc", inc), fmt::arg("resources", computeResources(lang, api)),
                          fmt::arg("load3", load3(lang, prec)), fmt::arg("ls", kLocalSize), fmt::arg("record", record),
                          fmt::arg("out", out), fmt::arg("call", call));
     case Language::wgsl:
       // WGSL has no #include: the kernel is the include's text followed by this (kernel.cpp).
       return fmt::format(R"(
-@group(0) @binding(0) var<storage, read> brdf_in: array<f32>;
-@group(0) @binding(1) var<storage, read_write> brdf_out: array<f32>;
-{push}
+{resources}
 {load3}
 @compute @workgroup_size({ls})
 fn main(@builtin(global_invocation_id) brdf_id: vec3u)
@@ -167,7 +185,7 @@ fn main(@builtin(global_invocation_id) brdf_id: vec3u)
     brdf_out[i * {out}u + 2u] = c.z;
 }}
 )",
-                         fmt::arg("push", pushBlock(lang, api)), fmt::arg("load3", load3(lang, prec)),
+                         fmt::arg("resources", computeResources(lang, api)), fmt::arg("load3", load3(lang, prec)),
                          fmt::arg("ls", kLocalSize), fmt::arg("record", record), fmt::arg("out", out),
                          fmt::arg("call", call));
   }

@@ -26,6 +26,15 @@ std::string includeName(Language lang, const std::string& stem = "brdf_direct");
 std::string pushBlock(Language lang, Api api);
 std::string push(Api api, const std::string& field);
 
+// What a GLSL compute kernel states before its #include: the version, glslang's include
+// extension (Vulkan), and the precision statements GLSL ES requires. "" for HLSL and WGSL.
+std::string versionLines(Language lang, Api api);
+
+// A compute kernel's resources, in the order every compute kernel declares them: its local
+// size (GLSL), the records in (binding 0, brdf_in), the results out (binding 1, brdf_out) and
+// the push block. HLSL declares its [numthreads] on main, WGSL its @workgroup_size.
+std::string computeResources(Language lang, Api api, uint32_t localSize = kLocalSize);
+
 // A compute shader evaluating brdf_direct once per input record (vectors::BrdfInput).
 std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& includeName);
 

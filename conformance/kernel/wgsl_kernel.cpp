@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "conformance/backends/wgsl/naga.h"
+#include "conformance/kernel/include_scan.h"
 #include "gen/compiler.h"
 #include "model/error.h"
 
@@ -14,7 +15,7 @@ namespace brdfgen::conformance {
 namespace {
 
 // The text with comments blanked (WGSL's block comments nest), newlines kept.
-std::string withoutComments(const std::string& t) {
+std::string withoutWgslComments(const std::string& t) {
   std::string out = t;
   for (size_t i = 0; i < out.size();) {
     if (out.compare(i, 2, "//") == 0) {
@@ -42,17 +43,13 @@ std::string withoutComments(const std::string& t) {
   return out;
 }
 
-int lineAt(const std::string& t, size_t at) {
-  return 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
-
 int lineCount(const std::string& t) {
   return static_cast<int>(std::count(t.begin(), t.end(), '\n')) + (t.empty() || t.back() == '\n' ? 0 : 1);
 }
 
 // What an include may not declare: the kernel's interface is the kernel's (backend.h's ABI).
 void rejectInterface(const std::string& text, const std::string& shown) {
-  const std::string code = withoutComments(text);
+  const std::string code = withoutWgslComments(text);
   struct Rule {
     std::regex pattern;
     const char* what;

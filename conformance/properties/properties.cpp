@@ -6,11 +6,11 @@
 #include <map>
 #include <span>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/parallel.h"
 #include "conformance/properties/quadrature.h"
 #include "conformance/properties/term_probe.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "gen/emitter.h"
 #include "model/brdf_direct.h"
 #include "model/error.h"

@@ -16,22 +16,18 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
-#include "conformance/kernel.h"
-#include "conformance/properties/claims.h"
+#include "conformance/judge/claims.h"
+#include "conformance/kernel/kernel.h"
+#include "conformance/variant_under_test.h"
 #include "model/syntax.h"
 #include "model/variant_key.h"
 
 namespace brdfgen::conformance {
 
-struct PropertyTarget {
-  VariantKey key;
-  std::string label;
-  Language lang = Language::glsl;
-  Precision precision = Precision::fp32;
+// The variant under test, and how its properties are measured.
+struct PropertyTarget : VariantUnderTest {
   Api api = Api::vulkan;
-  std::string includeText;                     // the engine include under test; empty: emitted from the key
-  std::optional<IncludeOrigin> includeOrigin;  // its file and -I directories, for errors
-  std::string probeText;                       // its term probe (term_probe.h); empty: emitted from the key
+  std::string probeText;  // its term probe (term_probe.h); empty: emitted from the key
   // False for a user's own include: no term probe exists for it, so D normalization and
   // the weak furnace (which need D and G1 alone) are left out of measureProperties.
   bool hasProbe = true;

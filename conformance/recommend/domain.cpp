@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/recommend/budget.h"
-#include "conformance/verdict.h"
 
 namespace brdfgen::recommend {
 namespace {

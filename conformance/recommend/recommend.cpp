@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "conformance/check.h"
-#include "conformance/properties/claims.h"
-#include "conformance/scene_kernel.h"
+#include "conformance/check/check.h"
+#include "conformance/judge/claims.h"
+#include "conformance/kernel/scene_kernel.h"
 #include "gen/specialize.h"
 #include "model/error.h"
 #include "model/presets.h"

@@ -7,9 +7,9 @@
 #include <cstring>
 
 #include "conformance/backends/vulkan_graphics.h"
-#include "conformance/kernel.h"
+#include "conformance/judge/verdict.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "gen/emitter.h"
 #include "model/error.h"
 #include "model/format.h"

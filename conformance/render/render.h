@@ -2,7 +2,7 @@
 // the graphics path (backends/vulkan_graphics.h: the include #included in a fragment
 // shader that intersects one analytic sphere per cell); the lobe plot and the check's
 // error map evaluate the include through the check kernel (compute or fragment stage) and
-// judge it with the check's tolerance model (conformance/verdict.h). docs/pictures.md.
+// judge it with the check's tolerance model (conformance/judge/verdict.h). docs/pictures.md.
 #pragma once
 #include <array>
 #include <cstdint>

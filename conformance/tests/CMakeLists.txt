@@ -94,11 +94,15 @@ add_test(NAME TemplateLineLength COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURC
                                          -P ${PROJECT_SOURCE_DIR}/cmake/check_style.cmake)
 
 # The layers point down (cmake/check_layers.cmake): on this tree it passes; on a copy of model/
-# given one include from conformance/ it must fail and name the file and line.
+# given one include from conformance/, or of conformance/ whose judge/ includes check/, it must
+# fail and name the file and line.
 add_test(NAME Layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 add_test(NAME LayeringCatchesAnUpwardInclude
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_upward.cmake)
+add_test(NAME LayeringCatchesAnUpwardStageInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_stage
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_upward_stage.cmake)
 
 # The lanes judge's object defines no code another object may define (cmake/check_lanes_object.cmake).
 add_test(NAME LanesObjectIsSelfContained

@@ -21,9 +21,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/tests/oracle/interval.h"  // the frozen implementation, brdfgen::oracle
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "gen/pairwise.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "conformance/check_report.h"
+#include "conformance/check/check.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"

@@ -2,7 +2,7 @@
 // failures, and the rate and projected full-space time printed.
 #include <gtest/gtest.h>
 
-#include "conformance/sweep.h"
+#include "conformance/check/sweep.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "model/presets.h"

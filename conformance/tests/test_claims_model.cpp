@@ -1,4 +1,4 @@
-// The claims table (conformance/properties/claims.h) against the model itself, over the
+// The claims table (conformance/judge/claims.h) against the model itself, over the
 // whole key space, on the CPU: every key that claims reciprocity is reciprocal in double on
 // random pairs, and every key that claims non-negativity is non-negative on random vectors.
 // The device tests (test_properties_on_device.cpp) hold presets and the pairwise set to the
@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "conformance/properties/claims.h"
+#include "conformance/judge/claims.h"
 #include "conformance/properties/properties.h"
 #include "conformance/vectors/vectors.h"
 #include "model/brdf_direct.h"

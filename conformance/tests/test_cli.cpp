@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "conformance/judge_lanes.h"
+#include "conformance/judge/judge_lanes.h"
 #include "conformance/tests/cli_runner.h"
 
 namespace brdfgen {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "conformance/compile_matrix.h"
+#include "conformance/check/compile_matrix.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/pairwise.h"
 #include "model/presets.h"

@@ -6,8 +6,8 @@
 
 #include <ostream>
 
-#include "conformance/check.h"
-#include "conformance/check_report.h"
+#include "conformance/check/check.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/device_test.h"
 #include "gen/pairwise.h"
 

@@ -15,10 +15,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "conformance/check.h"
-#include "conformance/check_report.h"
-#include "conformance/explain.h"
-#include "conformance/identify.h"
+#include "conformance/check/check.h"
+#include "conformance/check/explain.h"
+#include "conformance/check/identify.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/device_test.h"
 #include "conformance/tests/test_data.h"
 #include "gen/emitter.h"

@@ -9,8 +9,8 @@
 #include <set>
 #include <string>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "model/blend_spellings.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"

@@ -3,9 +3,9 @@
 // axis family (D, G/V, F, diffuse, split, clamp).
 #include <gtest/gtest.h>
 
-#include "conformance/check.h"
-#include "conformance/check_report.h"
-#include "conformance/explain.h"
+#include "conformance/check/check.h"
+#include "conformance/check/explain.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
 #include "model/presets.h"

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "conformance/backends/vulkan_graphics.h"
-#include "conformance/check.h"
-#include "conformance/check_report.h"
-#include "conformance/kernel.h"
+#include "conformance/check/check.h"
+#include "conformance/kernel/kernel.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"

@@ -7,8 +7,8 @@
 #include <algorithm>
 
 #include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "conformance/kernel.h"
+#include "conformance/check/check.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
 #include "model/error.h"

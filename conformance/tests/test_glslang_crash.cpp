@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/test_data.h"
 #include "gen/crash_location.h"

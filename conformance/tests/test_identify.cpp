@@ -3,7 +3,7 @@
 // changing one axis of a preset is identified with that axis changed.
 #include <gtest/gtest.h>
 
-#include "conformance/identify.h"
+#include "conformance/check/identify.h"
 #include "conformance/tests/device_test.h"
 #include "gen/emitter.h"
 #include "model/presets.h"

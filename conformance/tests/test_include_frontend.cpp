@@ -12,7 +12,7 @@
 
 #include "conformance/backends/opengl_backend.h"
 #include "conformance/backends/select.h"
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
 #include "gen/include_file.h"

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "conformance/check.h"
-#include "conformance/check_report.h"
+#include "conformance/check/check.h"
+#include "conformance/report/check_report.h"
 #include "conformance/tests/device_test.h"
 #include "conformance/tests/test_data.h"
 #include "gen/emitter.h"

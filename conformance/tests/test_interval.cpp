@@ -12,8 +12,8 @@
 #include <limits>
 #include <vector>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "model/brdf_direct.h"
 #include "model/format.h"
 #include "model/interval.h"

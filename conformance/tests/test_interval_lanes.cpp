@@ -1,4 +1,4 @@
-// The lanes judge (model/interval_lanes.h, conformance/judge_lanes.cpp) against Interval<F>
+// The lanes judge (model/interval_lanes.h, conformance/judge/judge_lanes.cpp) against Interval<F>
 // one vector at a time: every operation lane by lane on awkward operands, the error signs the
 // lanes compute in place of the scalar TwoSum and remainder, and judgeBatch against judge()
 // field by field over every preset, format and vector category, with the include mode's
@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "conformance/judge_lanes.h"
+#include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/verdict.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"
 #include "model/interval.h"

@@ -1,4 +1,4 @@
-// JUnit XML (`--junit FILE` of check, check --limit, properties, compile; conformance/junit.h):
+// JUnit XML (`--junit FILE` of check, check --limit, properties, compile; conformance/report/junit.h):
 // the documents validate against conformance/tests/junit.xsd (xmllint, libxml2-utils), their
 // counts match their cases, failures carry the failing vectors in hex-float, skips say why,
 // and an unwritable path is a one-line error that writes nothing.
@@ -8,7 +8,7 @@
 #include <regex>
 #include <string>
 
-#include "conformance/junit.h"
+#include "conformance/report/junit.h"
 #include "conformance/tests/cli_runner.h"
 #include "gen/emitter.h"
 #include "gen/io.h"
@@ -110,8 +110,11 @@ TEST(Junit, SyntheticReportValidatesAndCountsMatch) {
   conformance::junit::Report report("check");
   report.addCheck(syntheticResult(), "vulkan");
   vectors::Selection sel = vectors::defaultSelection();
-  report.addSkippedCheck("lecture", presetKey("lecture"), Language::glsl, Precision::fp16, "vulkan", sel,
-                         "llvmpipe has no 16-bit arithmetic (shaderFloat16)");
+  conformance::VariantUnderTest lecture;
+  lecture.key = presetKey("lecture");
+  lecture.label = "lecture";
+  lecture.precision = Precision::fp16;
+  report.addSkippedCheck(lecture, "vulkan", sel, "llvmpipe has no 16-bit arithmetic (shaderFloat16)");
   const std::string xml = report.xml();
   const fs::path file = scratch("synthetic.xml");
   writeFileAtomically(file.string(), xml);
@@ -149,7 +152,7 @@ TEST(Junit, SweepAndCompileHaveACasePerKeyWithTheirFailures) {
                 {keys[2], {Language::hlsl, Precision::fp32}, "kernel did not compile: 'x' : undeclared", {}}};
   conformance::junit::Report report("check");
   report.addSweep(req, r, "vulkan", "llvmpipe");
-  report.addSkippedSweepTarget(req, Language::glsl, Precision::fp16, "vulkan", "no shaderFloat16");
+  report.addSkippedSweepTarget(req, {Language::glsl, Precision::fp16}, "vulkan", "no shaderFloat16");
   std::string xml = report.xml();
   fs::path file = scratch("sweep.xml");
   writeFileAtomically(file.string(), xml);

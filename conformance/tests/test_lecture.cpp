@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "conformance/check_report.h"
-#include "conformance/kernel.h"
+#include "conformance/check/check.h"
+#include "conformance/kernel/kernel.h"
+#include "conformance/report/check_report.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
 #include "model/brdf_direct.h"

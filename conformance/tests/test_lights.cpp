@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "conformance/backends/select.h"
-#include "conformance/scene_kernel.h"
+#include "conformance/kernel/scene_kernel.h"
 #include "gen/scene.h"
 #include "gen/specialize.h"
 #include "gen/template_store.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "conformance/verdict.h"
+#include "conformance/judge/verdict.h"
 #include "model/interval.h"
 #include "model/precision.h"
 

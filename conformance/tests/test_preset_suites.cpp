@@ -8,8 +8,8 @@
 #include <mutex>
 
 #include "conformance/backends/select.h"
-#include "conformance/check.h"
-#include "conformance/check_report.h"
+#include "conformance/check/check.h"
+#include "conformance/report/check_report.h"
 #include "model/error.h"
 #include "model/presets.h"
 

@@ -1,5 +1,5 @@
 // Physical properties measured on the device from the emitted include itself (issue 4):
-// every property a variant claims (conformance/properties/claims.h) must hold within its
+// every property a variant claims (conformance/judge/claims.h) must hold within its
 // derived tolerance, for every preset and every key of the pairwise covering set, in both
 // languages; and includes broken on purpose must be caught by the property they break.
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <string>
 
 #include "conformance/backends/select.h"
-#include "conformance/properties/claims.h"
+#include "conformance/judge/claims.h"
 #include "conformance/properties/properties.h"
 #include "conformance/properties/term_probe.h"
 #include "conformance/tests/cli_runner.h"

@@ -7,12 +7,12 @@
 #include <cstring>
 #include <filesystem>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/render/compare_pictures.h"
 #include "conformance/render/image.h"
 #include "conformance/render/render.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/tests/device_test.h"
-#include "conformance/verdict.h"
 #include "gen/emitter.h"
 #include "model/error.h"
 #include "model/presets.h"

@@ -24,14 +24,19 @@ constexpr const char* kChildVar = "BRDFGEN_SHARDING_CHILD";
 // Cheap suites: the probes below, and the interval model's fp16 rounding tests.
 constexpr const char* kFilter = "ShardingProbe.*:Fp16Rounding.*";
 
-// A handful of trivial tests, so the filtered run has something to split.
-TEST(ShardingProbe, A) { SUCCEED(); }
-TEST(ShardingProbe, B) { SUCCEED(); }
-TEST(ShardingProbe, C) { SUCCEED(); }
-TEST(ShardingProbe, D) { SUCCEED(); }
-TEST(ShardingProbe, E) { SUCCEED(); }
-TEST(ShardingProbe, F) { SUCCEED(); }
-TEST(ShardingProbe, G) { SUCCEED(); }
+// A handful of trivial tests, so the filtered run has something to split. They exist only in
+// the sharding children (registered when kChildVar is set): a probe that asserts nothing is
+// not a test of brdfgen, so the suite's own run neither lists nor counts them.
+class ShardingProbe : public testing::Test {
+  void TestBody() override {}
+};
+const bool kProbesRegistered = [] {
+  if (!std::getenv(kChildVar)) return false;
+  for (const char* name : {"A", "B", "C", "D", "E", "F", "G"})
+    testing::RegisterTest("ShardingProbe", name, nullptr, nullptr, __FILE__, __LINE__,
+                          []() -> testing::Test* { return new ShardingProbe; });
+  return true;
+}();
 
 std::string self() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
 

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "conformance/backends/select.h"
-#include "conformance/scene_kernel.h"
+#include "conformance/kernel/scene_kernel.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
 #include "gen/scene.h"

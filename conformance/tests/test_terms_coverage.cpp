@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "conformance/kernel.h"
+#include "conformance/kernel/kernel.h"
 #include "gen/emitter.h"
 #include "gen/template_store.h"
 #include "model/brdf_direct.h"

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
+#include "conformance/judge/verdict.h"
 #include "conformance/tests/cli_runner.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/verdict.h"
 #include "model/format.h"
 
 namespace brdfgen::vectors {
