@@ -104,3 +104,7 @@ add_test(NAME LayeringCatchesAnUpwardInclude
 add_test(NAME LanesObjectIsSelfContained
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=$<TARGET_OBJECTS:brdfgen_conformance>"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_lanes_object.cmake)
+# So does the random category's block (cmake/check_vector_blocks.cmake).
+add_test(NAME VectorBlocksAreSelfContained
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=$<TARGET_OBJECTS:brdfgen_vectors>"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_vector_blocks.cmake)

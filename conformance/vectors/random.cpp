@@ -2,6 +2,7 @@
 // roughness and metalness in [0, 1], albedo and f0 in [0, 1]^3.
 #include <cmath>
 
+#include "conformance/vectors/random_batch.h"
 #include "conformance/vectors/sampling.h"
 
 namespace brdfgen::vectors {
@@ -50,7 +51,7 @@ void applyWorkflow(BrdfInput& in) {
 }
 
 BrdfInput makeWorkflow(uint64_t seed, uint64_t i) {
-  BrdfInput in = makeRandom(seed ^ 0x776F726B666C6F77ull, i);  // its own stream ("workflow")
+  BrdfInput in = makeRandom(seed ^ kWorkflowSeed, i);
   applyWorkflow(in);
   return in;
 }

@@ -36,8 +36,10 @@ inline Dir polar(double cosTheta, double phi) {
   return {s * std::cos(phi), s * std::sin(phi), cosTheta};
 }
 
-// Rotates a local direction (z = up) into the frame of unit normal n [Duff et al. 2017].
-inline Dir aroundNormal(Dir n, Dir local) {
+// Rotates a local direction (z = up) into the frame of unit normal n [Duff et al. 2017]. Always
+// inlined: random_batch.cpp's AVX-512 and AVX2 blocks compute it in their lanes, and an out-of-line
+// copy emitted there could be the one every unit links to.
+[[gnu::always_inline]] inline Dir aroundNormal(Dir n, Dir local) {
   const double sign = std::copysign(1.0, n.z);
   const double a = -1.0 / (sign + n.z), b = n.x * n.y * a;
   const Dir t{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x};

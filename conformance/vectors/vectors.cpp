@@ -1,7 +1,11 @@
 #include "conformance/vectors/vectors.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
+#include "conformance/vectors/batch.h"
+#include "conformance/vectors/random_batch.h"
 #include "conformance/vectors/sampling.h"
 #include "model/error.h"
 
@@ -101,11 +105,25 @@ size_t VectorStream::next(std::span<BrdfInput> out, std::span<uint8_t> categoryO
       index_ = 0;
       continue;
     }
-    out[n] = cat.make(sel_.seed, index_++);
-    categoryOfEach[n] = static_cast<uint8_t>(c);
-    ++n;
+    const size_t take = static_cast<size_t>(std::min<uint64_t>(out.size() - n, count - index_));
+    fill(c, sel_.seed, index_, out.subspan(n, take));
+    std::fill_n(categoryOfEach.begin() + n, take, static_cast<uint8_t>(c));
+    index_ += take;
+    n += take;
   }
   return n;
+}
+
+void fill(size_t category, uint64_t seed, uint64_t first, std::span<BrdfInput> out) {
+  static const size_t random = categoryIndex("random"), workflow = categoryIndex("workflow");
+  if (category == random) {
+    fillRandom(seed, first, out);
+  } else if (category == workflow) {
+    fillWorkflow(seed, first, out);
+  } else {
+    const auto make = categories()[category].make;
+    for (size_t k = 0; k < out.size(); ++k) out[k] = make(seed, first + k);
+  }
 }
 
 uint64_t hash64(uint64_t seed, uint64_t index, uint64_t stream) {
