@@ -9,6 +9,8 @@
 //                      vector and their ratio judge_over_model (median of 5 repetitions)
 //   harness/...        Program::run's (copying) and runMapped's (zero-copy, what check uses)
 //                      wall time against the device time they report
+//   vectors/...        a category's vectors one at a time (Category::make) and in batches
+//                      (vectors::fill), side by side, ns per vector (median of 5 repetitions)
 // Every per-variant benchmark runs once per preset (presets() at run time).
 #include <benchmark/benchmark.h>
 
@@ -29,6 +31,8 @@
 #include "conformance/judge_lanes.h"
 #include "conformance/kernel.h"
 #include "conformance/parallel.h"  // threadCpuSeconds: what the judge costs, whatever else the machine runs
+#include "conformance/vectors/batch.h"
+#include "conformance/vectors/random_batch.h"
 #include "conformance/vectors/vectors.h"
 #include "conformance/verdict.h"
 #include "gen/compiler.h"
@@ -314,6 +318,47 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
   }
 }
 
+// ---- vectors -----------------------------------------------------------------------------------
+
+// kVectors of one category (an enumerated one's indices over and over) one at a time, as
+// VectorStream made them before, and in batches into the same buffer, as it does now; for random
+// also each compilation of its block the CPU runs. Single-threaded CPU time.
+void VectorGeneration(benchmark::State& state, size_t category) {
+  const vectors::Category& c = vectors::categories()[category];
+  const size_t period = c.fixedCount && c.name != "workflow" ? c.fixedCount : kVectors;
+  std::vector<vectors::BrdfInput> out(kVectors);
+  const vectors::BlockCode codes[] = {vectors::BlockCode::avx512, vectors::BlockCode::avx2,
+                                      vectors::BlockCode::baseline};
+  double oneSeconds = 0, batchSeconds = 0, codeSeconds[3] = {0, 0, 0};
+  const uint64_t seed = 1;
+  for (auto _ : state) {
+    const double t0 = threadCpuSeconds();
+    for (size_t k = 0; k < kVectors; ++k) out[k] = c.make(seed, k % period);
+    benchmark::DoNotOptimize(out.data());
+    const double t1 = threadCpuSeconds();
+    for (size_t at = 0; at < kVectors; at += period)
+      vectors::fill(category, seed, 0, std::span(out).subspan(at, std::min(period, kVectors - at)));
+    benchmark::DoNotOptimize(out.data());
+    batchSeconds += threadCpuSeconds() - t1;
+    oneSeconds += t1 - t0;
+    if (c.name != "random") continue;
+    for (int k = 0; k < 3; ++k) {
+      if (!vectors::cpuRuns(codes[k])) continue;
+      const double t2 = threadCpuSeconds();
+      vectors::fillRandom(seed, 0, out, vectors::kRandomGuard, codes[k]);
+      benchmark::DoNotOptimize(out.data());
+      codeSeconds[k] += threadCpuSeconds() - t2;
+    }
+  }
+  const double n = double(kVectors) * double(state.iterations());
+  state.counters["one_at_a_time_ns"] = oneSeconds / n * 1e9;
+  state.counters["batch_ns"] = batchSeconds / n * 1e9;
+  state.counters["speedup"] = oneSeconds / batchSeconds;
+  const char* names[] = {"avx512_ns", "avx2_ns", "baseline_ns"};
+  for (int k = 0; k < 3; ++k)
+    if (codeSeconds[k] > 0) state.counters[names[k]] = codeSeconds[k] / n * 1e9;
+}
+
 // ---- harness -----------------------------------------------------------------------------------
 
 // The preset's check kernel (glsl fp32) on the device, or null after skipping the benchmark.
@@ -426,6 +471,14 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+  for (size_t c = 0; c < brdfgen::vectors::categories().size(); ++c)
+    benchmark::RegisterBenchmark(
+        ("vectors/one-at-a-time-vs-batch/" + std::string(brdfgen::vectors::categories()[c].name)).c_str(),
+        VectorGeneration, c)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(5)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
