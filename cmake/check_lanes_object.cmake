@@ -62,7 +62,7 @@ foreach(unit avx2 avx512)
     # judge rounds twice. (Scalar ones are std::fma itself, which the fallbacks call for exact error
     # signs, and which the AVX-512 target compiles to one instruction. A packed one written with its
     # rounding in the instruction, `{rn-sae}`, is the eight lanes' exact remainder
-    # (interval_lanes.h's quotientErrorOutward): contraction never emits that form.)
+    # (model/lanes/interval.h's quotientErrorOutward): contraction never emits that form.)
     if(code_listing MATCHES "vfn?m(add|sub)[0-9]*pd[ \t]+[^{ \t]")
       message(FATAL_ERROR "judge_lanes_${unit}.cpp's code has packed fused multiply-adds (${CMAKE_MATCH_0}): "
                           "compile it with -ffp-contract=off (conformance/CMakeLists.txt)")

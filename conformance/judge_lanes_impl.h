@@ -37,7 +37,11 @@ BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
 // (GCC defines no __AVX2__ for a pragma's target: CTest LanesObjectIsSelfContained checks that
 // the units' code uses the target's registers)
 #include "model/brdf_direct.h"
-#include "model/interval_lanes.h"
+#include "model/lanes/interval.h"
+#include "model/lanes/real.h"
+#include "model/lanes/simd.h"
+#include "model/lanes/transcendental.h"
+#include "model/lanes/vector.h"
 
 namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS {
 namespace {

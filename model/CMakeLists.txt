@@ -1,8 +1,8 @@
 # The bottom layer: what the generator and the checker share. The variant key and its presets,
 # the one table of terms (terms.def) and its plan, the template vocabulary (vocabulary.def) and
 # its spelling (syntax), the equivalent spellings, clamp=auto's derivation, and the reference
-# model (math.h, format.h, interval.h, brdf_direct.h, brdf_shade.h) whose term bodies are the
-# templates themselves.
+# model (math.h, format.h, interval.h and interval/, its lanes form lanes/, brdf_direct.h,
+# brdf_shade.h) whose term bodies are the templates themselves.
 # It includes nothing from gen/, conformance/ or cli/ (the Layering test checks it).
 file(GLOB_RECURSE BRDFGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${BRDFGEN_TEMPLATE_DIR}/*.tmpl)
 # The term templates as C++ for the reference (brdf_direct.h's Terms<real>): a term's body is
