@@ -11,7 +11,7 @@ add_library(brdfgen_conformance STATIC
   check/check.cpp check/sweep.cpp check/explain.cpp check/identify.cpp check/compile_matrix.cpp
   report/check_report.cpp report/junit.cpp report/key_space.cpp)
 target_include_directories(brdfgen_conformance PUBLIC ${PROJECT_SOURCE_DIR})
-# The lanes judge passes 256- and 512-bit vectors between inline functions (model/interval_lanes.h);
+# The lanes judge passes 256- and 512-bit vectors between inline functions (model/lanes/);
 # GCC's note that their ABI changed in GCC 4.6 concerns no interface here. -ffp-contract=off: GCC's
 # AVX-512 target brings FMA, and a contracted a * b + c rounds once where the scalar judge rounds
 # twice (the bounds and the model must be the scalar's bits; LanesObjectIsSelfContained checks).

@@ -1,4 +1,4 @@
-// The judge's interval evaluation several vectors at a time (model/interval_lanes.h): eight
+// The judge's interval evaluation several vectors at a time (model/lanes/): eight
 // where the CPU has AVX-512 (judge_lanes_avx512.cpp), four where it has AVX2
 // (judge_lanes_avx2.cpp), chosen at run time (judge_lanes.cpp): the bounds are those of
 // Interval<F> one vector at a time, bit for bit (test_interval_lanes.cpp), only sooner.
@@ -58,7 +58,7 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
                std::array<double, 3>* model = nullptr, const float* device = nullptr, size_t stride = 3,
                Summary* summary = nullptr);
 
-// For the tests (test_interval_lanes.cpp): one operation of model/interval_lanes.h on `width` lanes
+// For the tests (test_interval_lanes.cpp): one operation of model/lanes/ on `width` lanes
 // (one of widthsForTest()), as compiled there, so that the tests check the code the judge runs. Binary operations take a
 // and b, unary ones a; dot, length and normalize take the vectors (a, b, a) and (b, b, a) and
 // normalize returns its y; sumError and quotientError return, in out[k].lo, the sign the lanes

@@ -1,4 +1,4 @@
-// The lanes judge (model/interval_lanes.h, conformance/judge/judge_lanes.cpp) against Interval<F>
+// The lanes judge (model/lanes/, conformance/judge/judge_lanes.cpp) against Interval<F>
 // one vector at a time: every operation lane by lane on awkward operands, the error signs the
 // lanes compute in place of the scalar TwoSum and remainder, and judgeBatch against judge()
 // field by field over every preset, format and vector category, with the include mode's
