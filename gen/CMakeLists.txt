@@ -8,6 +8,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DDIR=${BRDFGEN_TEMPLATE_DIR} -DOUT=${BRDFGEN_EMBEDDED}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
   DEPENDS ${BRDFGEN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+          ${PROJECT_SOURCE_DIR}/model/template_forms.cmake
   COMMENT "Embedding shader templates")
 
 add_library(brdfgen_gen STATIC

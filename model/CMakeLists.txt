@@ -13,6 +13,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DDIR=${BRDFGEN_TEMPLATE_DIR} -DOUT=${BRDFGEN_REFERENCE_TERMS}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_terms.cmake
   DEPENDS ${BRDFGEN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/reference_terms.cmake
+          ${PROJECT_SOURCE_DIR}/model/template_forms.cmake
   COMMENT "Templates to C++ for the reference")
 
 add_library(brdfgen_model STATIC

@@ -1,0 +1,87 @@
+// The forms of a term template (model/template_forms.cmake): a guarded XEps derived from X's
+// floorable denominator and its `// XEps: ` paragraph, lines borrowed from a sibling with
+// {{Other.x}}, and a reference-only spelling {{flag: a = b}} (Hammon's sum as mix). The shader's
+// forms are the embedded store's (gen/embed_templates.cmake), the reference's model/terms.inc.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "conformance/tests/cli_runner.h"
+#include "gen/template_store.h"
+#include "model/brdf_direct.h"
+#include "model/terms.h"
+
+namespace brdfgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string withoutHeader(const std::string& text) {
+  size_t at = 0;
+  while (text.compare(at, 2, "//") == 0) at = text.find('\n', at) + 1;
+  return text.substr(at);
+}
+
+// The rules on templates of a temporary tree, through both build steps: a well-formed guarded
+// template gives both forms to each step (its borrowed line and its spelling resolved); a
+// floorable denominator without its paragraph, a borrowed local its sibling does not declare,
+// and a floor that does not end its statement stop the build.
+TEST(TemplateForms, TheBuildStepsDeriveTheFormsAndRefuseMalformedOnes) {
+  const fs::path dir = fs::temp_directory_path() / ("brdfgen_forms_" + std::to_string(::getpid()));
+  const fs::path src = BRDFGEN_SOURCE_DIR;
+  auto write = [](const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+  };
+  auto steps = [&](const std::string& name, const std::string& text) {
+    fs::remove_all(dir);
+    write(dir / "templates/ndf/D_Source.tmpl",
+          "// D_Source: a sibling.\nreal D_Source(real a2)\n{\n"
+          "    real d = a2 + 1.0;\n    return d;\n}\n");
+    write(dir / "templates/ndf" / (name + ".tmpl"), text);
+    int rc = 0;
+    for (const char* step : {"reference_terms", "embed_templates"})
+      rc |= std::system((std::string(BRDFGEN_CMAKE) + " -DDIR=" + (dir / "templates").string() +
+                         " -DOUT=" + (dir / step).string() + " -P " +
+                         (src / (step[0] == 'r' ? "model" : "gen") / step).string() + ".cmake > /dev/null 2>&1")
+                            .c_str());
+    return rc;
+  };
+  const std::string good =
+      "// D_T: a test.\n// D_TEps: its guarded form.\nreal D_T(real a2)\n{\n    {{D_Source.d}}\n"
+      "    {{hammonMix: d * a2 = a2 * d}}\n    return 1.0 / floorable(d * a2);\n}\n";
+  ASSERT_EQ(steps("D_T", good), 0);
+  const std::string reference = testing::slurp((dir / "reference_terms").string());
+  EXPECT_NE(reference.find("real D_T(real a2)\n{\n    real d = a2 + real(1.0);\n\n"
+                           "    return real(1.0) / ((hammonMix ? a2 * d : d * a2));\n}"),
+            std::string::npos)
+      << reference;
+  EXPECT_NE(reference.find("real D_TEps(real a2, real eps)\n{\n    real d = a2 + real(1.0);\n\n"
+                           "    return real(1.0) / max((hammonMix ? a2 * d : d * a2), eps);\n}"),
+            std::string::npos)
+      << reference;
+  const std::string embedded = testing::slurp((dir / "embed_templates").string());
+  EXPECT_NE(embedded.find("{\"ndf/D_T.tmpl\", R\"brdfgen_tmpl(// D_T: a test.\nreal D_T(real a2)\n{\n"
+                          "    real d = a2 + 1.0;\n    return 1.0 / (d * a2);\n}\n)brdfgen_tmpl\"}"),
+            std::string::npos)
+      << embedded;
+  EXPECT_NE(embedded.find("{\"ndf/D_TEps.tmpl\", R\"brdfgen_tmpl(// D_TEps: its guarded form.\n"
+                          "real D_TEps(real a2, real eps)\n{\n    real d = a2 + 1.0;\n"
+                          "    return 1.0 / max(d * a2, eps);\n}\n)brdfgen_tmpl\"}"),
+            std::string::npos)
+      << embedded;
+  EXPECT_NE(steps("D_T", "// D_T: no paragraph.\nreal D_T(real a2)\n{\n    return 1.0 / floorable(a2);\n}\n"), 0);
+  EXPECT_NE(steps("D_T", "// D_T: x.\nreal D_T(real a2)\n{\n    {{D_Source.e}}\n    return a2;\n}\n"), 0);
+  for (const char* code : {"    return floorable(a2) + 1.0;\n", "    return 1.0 / floorable(a2) + min(a2, 1.0);\n"})
+    EXPECT_NE(steps("D_T", "// D_T: x.\n// D_TEps: y.\nreal D_T(real a2)\n{\n" + std::string(code) + "}\n"), 0) << code;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace brdfgen
