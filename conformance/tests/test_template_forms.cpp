@@ -28,6 +28,65 @@ std::string withoutHeader(const std::string& text) {
   return text.substr(at);
 }
 
+// Every terms.def row that calls XEps finds it derived from X.tmpl, which no hand twin beside it
+// repeats; XEps is X's code with the floor, the eps parameter and the `// XEps: ` paragraph.
+TEST(TemplateForms, GuardedFormsAreDerivedFromTheirTwins) {
+  const fs::path root = fs::path(BRDFGEN_SOURCE_DIR) / "templates";
+  int guarded = 0;
+  for (const TermRow& row : termRows()) {
+    const std::string name(row.templateName);
+    if (!name.ends_with("Eps") || name == "Spec_AddEps") continue;  // AddEps: an added eps, no twin
+    const std::string base = name.substr(0, name.size() - 3);
+    const std::string family(info(row.axis).family);
+    ASSERT_FALSE(fs::exists(root / family / (name + ".tmpl"))) << name << ".tmpl: a second copy of " << base;
+    const std::string source = testing::slurp((root / family / (base + ".tmpl")).string());
+    EXPECT_NE(source.find("floorable("), std::string::npos) << base << " marks no denominator";
+    EXPECT_NE(source.find("\n// " + name + ": "), std::string::npos) << base << " has no " << name << " paragraph";
+    const std::string plain(templateText(family + "/" + base + ".tmpl"));
+    const std::string eps(templateText(family + "/" + name + ".tmpl"));
+    EXPECT_EQ(plain.find("floorable"), std::string::npos) << base;
+    EXPECT_EQ(plain.find("// " + name + ": "), std::string::npos) << base;
+    EXPECT_EQ(eps.rfind("// " + name + ": ", 0), 0u) << name;
+    // Undo the guard by hand: the signature's name and eps, then max(d, eps) -> (d).
+    std::string code = withoutHeader(eps);
+    code = std::regex_replace(code, std::regex(name + "\\((.*), real eps\\)\n"), base + "($1)\n");
+    code = std::regex_replace(code, std::regex("max\\((.*), eps\\);\n"), "($1);\n");
+    EXPECT_EQ(code, withoutHeader(plain)) << name;
+    ++guarded;
+  }
+  EXPECT_EQ(guarded, 9);
+}
+
+// The k of Schlick-GGX and the correlated Smith's GGXV, GGXL are written once, in the G
+// template; the V template's {{G_....x}} line is that line, so the shader's include reads as before.
+TEST(TemplateForms, BorrowedLinesAreTheirSourcesLines) {
+  auto line = [](const std::string& path, const std::string& local) {
+    const std::string text(templateText(path));
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(text, m, std::regex("\n( *real " + local + " = [^\n]*)\n"))) << path << " " << local;
+    return m.size() > 1 ? m[1].str() : "";
+  };
+  const struct {
+    const char *v, *g, *local;
+  } pairs[] = {{"geometry/V_SchlickGGX", "geometry/G_SchlickGGX", "k"},
+               {"geometry/V_SchlickGGXEps", "geometry/G_SchlickGGX", "k"},
+               {"geometry/V_SchlickGGXIBL", "geometry/G_SchlickGGXIBL", "k"},
+               {"geometry/V_SmithGGXCorrelated", "geometry/G_SmithGGXCorrelated", "GGXV"},
+               {"geometry/V_SmithGGXCorrelatedEps", "geometry/G_SmithGGXCorrelated", "GGXL"},
+               {"geometry/V_SmithGGXCorrelatedFast", "geometry/G_SmithGGXCorrelatedFast", "GGXV"},
+               {"geometry/V_SmithGGXCorrelatedFastEps", "geometry/G_SmithGGXCorrelatedFast", "GGXL"},
+               {"fresnel/F90_FromF0Metallic", "fresnel/F90_FromF0", "k"}};
+  for (const auto& p : pairs) {
+    const std::string v = std::string(p.v) + ".tmpl", g = std::string(p.g) + ".tmpl";
+    EXPECT_EQ(line(v, p.local), line(g, p.local)) << v;
+    const std::string onDisk = testing::slurp(std::string(BRDFGEN_SOURCE_DIR) + "/templates/" + v);
+    if (!v.ends_with("Eps.tmpl"))
+      EXPECT_EQ(onDisk.find(" real " + std::string(p.local) + " = "), std::string::npos) << v;
+  }
+  for (std::string_view name : templateNames())
+    EXPECT_EQ(templateText(name).find("{{G_"), std::string_view::npos) << name;
+}
+
 // The rules on templates of a temporary tree, through both build steps: a well-formed guarded
 // template gives both forms to each step (its borrowed line and its spelling resolved); a
 // floorable denominator without its paragraph, a borrowed local its sibling does not declare,
