@@ -28,7 +28,8 @@ struct Spelling {
   // Burley and the glTF mix at l.h.
   bool halfAngleFromL = false;
   // Hammon's denominator n.l (n.v (1 - a) + a) + n.v (n.l (1 - a) + a) written as
-  // mix(2 n.v n.l, n.v + n.l, a), as Filament does (g=smith-correlated-fast only).
+  // mix(2 n.v n.l, n.v + n.l, a), as Filament does (g=smith-correlated-fast only): the
+  // spelling its templates give (templates/geometry/G_SmithGGXCorrelatedFast.tmpl).
   bool hammonMix = false;
   // n.h as max(n.h, 0), not clamped from above (model/equivalence.cpp, cosineMaxZero).
   bool cosineMaxZero = false;
@@ -59,6 +60,8 @@ struct Terms {
   real roughness{}, metalness{};
   real3 h, F, spec, diffuse;
   real NdotH{}, NdotL{}, VdotH{}, NdotV{}, r{}, alpha{}, a2{}, D{}, f90{}, G{}, V{}, Fd{};
+  // The Spelling flags a template's {{flag: a = b}} lines read (model/template_forms.cmake).
+  bool hammonMix = false;
 
 #include "model/terms.inc"
 
@@ -82,22 +85,9 @@ struct Terms {
     h = normalize(v + l);
     NdotH = spelling.cosineMaxZero ? max(dot(n, h), real(0.0)) : saturate(dot(n, h));
     VdotH = saturate(dot(spelling.halfAngleFromL ? l : v, h));
-    for (const TermRow* termRow : plan.rows) {
-      if (!termRow) continue;
-      row(*termRow, real(key[termRow->axis].param.value_or(0.0)));
-      // Hammon's sum re-spelled as mix() right after the plan's G or V row: the rows after it
-      // (spec, diffuse; plan.rows is in evaluation order) read the re-spelled value.
-      if (spelling.hammonMix && (termRow->slot == Slot::G || termRow->slot == Slot::V) &&
-          key.is(Axis::g, "smith-correlated-fast")) {
-        const real sum = mix(2.0 * NdotV * NdotL, NdotV + NdotL, alpha);
-        // the key's vclamp applies to the re-spelled V as to its own row (terms.def's vclamp
-        // rows for g=smith-correlated-fast: a floor under the sum, a cap on V)
-        const real vparam = real(key[Axis::vclamp].param.value_or(0.0));
-        if (termRow->slot == Slot::V) V = 0.5 / (key.is(Axis::vclamp, "eps") ? max(sum, vparam) : sum);
-        if (termRow->slot == Slot::V && key.is(Axis::vclamp, "max")) V = min(V, vparam);
-        if (termRow->slot == Slot::G) G = 2.0 * NdotV * NdotL / sum;
-      }
-    }
+    hammonMix = spelling.hammonMix;
+    for (const TermRow* termRow : plan.rows)
+      if (termRow) row(*termRow, real(key[termRow->axis].param.value_or(0.0)));
     return {h, F, spec, diffuse, NdotH, NdotL, VdotH, NdotV, r, alpha, a2, D, f90, G, V, Fd};
   }
 };

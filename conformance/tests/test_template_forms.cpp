@@ -87,6 +87,27 @@ TEST(TemplateForms, BorrowedLinesAreTheirSourcesLines) {
     EXPECT_EQ(templateText(name).find("{{G_"), std::string_view::npos) << name;
 }
 
+// Hammon's sum as Filament's mix() (ref::Spelling::hammonMix) is the reference's only: the
+// template's {{hammonMix: ...}} line; the shader's text has neither the line nor the mix.
+TEST(TemplateForms, HammonsMixIsTheTemplatesSpelling) {
+  for (const char* path : {"geometry/G_SmithGGXCorrelatedFast.tmpl", "geometry/V_SmithGGXCorrelatedFast.tmpl",
+                           "geometry/V_SmithGGXCorrelatedFastEps.tmpl"}) {
+    const std::string text(templateText(path));
+    EXPECT_EQ(text.find("hammonMix"), std::string::npos) << path;
+    EXPECT_EQ(withoutHeader(text).find("mix("), std::string::npos) << path;
+  }
+  ref::Terms<double> t;
+  const double nv = 0.3, nl = 0.7, a = 0.35, eps = 0.5;
+  const double sum = nl * (nv * (1.0 - a) + a) + nv * (nl * (1.0 - a) + a), mixed = ref::mix(2.0 * nv * nl, nv + nl, a);
+  ASSERT_NE(sum, mixed) << "pick operands on which the two spellings round apart";
+  EXPECT_EQ(t.V_SmithGGXCorrelatedFast(nv, nl, a), 0.5 / sum);
+  EXPECT_EQ(t.G_SmithGGXCorrelatedFast(nv, nl, a), 2.0 * nv * nl / sum);
+  t.hammonMix = true;
+  EXPECT_EQ(t.V_SmithGGXCorrelatedFast(nv, nl, a), 0.5 / mixed);
+  EXPECT_EQ(t.V_SmithGGXCorrelatedFastEps(nv, nl, a, eps), 0.5 / std::max(mixed, eps));
+  EXPECT_EQ(t.G_SmithGGXCorrelatedFast(nv, nl, a), 2.0 * nv * nl / mixed);
+}
+
 // The rules on templates of a temporary tree, through both build steps: a well-formed guarded
 // template gives both forms to each step (its borrowed line and its spelling resolved); a
 // floorable denominator without its paragraph, a borrowed local its sibling does not declare,
