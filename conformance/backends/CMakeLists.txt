@@ -1,12 +1,16 @@
 # Device backends. Each backend is one .cpp; the suite above sees only backend.h.
-# The Vulkan backend is split by job in vulkan/ (vulkan_backend.cpp says which file does what);
-# it reads a kernel's SPIR-V facts with the generator's SPIRV-Tools parser (gen/spirv_facts.h).
+# The Vulkan backend is split by job in vulkan/ (vulkan_backend.cpp says which file does what),
+# which the graphics path (vulkan_graphics.cpp) shares; the backend reads a kernel's SPIR-V
+# facts with the generator's SPIRV-Tools parser (gen/spirv_facts.h).
 add_library(brdfgen_backends STATIC
   vulkan_backend.cpp
+  vulkan/buffer.cpp
+  vulkan/colour_target.cpp
+  vulkan/command_buffer.cpp
   vulkan/context.cpp
   vulkan/physical_device.cpp
   vulkan/pipeline_cache_file.cpp
-  vulkan/storage_buffer.cpp
+  vulkan/render_pass.cpp
   vulkan/vk_core.cpp
   vulkan_graphics.cpp
   cpu_backend.cpp

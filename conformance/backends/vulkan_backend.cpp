@@ -2,9 +2,9 @@
 // program shares (device, queue, pipeline layout, pipeline cache); each Program owns its
 // pipeline, buffers, command buffer and fence, so programs share nothing at run time but the
 // queue. The pieces, one job a file, are in vulkan/: vk_core (results, owned handles, the
-// instance), physical_device (probing and --device), pipeline_cache_file, context,
-// storage_buffer; the kernel's SPIR-V facts are read next to the compiler
-// (gen/spirv_facts.h).
+// instance), physical_device (probing and --device), pipeline_cache_file, context, buffer,
+// command_buffer (and the graphics path's colour_target, render_pass); the kernel's SPIR-V
+// facts are read next to the compiler (gen/spirv_facts.h).
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/backends/vulkan_device.h"
 
@@ -19,10 +19,11 @@
 #include <string_view>
 #include <utility>
 
+#include "conformance/backends/vulkan/buffer.h"
+#include "conformance/backends/vulkan/command_buffer.h"
 #include "conformance/backends/vulkan/context.h"
 #include "conformance/backends/vulkan/physical_device.h"
 #include "conformance/backends/vulkan/pipeline_cache_file.h"
-#include "conformance/backends/vulkan/storage_buffer.h"
 #include "conformance/backends/vulkan/vk_core.h"
 #include "gen/spirv_facts.h"
 #include "model/error.h"
@@ -40,7 +41,11 @@ using namespace vk;
 class VulkanProgram final : public Program {
  public:
   VulkanProgram(std::shared_ptr<Context> ctx, const KernelSource& kernel, bool pushBase)
-      : ctx_(std::move(ctx)), label_(kernel.label), localSizeX_(kernel.localSizeX), pushBase_(pushBase) {
+      : ctx_(std::move(ctx)),
+        label_(kernel.label),
+        localSizeX_(kernel.localSizeX),
+        pushBase_(pushBase),
+        commands_(*ctx_, label_) {
     VkDevice dev = ctx_->device.get();
     VkShaderModule module = VK_NULL_HANDLE;
     const VkShaderModuleCreateInfo moduleInfo{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
@@ -95,18 +100,6 @@ class VulkanProgram final : public Program {
     for (unsigned k = 0; k < kSlots; ++k) slots_[k].set = sets[k];
     timeSet_ = sets[kSlots];
 
-    commandPool_ = make<UniqueCommandPool>(dev, vkCreateCommandPool,
-                                           VkCommandPoolCreateInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                                                   .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                                                   .queueFamilyIndex = ctx_->queueFamily},
-                                           "vkCreateCommandPool");
-    const VkCommandBufferAllocateInfo commandInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                                  .commandPool = commandPool_.get(),
-                                                  .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                                  .commandBufferCount = 1};
-    check(vkAllocateCommandBuffers(dev, &commandInfo, &commands_), "vkAllocateCommandBuffers", label_);
-    fence_ = make<UniqueFence>(dev, vkCreateFence, VkFenceCreateInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO},
-                               "vkCreateFence");
     if (timed()) reserveQueries(2);
 
     // Slot 0 is what run/mapInput/runMapped use; the others get memory when first mapped.
@@ -158,7 +151,7 @@ class VulkanProgram final : public Program {
       dispatch(count, seed);
       timestamp(2 * k + 1);
     }
-    submitAndWait();
+    commands_.submitAndWait();
     return timed() ? readTimes(n) : std::vector<double>(n, -1.0);
   }
 
@@ -167,8 +160,8 @@ class VulkanProgram final : public Program {
   // fence and query pool serve them all, since a run submits and waits before it returns.
   static constexpr unsigned kSlots = 3;
   struct Slot {
-    StorageBuffer input{BufferUse::Upload};
-    StorageBuffer output{BufferUse::Readback};
+    Buffer input{BufferUse::Upload};
+    Buffer output{BufferUse::Readback};
     bool inputMoved = false;  // mapInputSlot grew the input buffer: rewrite the set
     VkDescriptorSet set = VK_NULL_HANDLE;
   };
@@ -185,7 +178,7 @@ class VulkanProgram final : public Program {
     timestamp(1);
     // Coherent memory needs no flush, but the writes must still be made host-visible.
     barrier(VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-    submitAndWait();
+    commands_.submitAndWait();
     deviceNs = timed() ? readTimes(1)[0] : -1.0;
     return {static_cast<const float*>(s.output.data()), outputFloats};
   }
@@ -229,19 +222,16 @@ class VulkanProgram final : public Program {
   // Re-recording is a handful of commands, far cheaper than the dispatch, and keeps one
   // code path for every count and seed.
   void begin(VkDescriptorSet set, uint32_t queries) {
-    check(vkResetCommandPool(ctx_->device.get(), commandPool_.get(), 0), "vkResetCommandPool", label_);
-    const VkCommandBufferBeginInfo info{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                        .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    check(vkBeginCommandBuffer(commands_, &info), "vkBeginCommandBuffer", label_);
-    if (queries > 0) vkCmdResetQueryPool(commands_, queries_.get(), 0, queries);
-    vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-    vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, ctx_->layout.get(), 0, 1, &set, 0, nullptr);
+    const VkCommandBuffer cmd = commands_.begin();
+    if (queries > 0) vkCmdResetQueryPool(cmd, queries_.get(), 0, queries);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, ctx_->layout.get(), 0, 1, &set, 0, nullptr);
   }
 
   // At the compute stage on both ends: the start waits for earlier dispatches to finish,
   // the end for this one.
   void timestamp(uint32_t query) {
-    if (timed()) vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_.get(), query);
+    if (timed()) vkCmdWriteTimestamp(commands_.get(), VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_.get(), query);
   }
 
   // One logical dispatch; split when it needs more groups than the device takes at once.
@@ -251,8 +241,8 @@ class VulkanProgram final : public Program {
     const uint32_t maxGroups = ctx_->limits().maxComputeWorkGroupCount[0];
     for (uint64_t first = 0; first < groups; first += maxGroups) {
       const PushConstants push{count, seed, static_cast<uint32_t>(first * localSizeX_)};
-      vkCmdPushConstants(commands_, ctx_->layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-      vkCmdDispatch(commands_, static_cast<uint32_t>(std::min<uint64_t>(maxGroups, groups - first)), 1, 1);
+      vkCmdPushConstants(commands_.get(), ctx_->layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+      vkCmdDispatch(commands_.get(), static_cast<uint32_t>(std::min<uint64_t>(maxGroups, groups - first)), 1, 1);
     }
   }
 
@@ -260,22 +250,8 @@ class VulkanProgram final : public Program {
     const VkMemoryBarrier b{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
                             .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT,
                             .dstAccessMask = dstAccess};
-    vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, dstStage, 0, 1, &b, 0, nullptr, 0, nullptr);
-  }
-
-  void submitAndWait() {
-    failIfAbandoned(ctx_->probe.info.name, label_);
-    check(vkEndCommandBuffer(commands_), "vkEndCommandBuffer", label_);
-    VkDevice dev = ctx_->device.get();
-    const VkFence fence = fence_.get();
-    check(vkResetFences(dev, 1, &fence), "vkResetFences", label_);
-    const VkSubmitInfo submit{
-        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &commands_};
-    {
-      std::lock_guard lock(ctx_->queueMutex);
-      check(vkQueueSubmit(ctx_->queue, 1, &submit, fence), "vkQueueSubmit", label_);
-    }
-    waitWithWatchdog(dev, fence, label_, ctx_->probe.info.name);
+    vkCmdPipelineBarrier(commands_.get(), VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, dstStage, 0, 1, &b, 0, nullptr, 0,
+                         nullptr);
   }
 
   std::vector<double> readTimes(uint32_t pairs) {
@@ -299,15 +275,13 @@ class VulkanProgram final : public Program {
   UniquePipeline pipeline_;
   UniqueDescriptorPool descriptorPool_;  // frees the sets
   VkDescriptorSet timeSet_ = VK_NULL_HANDLE;
-  UniqueCommandPool commandPool_;  // frees the command buffer
-  VkCommandBuffer commands_ = VK_NULL_HANDLE;
-  UniqueFence fence_;
+  CommandBuffer commands_;
   UniqueQueryPool queries_;
   uint32_t queryCapacity_ = 0;
   std::vector<uint64_t> ticks_;
   std::array<Slot, kSlots> slots_;
-  StorageBuffer dummy_{BufferUse::Upload};  // time() has no input but binding 0 must be valid
-  StorageBuffer scratch_{BufferUse::Scratch};
+  Buffer dummy_{BufferUse::Upload};  // time() has no input but binding 0 must be valid
+  Buffer scratch_{BufferUse::Scratch};
 };
 
 class VulkanBackend final : public Backend {
@@ -316,7 +290,7 @@ class VulkanBackend final : public Backend {
   ~VulkanBackend() override { ctx_->saveCache(this); }
 
   const DeviceInfo& device() const override { return ctx_->probe.info; }
-  const std::shared_ptr<Context>& context() const { return ctx_; }  // for vulkanDeviceOf
+  const std::shared_ptr<Context>& context() const { return ctx_; }  // for vulkanContextOf
 
   std::unique_ptr<Program> load(const KernelSource& kernel) override {
     const DeviceInfo& info = ctx_->probe.info;
@@ -367,31 +341,9 @@ std::unique_ptr<Backend> openVulkan(const std::string& selector) {
 }
 
 // The graphics path (vulkan_graphics.cpp) shares this device: see vulkan_device.h.
-std::optional<VulkanDeviceView> vulkanDeviceOf(Backend& backend) {
+std::shared_ptr<Context> vulkanContextOf(Backend& backend) {
   auto* vulkan = dynamic_cast<VulkanBackend*>(&backend);
-  if (!vulkan) return std::nullopt;
-  const std::shared_ptr<Context>& ctx = vulkan->context();
-  uint32_t n = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(ctx->probe.handle, &n, nullptr);
-  std::vector<VkQueueFamilyProperties> families(n);
-  vkGetPhysicalDeviceQueueFamilyProperties(ctx->probe.handle, &n, families.data());
-  VulkanDeviceView view;
-  view.physical = ctx->probe.handle;
-  view.device = ctx->device.get();
-  view.queue = ctx->queue;
-  view.queueFamily = ctx->queueFamily;
-  view.queueFlags = ctx->queueFamily < n ? families[ctx->queueFamily].queueFlags : 0;
-  view.queueMutex = &ctx->queueMutex;
-  view.cache = ctx->cache.get();
-  view.cacheDirty = &ctx->cacheDirty;
-  view.props = &ctx->probe.props;
-  view.info = &ctx->probe.info;
-  const Context* raw = ctx.get();
-  view.findMemoryType = [raw](uint32_t allowed, VkMemoryPropertyFlags need, VkMemoryPropertyFlags prefer) {
-    return raw->findMemoryType(allowed, need, prefer);
-  };
-  view.keepAlive = ctx;
-  return view;
+  return vulkan ? vulkan->context() : nullptr;
 }
 
 }  // namespace brdfgen::backends

@@ -45,7 +45,7 @@ VkDevice createDevice(const Probe& p, uint32_t family) {
   return device;
 }
 
-uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits) {
+uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits, VkQueueFlags* queueFlags) {
   uint32_t n = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(p.handle, &n, nullptr);
   std::vector<VkQueueFamilyProperties> families(n);
@@ -59,13 +59,14 @@ uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits) {
     throw UserError(
         fmt::format("device '{}' has no compute queue; pick another one (`brdfgen devices` lists them)", p.info.name));
   *timestampBits = families[*best].timestampValidBits;
+  *queueFlags = families[*best].queueFlags;
   return *best;
 }
 
 Context::Context(Instance instance_, Probe probe_)
     : instance(std::move(instance_)),
       probe(std::move(probe_)),
-      queueFamily(pickQueueFamily(probe, &timestampBits)),
+      queueFamily(pickQueueFamily(probe, &timestampBits, &queueFlags)),
       device(createDevice(probe, queueFamily)) {
   VkDevice dev = device.get();
   vkGetDeviceQueue(dev, queueFamily, 0, &queue);

@@ -1,5 +1,6 @@
 // The opened device: what every program of one VkDevice shares (queue, descriptor-set and
-// pipeline layout, pipeline cache, memory types). Internal to conformance/backends.
+// pipeline layout, pipeline cache, memory types), the graphics path's too (vulkan_device.h).
+// Internal to conformance/backends.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -35,8 +36,8 @@ class DeviceHandle {
 VkDevice createDevice(const Probe& p, uint32_t family);
 
 // A compute queue family, preferring one that can write timestamps; throws UserError when
-// the device has none.
-uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits);
+// the device has none. Its timestamp bits and flags go to the out-parameters.
+uint32_t pickQueueFamily(const Probe& p, uint32_t* timestampBits, VkQueueFlags* queueFlags);
 
 struct Context {
   Context(Instance instance_, Probe probe_);
@@ -52,6 +53,7 @@ struct Context {
   Instance instance;
   Probe probe;
   uint32_t timestampBits = 0;
+  VkQueueFlags queueFlags = 0;  // of queueFamily: the graphics path needs VK_QUEUE_GRAPHICS_BIT
   uint32_t queueFamily;
   DeviceHandle device;
   VkQueue queue = VK_NULL_HANDLE;

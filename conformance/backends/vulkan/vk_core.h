@@ -88,6 +88,10 @@ using UniqueDescriptorPool = Owned<VkDescriptorPool, vkDestroyDescriptorPool>;
 using UniqueCommandPool = Owned<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = Owned<VkFence, vkDestroyFence>;
 using UniqueQueryPool = Owned<VkQueryPool, vkDestroyQueryPool>;
+using UniqueImage = Owned<VkImage, vkDestroyImage>;
+using UniqueImageView = Owned<VkImageView, vkDestroyImageView>;
+using UniqueRenderPass = Owned<VkRenderPass, vkDestroyRenderPass>;
+using UniqueFramebuffer = Owned<VkFramebuffer, vkDestroyFramebuffer>;
 
 // Creates a device child with `create` and wraps it, so each object is one statement; `label`
 // names the kernel or program in an error.

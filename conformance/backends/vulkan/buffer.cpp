@@ -1,8 +1,9 @@
-#include "conformance/backends/vulkan/storage_buffer.h"
+#include "conformance/backends/vulkan/buffer.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "model/error.h"
 
@@ -12,10 +13,13 @@
 
 namespace brdfgen::backends::vk {
 
-bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_view label) {
+bool Buffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_view label) {
   bytes = std::max<VkDeviceSize>(bytes, 256);  // Vulkan has no empty buffers
   if (bytes <= size_) return false;
-  const VkDeviceSize limit = ctx.limits().maxStorageBufferRange;
+  // A storage buffer is bound whole (VK_WHOLE_SIZE), so it is no larger than a binding may be;
+  // an image's readback is never bound.
+  const bool storage = use_ != BufferUse::ImageReadback;
+  const VkDeviceSize limit = storage ? ctx.limits().maxStorageBufferRange : std::numeric_limits<VkDeviceSize>::max();
   if (bytes > limit)
     throw UserError(
         fmt::format("kernel '{}' needs a {}-byte buffer but device '{}' binds at most {}; run fewer "
@@ -29,17 +33,18 @@ bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_
   size_ = 0;
 
   VkDevice dev = ctx.device.get();
+  const VkBufferUsageFlags usage = storage ? VK_BUFFER_USAGE_STORAGE_BUFFER_BIT : VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   buffer_ = make<UniqueBuffer>(dev, vkCreateBuffer,
                                VkBufferCreateInfo{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
                                                   .size = size,
-                                                  .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                  .usage = usage,
                                                   .sharingMode = VK_SHARING_MODE_EXCLUSIVE},
-                               "vkCreateBuffer");
+                               "vkCreateBuffer", label);
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(dev, buffer_.get(), &req);
   VkMemoryPropertyFlags need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   VkMemoryPropertyFlags prefer = 0;
-  if (use_ == BufferUse::Readback) prefer = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+  if (use_ == BufferUse::Readback || use_ == BufferUse::ImageReadback) prefer = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
   if (use_ == BufferUse::Scratch) {
     need = 0;
     prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
@@ -49,7 +54,7 @@ bool StorageBuffer::reserve(const Context& ctx, VkDeviceSize bytes, std::string_
       dev, vkAllocateMemory,
       VkMemoryAllocateInfo{
           .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type},
-      "vkAllocateMemory");
+      "vkAllocateMemory", label);
   check(vkBindBufferMemory(dev, buffer_.get(), memory_.get(), 0), "vkBindBufferMemory", label);
   if (use_ != BufferUse::Scratch)
     check(vkMapMemory(dev, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory", label);

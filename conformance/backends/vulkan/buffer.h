@@ -1,5 +1,6 @@
-// A persistently mapped storage buffer that grows and is reused between runs. Internal to
-// conformance/backends.
+// A buffer that grows and is reused between runs, mapped for its whole life unless only the
+// device uses it: the compute kernels' storage buffers and the graphics path's input and
+// readback. Internal to conformance/backends.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -11,16 +12,17 @@
 namespace brdfgen::backends::vk {
 
 enum class BufferUse {
-  Upload,    // host writes, kernel reads
-  Readback,  // kernel writes, host reads: cached memory makes the memcpy out fast
-  Scratch,   // kernel only (timing output): device-local, never mapped
+  Upload,         // host writes, a shader reads (storage buffer)
+  Readback,       // a kernel writes, host reads: cached memory makes the memcpy out fast
+  Scratch,        // kernel only (timing output): device-local, never mapped
+  ImageReadback,  // images are copied in, host reads (cached); not bound to a shader
 };
 
-// A storage buffer mapped for its whole life, so a run is a memcpy rather than
-// map/unmap, and grown (never shrunk) so repeated runs reuse it.
-class StorageBuffer {
+// Mapped for its whole life, so a run is a memcpy rather than map/unmap, and grown (never
+// shrunk) so repeated runs reuse it.
+class Buffer {
  public:
-  explicit StorageBuffer(BufferUse use) : use_(use) {}
+  explicit Buffer(BufferUse use) : use_(use) {}
 
   // Makes room for `bytes`. Returns true when the VkBuffer changed, i.e. descriptors
   // pointing at the old one must be rewritten. Only call while the device is idle.
