@@ -1,8 +1,9 @@
-// `brdfgen render`: pictures of an include drawn by the device. Sphere charts go through
-// the graphics path (backends/vulkan_graphics.h: the include #included in a fragment
-// shader that intersects one analytic sphere per cell); the lobe plot and the check's
-// error map evaluate the include through the check kernel (compute or fragment stage) and
-// judge it with the check's tolerance model (conformance/verdict.h). docs/pictures.md.
+// `brdfgen render`: pictures of an include drawn by the device (docs/pictures.md). The charts
+// and lights (charts.cpp); the device work (device_pictures.cpp): sphere charts through the
+// graphics path (backends/vulkan_graphics.h: the include #included in a fragment shader that
+// intersects one analytic sphere per cell), the lobe plot and the check's error map through
+// the check kernel (compute or fragment stage) judged with the check's tolerance model
+// (conformance/verdict.h); the layout on a canvas, labels and captions (canvas_layout.cpp).
 #pragma once
 #include <array>
 #include <cstdint>
