@@ -23,8 +23,11 @@ target_compile_definitions(brdfgen_backends PRIVATE BRDFGEN_SOURCE_ROOT="${PROJE
 # The GL backend resolves every GL function through eglGetProcAddress, so libEGL is all
 # it calls. FindOpenGL only defines OpenGL::EGL (which drags in OpenGL::OpenGL) when
 # libopengl-dev is there too; without it the backend is left out instead of failing.
-if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/opengl_backend.cpp)
-  target_sources(brdfgen_backends PRIVATE opengl_backend.cpp)
+# It is split by job in opengl/: gl_functions (the GL function table), egl_context (displays and
+# contexts), program (compile and link, info logs) and backend (the Backend and its programs).
+if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/opengl/backend.cpp)
+  target_sources(brdfgen_backends PRIVATE opengl/backend.cpp opengl/egl_context.cpp opengl/gl_functions.cpp
+                                          opengl/program.cpp)
   target_link_libraries(brdfgen_backends PUBLIC OpenGL::EGL)
   target_compile_definitions(brdfgen_backends PUBLIC BRDFGEN_HAVE_OPENGL=1)
 endif()

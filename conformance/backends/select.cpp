@@ -6,7 +6,7 @@
 #include "conformance/backends/wgsl/node_worker.h"
 #include "model/error.h"
 #ifdef BRDFGEN_HAVE_OPENGL
-#include "conformance/backends/opengl_backend.h"
+#include "conformance/backends/opengl/backend.h"
 #endif
 
 namespace brdfgen::backends {

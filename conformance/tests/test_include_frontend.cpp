@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "conformance/backends/opengl_backend.h"
+#include "conformance/backends/opengl/backend.h"
 #include "conformance/backends/select.h"
 #include "conformance/kernel.h"
 #include "conformance/tests/cli_runner.h"

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "conformance/backends/opengl_backend.h"
+#include "conformance/backends/opengl/backend.h"
 #include "model/error.h"
 
 namespace brdfgen::backends {
