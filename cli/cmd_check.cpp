@@ -181,9 +181,12 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
     CheckOptions o = options;
     o.backend = run.backend;
     const std::vector<Stage> stages = stagesOf(o);
-    if (o.backend != "vulkan" && stages.back() == Stage::fragment)
+    const bool glslEsOnly = std::all_of(run.selections.begin(), run.selections.end(),
+                                        [](const Selected& s) { return s.lang == Language::glsl_es; });
+    if (o.backend != "vulkan" && stages.back() == Stage::fragment && !(o.backend == "opengl" && glslEsOnly))
       throw UserError("--stage " + o.stage +
-                      " runs on the vulkan backend only; use --backend vulkan or --stage compute");
+                      " runs on the vulkan backend (GLSL ES's also on opengl); use --backend vulkan or --stage "
+                      "compute");
     std::unique_ptr<backends::Backend> backend;
     try {
       backend = backends::openBackend(o.backend, o.device);
@@ -266,7 +269,8 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<Selected>& sele
                                       {"vulkan", Language::hlsl, "hlsl -> vulkan fragment", Stage::fragment},
                                       {"opengl", Language::glsl, "glsl -> GL driver"},
                                       {"cpu", Language::glsl, "cpu reference"},
-                                      {"opengl", Language::glsl_es, "glsl-es -> GL driver"},
+                                      {"opengl", Language::glsl_es, "glsl-es -> GL ES 3.2 context"},
+                                      {"opengl", Language::glsl_es, "glsl-es -> GL ES fragment", Stage::fragment},
                                       {"naga", Language::wgsl, "wgsl -> naga -> vulkan"},
                                       {"dawn", Language::wgsl, "wgsl -> dawn"}};
   // Each language's paths when the selections have it (GLSL's and HLSL's together).

@@ -17,8 +17,9 @@ void addDevices(CLI::App& app, Runner& run) {
         }
         for (const auto& d : listing.devices) {
           any = true;
-          fmt::print("{} {}: {} [{}] driver {} ({}), API {}{}\n", d.backend, d.index, d.name, d.type, d.driver,
-                     d.driverInfo, d.apiVersion, d.shaderFloat16 ? ", fp16" : "");
+          fmt::print("{} {}: {} [{}] driver {} ({}), API {}{}{}\n", d.backend, d.index, d.name, d.type, d.driver,
+                     d.driverInfo, d.apiVersion, d.shaderFloat16 ? ", fp16" : "",
+                     d.esContext.empty() ? "" : ", GLSL ES on " + d.esContext);
         }
       }
       return any ? 0 : 2;

@@ -117,6 +117,8 @@ std::vector<VariantKey> keySpace(bool full, size_t limit, std::optional<uint64_t
 std::string whyCannotRun(const std::string& backend, const backends::Backend& b, Language lang, Precision precision) {
   if (backend == "opengl" && !isGlsl(lang)) return "the opengl backend takes GLSL and GLSL ES only";
   if (!hasPrecision(lang, precision)) return "GLSL ES has no 16-bit arithmetic type (mediump is a hint)";
+  if (backend == "opengl" && lang == Language::glsl_es && b.device().esContext.empty())
+    return "OpenGL '" + b.device().name + "' gives no OpenGL ES 3.2 context through EGL, where GLSL ES runs";
   if ((backend == "dawn" || backend == "naga") && lang != Language::wgsl)
     return "the " + backend + " backend takes WGSL only";
   if (lang == Language::wgsl) {

@@ -161,18 +161,22 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
       req.includeText.empty() ? emitInclude(req.key, {req.lang, req.precision, req.label}).text : req.includeText;
   const std::string kernelLabel =
       fmt::format("{} ({}, {})", req.label.empty() ? "variant" : req.label, s.result.lang, s.result.precision);
-  if (req.stage == Stage::fragment) {
+  const IncludeOrigin* origin = req.includeText.empty() || !req.includeOrigin ? nullptr : &*req.includeOrigin;
+  if (req.stage == Stage::fragment && req.api == Api::opengl) {
+    s.program = backend.load(buildGlFragmentCheckKernel(include, req.lang, req.precision, kernelLabel, origin));
+  } else if (req.stage == Stage::fragment) {
     if (req.api != Api::vulkan)
-      throw UserError("the fragment stage runs on the vulkan backend only; use --backend vulkan or --stage compute");
+      throw UserError(
+          "the fragment stage runs on the vulkan backend (and GLSL ES's on opengl); use --backend vulkan or --stage "
+          "compute");
     s.program = backends::fragmentCheckProgram(backend,
                                                buildFragmentCheckKernel(include, req.lang, req.precision, kernelLabel));
   } else {
-    s.program = backend.load(
-        req.api == Api::cpu
-            ? referenceKernel(s.req.key, req.precision, kernelLabel)
-            : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel,
-                               req.includeText.empty() || !req.includeOrigin ? nullptr : &*req.includeOrigin));
+    s.program = backend.load(req.api == Api::cpu
+                                 ? referenceKernel(s.req.key, req.precision, kernelLabel)
+                                 : buildCheckKernel(include, req.lang, req.precision, req.api, kernelLabel, origin));
   }
+  if (const backends::DeviceInfo* runsOn = s.program->device()) s.result.device = *runsOn;  // GL: its ES context
   s.format = ref::formatOf(req.precision);
   s.setup = judgeSetup(s.req.key, s.format, req.equivalentSpellings, req.workflowInputs, req.equivalentSpellings);
   s.claimsNonNegative = claimsOf(s.req.key).nonNegative.claimed;

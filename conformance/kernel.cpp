@@ -326,6 +326,25 @@ std::string expandForGl(const std::string& text, IncludeResolver& resolver, int 
 
 }  // namespace
 
+namespace {
+
+// `source` with the include (its nested includes expanded) in place of its #include line, between
+// #line directives naming the include's lines, as k.glsl for the GL driver.
+void pasteForGl(std::string source, const std::string& includeText, const std::string& includeName,
+                const std::string& shown, const IncludeOrigin* origin, backends::KernelSource& k) {
+  const std::string directive = "#include \"" + includeName + "\"\n";
+  const size_t at = source.find(directive);
+  const int after = lineAt(source, at) + 1;  // the kernel's line after the directive
+  IncludeResolver resolver(shown, origin ? origin->dirs : std::vector<std::string>{});
+  k.sourceNames = {k.label, shown};
+  std::string pasted = expandForGl(includeText, resolver, 0, 1, k.sourceNames, shown);
+  pasted += fmt::format("\n#line {} 0\n", after);
+  source.replace(at, directive.size(), pasted);
+  k.glsl = std::move(source);
+}
+
+}  // namespace
+
 backends::KernelSource buildCheckKernel(const std::string& includeText, Language lang, Precision prec, Api api,
                                         const std::string& label, const IncludeOrigin* origin) {
   const std::string includeName = conformance::includeName(lang);
@@ -347,16 +366,22 @@ backends::KernelSource buildCheckKernel(const std::string& includeText, Language
     k.spirv = std::move(words);
     return k;
   }
-  std::string source = checkKernelSource(lang, prec, api, includeName);
-  const std::string directive = "#include \"" + includeName + "\"\n";
-  const size_t at = source.find(directive);
-  const int after = lineAt(source, at) + 1;  // the kernel's line after the directive
-  IncludeResolver resolver(shown, origin ? origin->dirs : std::vector<std::string>{});
-  k.sourceNames = {label, shown};
-  std::string pasted = expandForGl(includeText, resolver, 0, 1, k.sourceNames, shown);
-  pasted += fmt::format("\n#line {} 0\n", after);
-  source.replace(at, directive.size(), pasted);
-  k.glsl = std::move(source);
+  pasteForGl(checkKernelSource(lang, prec, api, includeName), includeText, includeName, shown, origin, k);
+  return k;
+}
+
+backends::KernelSource buildGlFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
+                                                  const std::string& label, const IncludeOrigin* origin) {
+  if (lang != Language::glsl_es)
+    throw UserError("the opengl backend's fragment stage runs GLSL ES; use --lang glsl-es, or --backend vulkan for " +
+                    std::string(name(lang)));
+  // The compute kernel first: glslang locates the include's errors and checks its ABI.
+  backends::KernelSource k = buildCheckKernel(includeText, lang, prec, Api::opengl, label, origin);
+  const std::string includeName = conformance::includeName(lang);
+  k.label = label + " [fragment]";
+  k.fragment = true;
+  pasteForGl(fragmentCheckSource(lang, prec, includeName), includeText, includeName,
+             origin ? origin->path : includeName, origin, k);
   return k;
 }
 
@@ -381,8 +406,9 @@ void main()
 backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
                                                   const std::string& label) {
   const std::string includeName = conformance::includeName(lang);
-  if (lang == Language::wgsl || lang == Language::glsl_es)
-    throw UserError("the fragment path takes GLSL and HLSL; " + std::string(name(lang)) + " runs as a compute kernel");
+  if (lang == Language::glsl_es)
+    throw UserError("GLSL ES's fragment stage runs on the opengl backend's ES context; use --backend opengl");
+  if (lang == Language::wgsl) throw UserError("the fragment path takes GLSL and HLSL; wgsl runs as a compute kernel");
   CompileRequest req;
   req.lang = lang;
   req.stage = Stage::fragment;

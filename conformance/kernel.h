@@ -42,6 +42,12 @@ const std::vector<uint32_t>& fullScreenVertexSpirv();
 backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
                                                   const std::string& label);
 
+// GLSL ES's fragment check kernel for the GL ES context (a "#version 300 es" fragment shader,
+// KernelSource::fragment), the include pasted as in buildCheckKernel's GL kernel, whose glslang
+// compile checks the include first.
+backends::KernelSource buildGlFragmentCheckKernel(const std::string& includeText, Language lang, Precision prec,
+                                                  const std::string& label, const IncludeOrigin* origin = nullptr);
+
 const char* name(Stage stage);  // "compute", "fragment", "vertex"
 
 }  // namespace brdfgen::conformance

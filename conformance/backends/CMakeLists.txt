@@ -24,10 +24,13 @@ target_compile_definitions(brdfgen_backends PRIVATE BRDFGEN_SOURCE_ROOT="${PROJE
 # it calls. FindOpenGL only defines OpenGL::EGL (which drags in OpenGL::OpenGL) when
 # libopengl-dev is there too; without it the backend is left out instead of failing.
 # It is split by job in opengl/: gl_functions (the GL function table), egl_context (displays and
-# contexts), program (compile and link, info logs) and backend (the Backend and its programs).
+# their GL 4.5 and ES 3.2 contexts), program (compile and link, info logs), buffer_calls (buffers on
+# either context), device_wait (the watchdog), fragment_program (GLSL ES's fragment check) and
+# backend (the Backend and its compute programs).
 if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/opengl/backend.cpp)
-  target_sources(brdfgen_backends PRIVATE opengl/backend.cpp opengl/egl_context.cpp opengl/gl_functions.cpp
-                                          opengl/program.cpp)
+  target_sources(brdfgen_backends PRIVATE opengl/backend.cpp opengl/buffer_calls.cpp opengl/device_wait.cpp
+                                          opengl/egl_context.cpp opengl/fragment_program.cpp
+                                          opengl/gl_functions.cpp opengl/program.cpp)
   target_link_libraries(brdfgen_backends PUBLIC OpenGL::EGL)
   target_compile_definitions(brdfgen_backends PUBLIC BRDFGEN_HAVE_OPENGL=1)
 endif()

@@ -49,6 +49,9 @@ struct DeviceInfo {
   std::string driverInfo;      // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
   std::string apiVersion;      // e.g. "1.3.230" or "4.5 (Core Profile) Mesa 22.3.6"
   bool shaderFloat16 = false;  // can run the fp16 variants
+  // opengl: the version of the OpenGL ES context beside the desktop one, where GLSL ES kernels
+  // run ("OpenGL ES 3.2 Mesa 22.3.6"); empty where the device gives none.
+  std::string esContext;
 };
 
 constexpr unsigned kPastedLineBase = 10000000;  // above any include's line count (1 MiB cap)
@@ -56,12 +59,16 @@ constexpr size_t kMaxPastedFiles = 200;         // 200 * kPastedLineBase < 2^31
 
 struct KernelSource {
   std::vector<uint32_t> spirv;    // Vulkan: a validated compute module, entry point "main"
-  std::string glsl;               // OpenGL: a complete "#version 450" compute shader
+  std::string glsl;               // OpenGL: a complete compute shader, "#version 450" (run on the GL 4.5 context)
+                                  // or "#version 310 es" (on the ES 3.2 context)
   std::string wgsl;               // Dawn: a complete WGSL module (the include's text, then the kernel)
   uint32_t wgslIncludeLines = 0;  // WGSL: module lines 1..N are the include's (sourceNames[1])
   uint32_t localSizeX = 64;
   bool usesFloat16 = false;  // needs shaderFloat16 (Vulkan) — the GL backend refuses
-  std::string label;         // for error messages and the pipeline cache
+  // OpenGL: `glsl` is GLSL ES's fragment check kernel, not a compute shader
+  // (conformance/backends/opengl/fragment_program.h).
+  bool fragment = false;
+  std::string label;  // for error messages and the pipeline cache
   // OpenGL: the files pasted into `glsl` (0: the kernel itself). File k's line L is
   // numbered k * kPastedLineBase + L by a #line directive (Mesa reports the line of a
   // #line but not its source-string number), so the driver's "0:LINE(COL): error" names
@@ -83,6 +90,9 @@ class Program {
   // (output buffer of `outputFloats` floats, input buffer left empty) and returns one
   // device time in nanoseconds per dispatch. For compute-bound timing kernels.
   virtual std::vector<double> time(uint32_t count, uint32_t outputFloats, int repeats, uint32_t seed = 0) = 0;
+  // The device the program runs on, where it is not the backend's own: an OpenGL backend runs
+  // GLSL ES on its ES context, which names itself. Null: the backend's device().
+  virtual const DeviceInfo* device() const { return nullptr; }
 
   // The zero-copy form of run(): write the inputs into the span mapInput returns (valid
   // until the next call on this program), then runMapped, which returns the outputs where

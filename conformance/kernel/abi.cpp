@@ -198,8 +198,45 @@ void main()
 )",
                        fmt::arg("inc", inc), fmt::arg("load3", load3(lang, prec)), fmt::arg("record", record),
                        fmt::arg("call", call));
-  if (lang == Language::wgsl || lang == Language::glsl_es)
-    throw UserError("the fragment path takes GLSL and HLSL; " + std::string(name(lang)) + " runs as a compute kernel");
+  if (lang == Language::glsl_es)
+    // GLSL ES 3.00 has no storage buffers in the fragment stage: the records arrive as the texels of
+    // an R32F texture, brdf_in_width wide (float k of the input is texel (k % width, k / width)),
+    // fetched exactly (texelFetch filters nothing) into a private copy of the vector's record, so
+    // brdf_load3 and the call read it as the compute kernel reads its buffer. 300 es uniforms have
+    // no locations: the backend finds them by name. Pixel (x, y) counts y from the bottom (GL's
+    // window origin), as glReadPixels returns the rows.
+    return fmt::format(R"(#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+#include "{inc}"
+
+uniform sampler2D brdf_in_texels;
+uniform uint brdf_in_width;
+uniform uint brdf_count;
+uniform uint brdf_width;
+layout(location = 0) out vec4 brdf_colour;
+
+float brdf_in[{record}];
+{load3}
+void main()
+{{
+    uint i = uint(gl_FragCoord.y) * brdf_width + uint(gl_FragCoord.x);
+    if (i >= brdf_count) {{ brdf_colour = vec4(0.0); return; }}
+    for (uint k = 0u; k < {record}u; ++k)
+    {{
+        uint at = i * {record}u + k;
+        brdf_in[k] = texelFetch(brdf_in_texels, ivec2(int(at % brdf_in_width), int(at / brdf_in_width)), 0).r;
+    }}
+    uint b = 0u;
+    vec3 c = vec3({call});
+    brdf_colour = vec4(c, 1.0);
+}}
+)",
+                       fmt::arg("inc", inc), fmt::arg("load3", load3(lang, prec)), fmt::arg("record", record),
+                       fmt::arg("call", call));
+  if (lang == Language::wgsl)
+    throw UserError("the fragment path takes GLSL, HLSL and GLSL ES; wgsl runs as a compute kernel");
   return fmt::format(R"(#include "{inc}"
 
 struct BrdfPush {{ uint count; uint width; }};

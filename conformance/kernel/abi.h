@@ -32,6 +32,8 @@ std::string checkKernelSource(Language lang, Precision prec, Api api, const std:
 // The same evaluation in a fragment shader (Vulkan): vector i is the pixel
 // (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to
 // location 0 (push block { uint count; uint width; }; see backends/vulkan_graphics.h).
+// GLSL ES: a "#version 300 es" fragment shader for the GL ES context, the records read from an
+// R32F texture (backends/opengl/fragment_program.h).
 std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName);
 
 // "vec3 brdf_direct(vec3 n, ..., vec3 f0)" spelled for the target.

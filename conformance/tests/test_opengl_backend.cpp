@@ -186,6 +186,38 @@ TEST_F(OpenGLBackend, TimesEachRepeat) {
   EXPECT_TRUE(program->time(64, 64, 0, 0).empty());
 }
 
+// The same kernels as GLSL ES 3.10 run on the ES 3.2 context beside the GL 4.5 one, whose buffers
+// have no direct state access (bound to edit, mapped to read) and whose timer is
+// GL_EXT_disjoint_timer_query.
+std::string asEs(const char* glsl) {
+  std::string es = glsl;
+  es.replace(0, std::string("#version 450").size(), "#version 310 es\nprecision highp float;\nprecision highp int;");
+  return es;
+}
+
+TEST_F(OpenGLBackend, EsKernelsDoubleExactlyOnTheEsContext) {
+  if (backend_->device().esContext.empty()) GTEST_SKIP() << backend_->device().name << " has no OpenGL ES context";
+  KernelSource k = kernel(kDoubleKernel, "double_es");
+  k.glsl = asEs(kDoubleKernel);
+  auto program = backend_->load(k);
+  ASSERT_NE(program->device(), nullptr);
+  EXPECT_TRUE(program->device()->apiVersion.starts_with("OpenGL ES 3.2")) << program->device()->apiVersion;
+  expectDoubled(*program, 1000, 7);
+  expectDoubled(*program, 100003, 3);
+  expectDoubled(*program, 1000, 0);
+}
+
+TEST_F(OpenGLBackend, EsKernelsAreTimedWithTheDisjointTimerQuery) {
+  if (backend_->device().esContext.empty()) GTEST_SKIP() << backend_->device().name << " has no OpenGL ES context";
+  KernelSource k = kernel(kSpinKernel, "spin_es");
+  k.glsl = asEs(kSpinKernel);
+  auto program = backend_->load(k);
+  const std::vector<double> ns = program->time(1 << 18, 1 << 18, 3, 42);
+  ASSERT_EQ(ns.size(), 3u);
+  if (ns[0] == -1.0) GTEST_SKIP() << "the ES context has no GL_EXT_disjoint_timer_query: device time n/a";
+  for (double t : ns) EXPECT_GT(t, 1000.0);
+}
+
 TEST_F(OpenGLBackend, TwoBackendsAndProgramsOutlivingThem) {
   auto second = openOpenGL("");
   auto first = backend_->load(kernel(kDoubleKernel, "first"));

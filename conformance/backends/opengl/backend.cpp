@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include "conformance/backends/opengl/buffer_calls.h"
+#include "conformance/backends/opengl/device_wait.h"
 #include "conformance/backends/opengl/egl_context.h"
+#include "conformance/backends/opengl/fragment_program.h"
 #include "conformance/backends/opengl/gl_functions.h"
 #include "conformance/backends/opengl/program.h"
 #include "model/error.h"
@@ -17,12 +20,19 @@ namespace brdfgen::backends {
 namespace {
 
 using opengl::abiUniforms;
+using opengl::allocateBuffer;
 using opengl::compileAndLink;
 using opengl::Context;
+using opengl::createBuffer;
+using opengl::createTimestampQueries;
 using opengl::Current;
+using opengl::fillBuffer;
 using opengl::Gl;
 using opengl::glErrorName;
+using opengl::kGpuDisjoint;
 using opengl::lower;
+using opengl::readBuffer;
+using opengl::writeBuffer;
 
 constexpr const char* kInstallHint =
     "install libegl1 libegl-mesa0 libgl1-mesa-dri (Mesa, incl. llvmpipe) or your GPU's GL driver";
@@ -36,6 +46,8 @@ class GlProgram final : public Program {
         localSizeX_(kernel.localSizeX),
         hasCount_(hasCount),
         hasSeed_(hasSeed) {}
+
+  const DeviceInfo* device() const override { return &ctx_->info; }
 
   ~GlProgram() override {
     if (ctx_->abandoned) return;
@@ -59,22 +71,22 @@ class GlProgram final : public Program {
     const auto outBytes = bytes(output.size(), "output");
     reserve(input_, inBytes);
     reserve(output_, outBytes);
-    if (inBytes) gl.NamedBufferSubData(input_.id, 0, inBytes, input.data());
+    if (inBytes) writeBuffer(gl, input_.id, inBytes, input.data());
     // Elements the kernel leaves unwritten read back as NaN, never as an earlier call's.
     const GLuint nanBits = 0xffffffffu;
-    if (outBytes)
-      gl.ClearNamedBufferSubData(output_.id, GL_R32UI, 0, outBytes, GL_RED_INTEGER, GL_UNSIGNED_INT, &nanBits);
+    if (outBytes) fillBuffer(gl, output_.id, outBytes, nanBits);
     bind(inBytes, outBytes, count, seed);
 
     const bool timed = ctx_->timerBits > 0;
     if (timed) ensureQueries(1);
+    if (timed) disjoint();  // reading the flag clears it: what follows is about these queries only
     if (timed) gl.QueryCounter(queries_[0], GL_TIMESTAMP);
     gl.DispatchCompute(groups, 1, 1);
     if (timed) gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // makes shader writes visible to the read
     waitForDevice();
-    if (outBytes) gl.GetNamedBufferSubData(output_.id, 0, outBytes, output.data());
-    const double ns = timed ? elapsedNs(0) : -1.0;
+    if (outBytes) readBuffer(gl, output_.id, outBytes, output.data());
+    const double ns = timed && !disjoint() ? elapsedNs(0) : -1.0;
     check("running");
     return ns;
   }
@@ -91,6 +103,7 @@ class GlProgram final : public Program {
     if (ctx_->timerBits == 0) return std::vector<double>(repeats, -1.0);
 
     ensureQueries(static_cast<size_t>(repeats));
+    disjoint();
     for (int i = 0; i < repeats; ++i) {
       gl.QueryCounter(queries_[2 * i], GL_TIMESTAMP);
       gl.DispatchCompute(groups, 1, 1);
@@ -100,7 +113,8 @@ class GlProgram final : public Program {
     }
     waitForDevice();
     std::vector<double> ns(repeats);
-    for (int i = 0; i < repeats; ++i) ns[i] = elapsedNs(i);
+    const bool valid = !disjoint();
+    for (int i = 0; i < repeats; ++i) ns[i] = valid ? elapsedNs(i) : -1.0;
     check("timing");
     return ns;
   }
@@ -138,10 +152,10 @@ class GlProgram final : public Program {
   void reserve(Buffer& buffer, GLsizeiptr need) {
     const Gl& gl = ctx_->gl;
     need = std::max(need, kMinBinding);
-    if (!buffer.id) gl.CreateBuffers(1, &buffer.id);
+    if (!buffer.id) buffer.id = createBuffer(gl);
     if (need <= buffer.capacity) return;
     const GLsizeiptr grown = std::max(need, std::min<GLsizeiptr>(2 * buffer.capacity, ctx_->maxSsboBytes));
-    gl.NamedBufferData(buffer.id, grown, nullptr, GL_DYNAMIC_COPY);
+    allocateBuffer(gl, buffer.id, grown);
     if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
       throw UserError(
           fmt::format("kernel '{}': cannot allocate a {}-byte OpenGL buffer ({}); run fewer invocations per "
@@ -169,7 +183,16 @@ class GlProgram final : public Program {
     const size_t n = 2 * dispatches, old = queries_.size();
     if (old >= n) return;
     queries_.resize(n);
-    ctx_->gl.CreateQueries(GL_TIMESTAMP, static_cast<GLsizei>(n - old), queries_.data() + old);
+    createTimestampQueries(ctx_->gl, static_cast<GLsizei>(n - old), queries_.data() + old);
+  }
+
+  // GL_EXT_disjoint_timer_query (ES): a disturbed clock (a frequency change, a context switch)
+  // since the last query makes the timestamps meaningless; those runs have no device time.
+  bool disjoint() const {
+    if (!ctx_->gl.es) return false;
+    GLint disturbed = 0;
+    ctx_->gl.GetIntegerv(kGpuDisjoint, &disturbed);
+    return disturbed != 0;
   }
 
   double elapsedNs(int dispatch) const {
@@ -179,39 +202,8 @@ class GlProgram final : public Program {
     return end > begin ? static_cast<double>(end - begin) : 0.0;
   }
 
-  // The watchdog (backend.h): a fence after the dispatches, waited for at most
-  // deviceTimeout() seconds; on a timeout the context is abandoned, never destroyed.
-  void waitForDevice() {
-    const Gl& gl = ctx_->gl;
-    if (ctx_->abandoned)
-      throw DeviceFailure(
-          fmt::format("OpenGL '{}' did not finish an earlier kernel in time; the run of kernel '{}' "
-                      "failed",
-                      ctx_->info.name, label_));
-    GLsync sync = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-    if (!sync) return;  // no fence: the read below waits, as before
-    const double seconds = deviceTimeout();
-    const GLenum r = gl.ClientWaitSync(sync, GL_SYNC_FLUSH_COMMANDS_BIT, static_cast<GLuint64>(seconds * 1e9));
-    if (r == GL_TIMEOUT_EXPIRED) {
-      ctx_->abandoned = true;
-      throw DeviceFailure(
-          fmt::format("device did not finish in {:g} s running kernel '{}' on OpenGL '{}'; the run "
-                      "failed (a kernel that does not end? raise --timeout for a slow device)",
-                      seconds, label_, ctx_->info.name));
-    }
-    gl.DeleteSync(sync);
-    if (r == GL_WAIT_FAILED) check("waiting for");
-  }
-
-  void check(const char* doing) const {
-    const GLenum e = ctx_->gl.GetError();
-    if (e == GL_NO_ERROR) return;
-    while (ctx_->gl.GetError() != GL_NO_ERROR) {}
-    throw UserError(fmt::format("{} ({:#06x}) while {} kernel '{}' on OpenGL '{}'; {}", glErrorName(e), e, doing,
-                                label_, ctx_->info.name,
-                                e == GL_OUT_OF_MEMORY ? "run fewer invocations per call"
-                                                      : "this is a backend or driver bug, please report it"));
-  }
+  void waitForDevice() { opengl::waitForDevice(*ctx_, label_); }
+  void check(const char* doing) const { opengl::checkGlError(*ctx_, label_, doing); }
 
   std::shared_ptr<Context> ctx_;
   GLuint program_;
@@ -222,10 +214,12 @@ class GlProgram final : public Program {
   std::vector<GLuint> queries_;
 };
 
+// One device's contexts: GLSL kernels run on the GL 4.5 context, GLSL ES kernels (a
+// "#version 310 es" compute or "300 es" fragment shader) on the ES 3.2 context beside it.
 class GlBackend final : public Backend {
  public:
-  explicit GlBackend(std::shared_ptr<Context> ctx) : ctx_(std::move(ctx)) {}
-  const DeviceInfo& device() const override { return ctx_->info; }
+  explicit GlBackend(opengl::Device device) : device_(std::move(device)) {}
+  const DeviceInfo& device() const override { return device_.gl->info; }
 
   std::unique_ptr<Program> load(const KernelSource& kernel) override {
     if (kernel.usesFloat16)
@@ -236,12 +230,20 @@ class GlBackend final : public Backend {
     if (kernel.glsl.empty())
       throw UserError(
           fmt::format("kernel '{}' has no GLSL source; the opengl backend needs KernelSource::glsl", kernel.label));
+    const bool es = opengl::isGlslEs(kernel.glsl);
+    if (es && !device_.es)
+      throw UserError(fmt::format("kernel '{}' is GLSL ES, and OpenGL '{}' gives no OpenGL ES 3.2 context ({}); {}",
+                                  kernel.label, device_.gl->info.name, device_.esWhy, kInstallHint));
+    if (kernel.fragment && !es)
+      throw UserError(fmt::format("kernel '{}': the opengl backend's fragment stage runs GLSL ES only", kernel.label));
+    if (kernel.fragment) return opengl::loadFragmentCheck(device_.es, kernel);
     if (kernel.localSizeX == 0)
       throw UserError(fmt::format("kernel '{}' has localSizeX 0; set it to the shader's local_size_x", kernel.label));
+    const std::shared_ptr<Context>& ctx = es ? device_.es : device_.gl;
 
-    Current current(*ctx_);
-    const Gl& gl = ctx_->gl;
-    const GLuint program = compileAndLink(*ctx_, kernel);
+    Current current(*ctx);
+    const Gl& gl = ctx->gl;
+    const GLuint program = compileAndLink(*ctx, kernel);
     try {
       GLint size[3] = {0, 0, 0};
       gl.GetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, size);
@@ -250,8 +252,8 @@ class GlBackend final : public Backend {
             fmt::format("kernel '{}' declares local_size ({}, {}, {}) but KernelSource::localSizeX is {} "
                         "(the ABI wants ({}, 1, 1)); make them agree",
                         kernel.label, size[0], size[1], size[2], kernel.localSizeX, kernel.localSizeX));
-      auto [hasCount, hasSeed] = abiUniforms(*ctx_, program, kernel.label);
-      return std::make_unique<GlProgram>(ctx_, program, kernel, hasCount, hasSeed);
+      auto [hasCount, hasSeed] = abiUniforms(*ctx, program, kernel.label);
+      return std::make_unique<GlProgram>(ctx, program, kernel, hasCount, hasSeed);
     } catch (...) {
       gl.DeleteProgram(program);
       throw;
@@ -259,7 +261,7 @@ class GlBackend final : public Backend {
   }
 
  private:
-  std::shared_ptr<Context> ctx_;
+  opengl::Device device_;
 };
 
 }  // namespace
@@ -267,25 +269,26 @@ class GlBackend final : public Backend {
 std::vector<DeviceInfo> listOpenGLDevices() {
   std::string why;
   std::vector<DeviceInfo> devices;
-  for (const auto& ctx : opengl::openAll(why)) devices.push_back(ctx->info);
+  for (const auto& device : opengl::openAll(why)) devices.push_back(device.gl->info);
   return devices;
 }
 
 std::unique_ptr<Backend> openOpenGL(const std::string& selector) {
   std::string why;
-  std::vector<std::shared_ptr<Context>> contexts = opengl::openAll(why);
-  if (contexts.empty()) throw UserError(fmt::format("no OpenGL 4.5 context via EGL ({}); {}", why, kInstallHint));
-  if (selector.empty()) return std::make_unique<GlBackend>(contexts.front());
+  std::vector<opengl::Device> devices = opengl::openAll(why);
+  if (devices.empty()) throw UserError(fmt::format("no OpenGL 4.5 context via EGL ({}); {}", why, kInstallHint));
+  if (selector.empty()) return std::make_unique<GlBackend>(devices.front());
 
   const bool isIndex = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
-  for (const auto& ctx : contexts) {
-    const bool match = isIndex ? selector == std::to_string(ctx->info.index)
-                               : lower(ctx->info.name).find(lower(selector)) != std::string::npos;
-    if (match) return std::make_unique<GlBackend>(ctx);
+  for (const auto& device : devices) {
+    const DeviceInfo& info = device.gl->info;
+    const bool match =
+        isIndex ? selector == std::to_string(info.index) : lower(info.name).find(lower(selector)) != std::string::npos;
+    if (match) return std::make_unique<GlBackend>(device);
   }
   std::string available;
-  for (const auto& ctx : contexts)
-    available += fmt::format("{}{} = {}", available.empty() ? "" : ", ", ctx->info.index, ctx->info.name);
+  for (const auto& device : devices)
+    available += fmt::format("{}{} = {}", available.empty() ? "" : ", ", device.gl->info.index, device.gl->info.name);
   throw UserError(fmt::format("no OpenGL device matches '{}'; pick one by index or name: {}", selector, available));
 }
 

@@ -1,4 +1,4 @@
-// The EGL displays, the OpenGL 4.5 core context on each, and the current-context scope
+// The EGL displays, the OpenGL 4.5 core and OpenGL ES 3.2 contexts on each, and the current-context scope
 // (conformance/backends/opengl/egl_context.h).
 #include "conformance/backends/opengl/egl_context.h"
 
@@ -37,9 +37,9 @@ void releaseDisplay(EGLDisplay display) {
 
 }  // namespace
 
-ApiBinding::ApiBinding() : previous_(eglQueryAPI()) { eglBindAPI(EGL_OPENGL_API); }
+ApiBinding::ApiBinding(EGLenum api) : previous_(eglQueryAPI()), api_(api) { eglBindAPI(api); }
 ApiBinding::~ApiBinding() { eglBindAPI(previous_); }
-bool ApiBinding::ok() const { return eglQueryAPI() == EGL_OPENGL_API; }
+bool ApiBinding::ok() const { return eglQueryAPI() == api_; }
 
 Context::~Context() {
   if (abandoned) return;
@@ -47,7 +47,7 @@ Context::~Context() {
   if (display != EGL_NO_DISPLAY) releaseDisplay(display);
 }
 
-Current::Current(const Context& ctx) {
+Current::Current(const Context& ctx) : api_(ctx.api) {
   previousContext_ = eglGetCurrentContext();
   if (previousContext_ == ctx.context) return;
   previousDisplay_ = eglGetCurrentDisplay();
@@ -70,9 +70,20 @@ Current::~Current() {
 
 namespace {
 
-// Creates a 4.5 core context on `display` and fills in what the backend needs to know
+// What differs between the two contexts a display gives.
+struct ContextKind {
+  EGLenum api;
+  EGLint renderable;  // EGL_RENDERABLE_TYPE bit of a config, where the display needs one
+  EGLint major, minor;
+  const char* name;  // for error messages
+};
+constexpr ContextKind kDesktop = {EGL_OPENGL_API, EGL_OPENGL_BIT, 4, 5, "OpenGL 4.5 core"};
+constexpr ContextKind kEs = {EGL_OPENGL_ES_API, EGL_OPENGL_ES3_BIT, 3, 2, "OpenGL ES 3.2"};
+
+// Creates a context of `kind` on `display` and fills in what the backend needs to know
 // about it. On failure returns null and says why in `why`.
-std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, std::string& why) {
+std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, const ContextKind& kind,
+                                       std::string& why) {
   if (display == EGL_NO_DISPLAY) {
     why = "no EGL display";
     return nullptr;
@@ -83,6 +94,7 @@ std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, 
   }
   auto ctx = std::make_shared<Context>();
   ctx->display = display;  // from here on ~Context releases the display
+  ctx->api = kind.api;
 
   const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
   if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) {
@@ -90,47 +102,61 @@ std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, 
     return nullptr;
   }
   {
-    ApiBinding api;
+    ApiBinding api(kind.api);
     if (!api.ok()) {
-      why = "the EGL display has no desktop OpenGL (eglBindAPI failed)";
+      why = fmt::format("the EGL display has no {} (eglBindAPI failed)",
+                        kind.api == EGL_OPENGL_API ? "desktop OpenGL" : "OpenGL ES");
       return nullptr;
     }
     // A config only matters for surfaces, and we have none.
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
-      const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      const EGLint wanted[] = {EGL_RENDERABLE_TYPE, kind.renderable, EGL_NONE};
       EGLint n = 0;
       if (!eglChooseConfig(display, wanted, &config, 1, &n) || n < 1) {
-        why = "the EGL display has no OpenGL-renderable config";
+        why = fmt::format("the EGL display has no {}-renderable config", kind.name);
         return nullptr;
       }
     }
-    const EGLint attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    ctx->context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
+    const EGLint desktop[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              kind.major,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              kind.minor,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                              EGL_NONE};
+    const EGLint es[] = {EGL_CONTEXT_MAJOR_VERSION, kind.major, EGL_CONTEXT_MINOR_VERSION, kind.minor, EGL_NONE};
+    ctx->context = eglCreateContext(display, config, EGL_NO_CONTEXT, kind.api == EGL_OPENGL_API ? desktop : es);
     if (ctx->context == EGL_NO_CONTEXT) {
-      why = fmt::format("eglCreateContext(OpenGL 4.5 core) failed, EGL error {:#x}", eglGetError());
+      why = fmt::format("eglCreateContext({}) failed, EGL error {:#x}", kind.name, eglGetError());
       return nullptr;
     }
   }
 
   Current current(*ctx);
   Gl& gl = ctx->gl;
-  if (std::string missing = gl.load(); !missing.empty()) {
-    why = fmt::format("the GL driver does not export {}", missing);
+  const bool isEs = kind.api == EGL_OPENGL_ES_API;
+  if (std::string missing = gl.load(isEs); !missing.empty()) {
+    why = fmt::format("the GL driver does not export {} ({})", missing, kind.name);
     return nullptr;
   }
   GLint major = 0, minor = 0;
   gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   gl.GetIntegerv(GL_MINOR_VERSION, &minor);
-  if (major * 10 + minor < 45) {
-    why = fmt::format("the context is OpenGL {}.{}, not 4.5", major, minor);
+  if (major * 10 + minor < kind.major * 10 + kind.minor) {
+    why = fmt::format("the context is {}.{}, not {}", major, minor, kind.name);
     return nullptr;
   }
   gl.GetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &ctx->maxGroupsX);
   gl.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &ctx->maxSsboBytes);
-  gl.GetQueryiv(GL_TIMESTAMP, GL_QUERY_COUNTER_BITS, &ctx->timerBits);
+  const std::string glExtensions = isEs ? glString(gl, GL_EXTENSIONS) : "";
+  ctx->colourBufferFloat = isEs && hasExtension(glExtensions.c_str(), "GL_EXT_color_buffer_float");
+  // ES times through GL_EXT_disjoint_timer_query (same enums as core 4.5's timer query) or not at all.
+  if (!isEs || (hasExtension(glExtensions.c_str(), "GL_EXT_disjoint_timer_query") && gl.loadEsTimer())) {
+    gl.GetQueryiv(GL_TIMESTAMP, GL_QUERY_COUNTER_BITS, &ctx->timerBits);
+    // A driver that lists the extension but refuses its query target cannot time: no timer, not no context.
+    if (isEs && gl.GetError() != GL_NO_ERROR) ctx->timerBits = 0;
+  }
 
   DeviceInfo& info = ctx->info;
   info.backend = "opengl";
@@ -145,7 +171,7 @@ std::shared_ptr<Context> createContext(EGLDisplay display, bool softwareDevice, 
   info.type = software ? "cpu" : "other";
   info.shaderFloat16 = false;
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
-    why = fmt::format("{} while querying the new context", glErrorName(e));
+    why = fmt::format("{} while querying the new {} context", glErrorName(e), kind.name);
     return nullptr;
   }
   return ctx;
@@ -184,38 +210,48 @@ std::vector<Candidate> deviceDisplays(const char* clientExtensions,
 
 }  // namespace
 
-// Opens a context on every usable device. `why` gets the first failure, for the error
-// message when nothing opens.
-std::vector<std::shared_ptr<Context>> openAll(std::string& why) {
-  std::vector<std::shared_ptr<Context>> contexts;
+std::vector<Device> openAll(std::string& why) {
+  std::vector<Device> devices;
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   auto getPlatformDisplay =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!clientExtensions || !getPlatformDisplay) {
     why = "the EGL library has no client extensions (EGL_EXT_platform_base)";
-    return contexts;
+    return devices;
   }
-  auto tryOpen = [&](const Candidate& candidate) {
-    std::string reason;
+  auto create = [](const Candidate& candidate, const ContextKind& kind, std::string& reason) {
     try {
-      if (auto ctx = createContext(candidate.display, candidate.software, reason)) {
-        contexts.push_back(std::move(ctx));
-        return;
-      }
+      return createContext(candidate.display, candidate.software, kind, reason);
     } catch (const UserError& e) {  // the context would not become current
       reason = e.what();
+      return std::shared_ptr<Context>();
     }
-    if (why.empty()) why = fmt::format("{}: {}", candidate.what, reason);
+  };
+  auto tryOpen = [&](const Candidate& candidate) {
+    std::string reason;
+    Device device;
+    device.gl = create(candidate, kDesktop, reason);
+    if (!device.gl) {
+      if (why.empty()) why = fmt::format("{}: {}", candidate.what, reason);
+      return;
+    }
+    // The ES context is the same display's second context; a device without one still runs GLSL.
+    device.es = create(candidate, kEs, device.esWhy);
+    if (device.es) device.gl->info.esContext = device.es->info.apiVersion;
+    devices.push_back(std::move(device));
   };
   for (const Candidate& c : deviceDisplays(clientExtensions, getPlatformDisplay)) tryOpen(c);
-  if (contexts.empty() && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+  if (devices.empty() && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
     tryOpen({getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), false,
              "surfaceless display"});
   }
-  if (contexts.empty() && why.empty())
+  if (devices.empty() && why.empty())
     why = "EGL offers neither EGL_EXT_platform_device nor EGL_MESA_platform_surfaceless";
-  for (size_t i = 0; i < contexts.size(); ++i) contexts[i]->info.index = static_cast<uint32_t>(i);
-  return contexts;
+  for (size_t i = 0; i < devices.size(); ++i) {
+    devices[i].gl->info.index = static_cast<uint32_t>(i);
+    if (devices[i].es) devices[i].es->info.index = static_cast<uint32_t>(i);
+  }
+  return devices;
 }
 
 }  // namespace brdfgen::backends::opengl

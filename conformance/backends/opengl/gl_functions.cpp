@@ -8,13 +8,28 @@
 
 namespace brdfgen::backends::opengl {
 
-std::string Gl::load() {
+std::string Gl::load(bool isEs) {
+  es = isEs;
 #define BRDFGEN_GL_LOAD(type, name)                             \
   name = reinterpret_cast<type>(eglGetProcAddress("gl" #name)); \
   if (!name) return "gl" #name;
   BRDFGEN_GL_FUNCTIONS(BRDFGEN_GL_LOAD)
+  if (es) {
+    BRDFGEN_GL_ES_FUNCTIONS(BRDFGEN_GL_LOAD)
+  } else {
+    BRDFGEN_GL_DESKTOP_FUNCTIONS(BRDFGEN_GL_LOAD)
+  }
 #undef BRDFGEN_GL_LOAD
   return "";
+}
+
+bool Gl::loadEsTimer() {
+#define BRDFGEN_GL_LOAD_EXT(type, name)                               \
+  name = reinterpret_cast<type>(eglGetProcAddress("gl" #name "EXT")); \
+  if (!name) return false;
+  BRDFGEN_GL_ES_TIMER_FUNCTIONS(BRDFGEN_GL_LOAD_EXT)
+#undef BRDFGEN_GL_LOAD_EXT
+  return true;
 }
 
 bool hasExtension(const char* list, std::string_view name) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <initializer_list>
 #include <string_view>
 #include <vector>
 
@@ -80,11 +81,22 @@ std::string infoLog(GLuint object, GetIv getIv, GetLog getLog) {
 
 }  // namespace
 
-GLuint compileAndLink(const Context& ctx, const KernelSource& kernel) {
+bool isGlslEs(std::string_view glsl) {
+  const size_t at = glsl.find("#version");
+  if (at == std::string_view::npos) return false;
+  std::string_view line = glsl.substr(at, glsl.find('\n', at) - at);
+  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.remove_suffix(1);
+  return line.ends_with(" es") || line.ends_with("\tes");
+}
+
+namespace {
+
+// One stage compiled; on failure UserError, located at the include's line where the log names one.
+GLuint compileStage(const Context& ctx, GLenum stage, std::string_view text, const KernelSource& kernel) {
   const Gl& gl = ctx.gl;
-  const GLuint shader = gl.CreateShader(GL_COMPUTE_SHADER);
-  const char* source = kernel.glsl.data();
-  const GLint length = static_cast<GLint>(kernel.glsl.size());
+  const GLuint shader = gl.CreateShader(stage);
+  const char* source = text.data();
+  const GLint length = static_cast<GLint>(text.size());
   gl.ShaderSource(shader, 1, &source, &length);
   gl.CompileShader(shader);
   GLint ok = GL_FALSE;
@@ -97,10 +109,16 @@ GLuint compileAndLink(const Context& ctx, const KernelSource& kernel) {
     throw UserError(
         fmt::format("kernel '{}' does not compile on OpenGL '{}': {}", kernel.label, ctx.info.name, condenseLog(log)));
   }
+  return shader;
+}
+
+GLuint link(const Context& ctx, std::initializer_list<GLuint> shaders, const KernelSource& kernel) {
+  const Gl& gl = ctx.gl;
   const GLuint program = gl.CreateProgram();
-  gl.AttachShader(program, shader);
+  for (GLuint shader : shaders) gl.AttachShader(program, shader);
   gl.LinkProgram(program);
-  gl.DeleteShader(shader);  // flagged only; the program keeps it while attached
+  for (GLuint shader : shaders) gl.DeleteShader(shader);  // flagged only; the program keeps it while attached
+  GLint ok = GL_FALSE;
   gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) {
     std::string log = infoLog(program, gl.GetProgramiv, gl.GetProgramInfoLog);
@@ -109,6 +127,24 @@ GLuint compileAndLink(const Context& ctx, const KernelSource& kernel) {
         fmt::format("kernel '{}' does not link on OpenGL '{}': {}", kernel.label, ctx.info.name, condenseLog(log)));
   }
   return program;
+}
+
+}  // namespace
+
+GLuint compileAndLink(const Context& ctx, const KernelSource& kernel) {
+  return link(ctx, {compileStage(ctx, GL_COMPUTE_SHADER, kernel.glsl, kernel)}, kernel);
+}
+
+GLuint compileAndLinkGraphics(const Context& ctx, const char* vertex, const KernelSource& kernel) {
+  const GLuint vs = compileStage(ctx, GL_VERTEX_SHADER, vertex, kernel);
+  GLuint fs = 0;
+  try {
+    fs = compileStage(ctx, GL_FRAGMENT_SHADER, kernel.glsl, kernel);
+  } catch (...) {
+    ctx.gl.DeleteShader(vs);
+    throw;
+  }
+  return link(ctx, {vs, fs}, kernel);
 }
 
 std::pair<bool, bool> abiUniforms(const Context& ctx, GLuint program, const std::string& label) {

@@ -3,6 +3,7 @@
 // the log names one), and which of the kernel ABI's uniforms survived compilation.
 #pragma once
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "conformance/backends/backend.h"
@@ -10,9 +11,16 @@
 
 namespace brdfgen::backends::opengl {
 
+// Whether the shader is GLSL ES: its #version line ends in "es" ("#version 310 es").
+bool isGlslEs(std::string_view glsl);
+
 // The linked program; UserError with the driver's log when it does not compile or link.
 // `ctx` must be current.
 GLuint compileAndLink(const Context& ctx, const KernelSource& kernel);
+
+// The same for a vertex and fragment pair: `vertex` is the backend's own shader, kernel.glsl the
+// fragment shader whose errors are located.
+GLuint compileAndLinkGraphics(const Context& ctx, const char* vertex, const KernelSource& kernel);
 
 // Which of the ABI uniforms (location 0 = count, 1 = seed) survived compilation, after
 // checking they are uint: a float or int there would make every glProgramUniform1ui fail.
