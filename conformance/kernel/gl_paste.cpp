@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "conformance/backends/backend.h"
+#include "conformance/kernel/include_scan.h"
 #include "model/error.h"
 
 namespace brdfgen::conformance {
@@ -52,6 +53,19 @@ std::string expandForGl(const std::string& text, IncludeResolver& resolver, int 
     ++line;
   }
   return out;
+}
+
+void pasteForGl(std::string source, const std::string& includeText, const std::string& includeName,
+                const std::string& shown, const IncludeOrigin* origin, backends::KernelSource& k) {
+  const std::string directive = "#include \"" + includeName + "\"\n";
+  const size_t at = source.find(directive);
+  const int after = lineAt(source, at) + 1;  // the kernel's line after the directive
+  IncludeResolver resolver(shown, origin ? origin->dirs : std::vector<std::string>{});
+  k.sourceNames = {k.label, shown};
+  std::string pasted = expandForGl(includeText, resolver, 0, 1, k.sourceNames, shown);
+  pasted += fmt::format("\n#line {} 0\n", after);
+  source.replace(at, directive.size(), pasted);
+  k.glsl = std::move(source);
 }
 
 }  // namespace brdfgen::conformance
