@@ -1,4 +1,4 @@
-// `brdfgen compile`: emit and compile + validate many variants at once (issue 3), in parallel:
+// `brdfgen compile`: emit and compile + validate many variants at once, in parallel:
 // the pairwise covering set (default), every preset and axis value, every valid key, or the
 // first / a seeded sample of N valid keys. Prints failures with their key and message, the
 // rate, and for --full/--limit the projected time of the whole key space. Exit 1 on a failure.

@@ -54,7 +54,7 @@ std::string safe(std::string s) {
 int runRender(const RenderOptions& o) {
   const Stage stage = stageOf(o.stage);
   if (o.out.empty()) throw UserError("render needs --out DIR: where the PNG and PFM files go");
-  render::Target target;
+  render::VariantUnderTest target;
   std::string includeStem;
   std::vector<render::Light> lights = render::defaultLights();
   std::string lightNote = "default lights (key upper left, fill right)";
@@ -162,7 +162,7 @@ int runRender(const RenderOptions& o) {
 
   // 5. --versus: both grids and their relative difference.
   if (!o.versus.empty()) {
-    render::Target other = target;
+    render::VariantUnderTest other = target;
     other.key = presetKey(o.versus);
     other.label = o.versus;
     other.includeText.clear();

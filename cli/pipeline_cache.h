@@ -1,5 +1,5 @@
-// Where `check --full/--limit` keeps compiled pipelines, and its cold/warm projection
-// (issue 13, item 3). lavapipe's VkPipelineCache holds nothing (vkGetPipelineCacheData is
+// Where `check --full/--limit` keeps compiled pipelines, and its cold/warm projection.
+// lavapipe's VkPipelineCache holds nothing (vkGetPipelineCacheData is
 // the 32-byte header), but Mesa's on-disk shader cache ($MESA_SHADER_CACHE_DIR, by default
 // ~/.cache/mesa_shader_cache) keeps llvmpipe's compiled code: a key whose pipeline is there
 // costs a fraction of a cold one. So a run measures in a cache it controls:

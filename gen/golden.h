@@ -1,4 +1,4 @@
-// Golden files (issue 3): the include of every preset x language x precision, committed under
+// Golden files: the include of every preset x language x precision, committed under
 // golden/ as <preset>.<lang>.<precision>.<ext> (ext: glsl or hlsl), exactly the bytes
 // `brdfgen emit --preset P --lang L --precision X` writes. A template or emitter change then
 // shows up in review as a diff of these files. `brdfgen golden --check|--update DIR` and

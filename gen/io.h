@@ -1,7 +1,14 @@
 // Output that is never half-written: text goes to a temporary directory next to the target
 // and is renamed over it only when complete; several files (an include and its manifest, a
 // report set) are written as a set: all of them or none.
-//
+#pragma once
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace brdfgen {
+
 // Output paths (docs/backends.md, "Outputs"):
 //  - a path that exists must be a regular file: devices (/dev/null, /dev/full), FIFOs,
 //    sockets and directories are refused (UserError) and left untouched;
@@ -11,13 +18,6 @@
 //  - temporaries are removed on error and, once installOutputCleanupOnSignals() ran, on
 //    SIGINT, SIGTERM and SIGHUP; a signal that arrives while a set is being renamed into
 //    place takes effect after the last rename.
-#pragma once
-#include <functional>
-#include <string>
-#include <string_view>
-#include <vector>
-
-namespace brdfgen {
 
 // Throws UserError naming the path and the fix when `path` cannot be an output file: its
 // directory is missing, or it exists (after following symlinks) and is not a regular file.

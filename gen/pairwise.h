@@ -1,13 +1,7 @@
-// Combinatorial coverage of the variant key space (issue 3): a small set of valid keys in
+// Combinatorial coverage of the variant key space: a small set of valid keys in
 // which every pair of axis values that validity allows appears at least once, so a bug
 // that needs two values together (a template that does not compile beside another, a
 // slot one value computes and another reads) shows up without compiling every key.
-//
-// A pair (a=x, b=y) of different axes is "allowed" when some valid key contains both.
-// The valid keys are enumerated once (an odometer over axisValues() filtered by
-// invalidReason(), as allValidKeys() does) to find the allowed pairs; the set is then
-// built greedily, AETG-style, choosing values only among valid keys, so every key it
-// returns is valid. Parameterized values carry their default parameter.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -17,6 +11,12 @@
 #include "model/variant_key.h"
 
 namespace brdfgen {
+
+// A pair (a=x, b=y) of different axes is "allowed" when some valid key contains both.
+// The valid keys are enumerated once (an odometer over axisValues() filtered by
+// invalidReason(), as allValidKeys() does) to find the allowed pairs; the set is then
+// built greedily, AETG-style, choosing values only among valid keys, so every key it
+// returns is valid. Parameterized values carry their default parameter.
 
 struct PairwiseSet {
   std::vector<VariantKey> keys;  // valid, deterministic order

@@ -2,7 +2,16 @@
 // point over the scene's lights, with everything the scene never uses left out and every
 // fact it fixes folded in. Each part left out is recorded with the scene fact that allowed
 // it, for the include's header comment and for `emit --manifest`.
-//
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "gen/emitter.h"
+#include "gen/scene.h"
+
+namespace brdfgen {
+
 // Rules (never where they would change a result on the scene's domain):
 //   lights     no code for a light type the scene lacks; one array per type sized by the
 //              scene's counts instead of a type-sorted array + counts; fixed lights folded
@@ -16,15 +25,6 @@
 //              model (model/interval.h, in check's warn tier: warnLooseness) proves it
 //              inactive for every roughness of the scene's range in the target precision
 //   f0         fixed: a literal
-#pragma once
-#include <array>
-#include <string>
-#include <vector>
-
-#include "gen/emitter.h"
-#include "gen/scene.h"
-
-namespace brdfgen {
 
 struct Removal {
   std::string part;    // what the include leaves out or folds

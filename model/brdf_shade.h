@@ -1,10 +1,6 @@
 // The reference brdf_shade: templates/brdf_shade.tmpl in C++, the sum over a scene's lights
 // of brdf_direct times the light's radiance, for T = double (the model) or Interval<F>. The
 // unspecialized include is the model: a specialized include must agree with it.
-//
-// Precisions as in the include: brdf_Light and the surface position are 32-bit; the light
-// vector (light position - surface position) is taken in 32 bits and converted to T at use,
-// as is every other brdf_Light field.
 #pragma once
 #include <span>
 #include <type_traits>
@@ -13,6 +9,10 @@
 #include "model/interval.h"
 
 namespace brdfgen::ref {
+
+// Precisions as in the include: brdf_Light and the surface position are 32-bit; the light
+// vector (light position - surface position) is taken in 32 bits and converted to T at use,
+// as is every other brdf_Light field.
 
 // One brdf_Light, as the 32-bit floats the engine stores (exact in double).
 struct LightRecord {

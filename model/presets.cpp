@@ -36,7 +36,7 @@ const std::vector<Preset>& presets() {
        "glTF 2.0 metallic-roughness: GGX, separable Smith GGX visibility, Schlick, Lambert, "
        "dielectric/metal Fresnel mix",
        "The Khronos Group, glTF 2.0 Specification, Appendix B: BRDF Implementation"},
-      // Issue 11: engines' current code, formulas and constants read from their public sources
+      // Engines' current code, formulas and constants read from their public sources
       // (docs/variants.md, "Presets"; clean-room includes in conformance/tests/data/).
       {"filament-2024",
        "ndf=ggx,remap=squared,clamp=perceptual:0.045,g=smith-correlated,denom=visibility,"

@@ -208,7 +208,7 @@ std::optional<std::string> invalidReason(const VariantKey& k) {
                                    "use split=lecture, split=gltf or split=metalness");
   if (k.is(Axis::fresnel, "dielectric-exact") && !k.is(Axis::f90, "one"))
     return std::string("fresnel=dielectric-exact derives grazing reflectance from the IOR; use f90=one");
-  // The clamps on D and V (issue 11). A clamp that has nothing to act on would be a second
+  // The clamps on D and V. A clamp that has nothing to act on would be a second
   // spelling of vclamp=none / dclamp=none, so it is not a key of its own:
   // - vclamp acts on the visibility V, which only denom=visibility computes (the G-form
   //   denominators have no V: their own guard is denom=clamped).

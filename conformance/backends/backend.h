@@ -1,7 +1,17 @@
 // The device side of the suite: a Backend owns one device (a Vulkan physical device,
 // a GL context, or the CPU), loads compute programs onto it, and runs them over
 // flat float buffers. Everything above this header is backend-agnostic.
-//
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace brdfgen::backends {
+
 // Kernel ABI, shared by every backend and by the compute wrappers the generator emits:
 //   set 0, binding 0: readonly std430 buffer { float data[]; }  inputs
 //   set 0, binding 1: writeonly std430 buffer { float data[]; } outputs
@@ -14,16 +24,6 @@
 //                    // groups and the backend splits the dispatch; a kernel whose push
 //                    // block stops at seed is refused (UserError) for such counts.
 //   local size (localSizeX, 1, 1); the backend dispatches ceil(count / localSizeX) groups.
-#pragma once
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <span>
-#include <stdexcept>
-#include <string>
-#include <vector>
-
-namespace brdfgen::backends {
 
 // The device watchdog: every wait for a device (a Vulkan fence, a GL sync) gives up after
 // this many seconds (default 60, `--timeout S`) and throws DeviceFailure. A device that

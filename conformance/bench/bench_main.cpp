@@ -29,6 +29,7 @@
 #include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 #include "conformance/judge/verdict.h"
 #include "conformance/kernel/kernel.h"
 #include "conformance/parallel.h"  // threadCpuSeconds: what the judge costs, whatever else the machine runs

@@ -1,4 +1,4 @@
-// Explaining a failing check (issue 11, item 2): which single change of the key makes the
+// Explaining a failing check: which single change of the key makes the
 // failing vectors pass. Every failing vector kept by the check (up to a sample) is judged
 // again against each one-axis neighbour of the key (each other value of each axis), on the
 // CPU, with the device's own outputs: no device run. A neighbour explains the failures when

@@ -1,4 +1,4 @@
-// `brdfgen identify` (issue 11, item 1): which variant an include computes. The include runs
+// `brdfgen identify`: which variant an include computes. The include runs
 // once on the device over the stiff categories and random vectors; then the key space is
 // searched on the CPU against the captured outputs (no more device runs): every preset is a
 // starting point, and coordinate descent changes one axis at a time while the number of

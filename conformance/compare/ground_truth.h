@@ -1,7 +1,14 @@
 // The ground truth every variant's model error is measured against: single-scattering
 // microfacet GGX, evaluated in long double, written the way pbrt-v4 writes it so each line
 // can be read against its paper (docs/compare.md lists the choices and why).
-//
+#pragma once
+#include <array>
+#include <complex>
+
+#include "conformance/vectors/vectors.h"
+
+namespace brdfgen::compare::gt {
+
 //   f_r(v, l) = D(h) G2(v, l) F(v.h) / (4 |n.v| |n.l|)                  specular [Walter et al. 2007]
 //             + (albedo / pi) (1 - F(v.h)) (1 - metalness)               diffuse (Lambert, balanced)
 //   D   Trowbridge-Reitz / GGX with alpha = roughness^2, no clamp          [Walter et al. 2007, eq. 33]
@@ -13,13 +20,6 @@
 // The returned values are radiances for a unit light, as brdf_direct returns them:
 // f_r times n.l. Both are zero where n.v <= 0 or n.l <= 0 (the BRDF lives on the upper
 // hemisphere; pbrt-v4 returns 0 at exactly grazing too).
-#pragma once
-#include <array>
-#include <complex>
-
-#include "conformance/vectors/vectors.h"
-
-namespace brdfgen::compare::gt {
 
 using Real = long double;
 using Complex = std::complex<Real>;

@@ -2,6 +2,7 @@
 // which width it runs and calls that width's unit (judge_lanes_avx512.cpp, judge_lanes_avx2.cpp,
 // both compiled from judge_lanes_impl.h for their instruction sets).
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 
 #include <array>
 #include <atomic>

@@ -31,11 +31,6 @@ constexpr int kMaxLanes = 8;
 int lanes();
 // Whether this CPU runs any lanes: lanes() > 0.
 bool available();
-// The widths this CPU can run, widest first (for the tests, which compare each with Interval<F>).
-std::array<int, 2> widthsForTest();
-// Sets lanes() for this process (a width this CPU runs, or 0) and returns the previous one: for
-// tests that compare each width with the scalar judge.
-int useLanesForTest(int width);
 
 // brdf_direct's result (terms = false) or the term probe's (D, G|V, F.x) as intervals, for
 // in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier;
@@ -57,56 +52,5 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
                std::array<double, 3>* model = nullptr, const float* device = nullptr, size_t stride = 3,
                Summary* summary = nullptr);
-
-// For the tests (test_interval_lanes.cpp): one operation of model/lanes/ on `width` lanes
-// (one of widthsForTest()), as compiled there, so that the tests check the code the judge runs. Binary operations take a
-// and b, unary ones a; dot, length and normalize take the vectors (a, b, a) and (b, b, a) and
-// normalize returns its y; sumError and quotientError return, in out[k].lo, the sign the lanes
-// give for the double operands a[k].lo, b[k].lo (with sum or quotient a.lo + b.lo, a.lo / b.lo)
-// and out[k].hi = 1 where the lanes leave that sign to the scalar path.
-enum class TestOp {
-  add,
-  sub,
-  mul,
-  div,
-  neg,
-  max,
-  min,
-  saturate,
-  abs,
-  rsqrt,
-  sqrt,
-  exp2,
-  exp,
-  log2,
-  log,
-  pow,
-  mix,
-  hull,
-  dot,
-  length,
-  normalize,
-  literal,
-  of,
-  sumError,
-  quotientError,
-  // the outward roundings the operators use in place of the error signs (lo: rounded down,
-  // hi: up), lanes::sumDown/sumUp and productDown/productUp, and the quotient's error sign the
-  // operators use, lanes::quotientErrorOutward (on eight lanes from the fma remainder)
-  sumOutward,
-  productOutward,
-  quotientErrorOutward,
-  // the double model's pow on the lanes (RealLanes, which keeps its last call's operands and
-  // result) at a.lo and b.lo: out's lo and hi are the double
-  realPow
-};
-// For the tests: the lanes' Summary of `width` vectors (one of widthsForTest()) from given
-// intervals iv[k], model values model[k] and device values device[3 k .. 3 k + 2].
-template <ref::Format F>
-void summarizeForTest(int width, const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
-                      const float* device, Summary* out);
-template <ref::Format F>
-void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
-                      ref::Interval<F>* out);
 
 }  // namespace brdfgen::conformance::judge_lanes

@@ -16,6 +16,7 @@
 #error "define BRDFGEN_LANES and BRDFGEN_LANES_TARGET before including judge_lanes_impl.h"
 #endif
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 
 #include <immintrin.h>
 #include <algorithm>

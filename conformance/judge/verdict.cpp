@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 #include "model/blend_spellings.h"
 #include "model/brdf_direct.h"
 #include "model/equivalence.h"

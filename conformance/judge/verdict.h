@@ -109,13 +109,6 @@ Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format fo
 // The model's value alone.
 std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& input);
 
-// For the tests (test_interval_lanes.cpp): the fields judge() computes from one vector's
-// intervals, model value and device values (judge_lanes.h's Summary), one vector at a time,
-// which the lanes' summary must equal bit for bit.
-template <ref::Format F>
-judge_lanes::Summary summaryForTest(const std::array<ref::Interval<F>, 3>& iv, const std::array<double, 3>& model,
-                                    const float device[3]);
-
 // Rounds every field of the record to the format, as the host does before upload.
 vectors::BrdfInput roundInput(const vectors::BrdfInput& in, ref::Format format);
 

@@ -2,12 +2,6 @@
 // point, the point and its lights read from one record, so the unspecialized and the
 // specialized include of a scene run on the same records and can be compared value for
 // value, against each other and against the reference (model/brdf_shade.h).
-//
-// Record (32-bit floats): n[3] v[3] position[3] albedo[3] roughness metalness f0[3], then
-// 16 floats per light of the scene in orderedLights() order, laid out as brdf_Light. The
-// fixed lights are in the record too (with the scene's values): the unspecialized include
-// reads them, the specialized one has them as literals. In fp16 the surface fields are
-// rounded to 16 bits as a host would store them; position and the lights stay 32-bit.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -22,6 +16,12 @@
 #include "model/format.h"
 
 namespace brdfgen::conformance {
+
+// Record (32-bit floats): n[3] v[3] position[3] albedo[3] roughness metalness f0[3], then
+// 16 floats per light of the scene in orderedLights() order, laid out as brdf_Light. The
+// fixed lights are in the record too (with the scene's values): the unspecialized include
+// reads them, the specialized one has them as literals. In fp16 the surface fields are
+// rounded to 16 bits as a host would store them; position and the lights stay 32-bit.
 
 constexpr uint32_t kSurfaceFloats = 17;
 constexpr uint32_t kLightFloats = 16;

@@ -1,4 +1,4 @@
-// Physical properties measured on the device, from the emitted include itself (issue 4):
+// Physical properties measured on the device, from the emitted include itself:
 // non-negativity, reciprocity, D normalization, the weak white furnace and the directional
 // albedo E(v) <= 1. Integrals are summed in double over device evaluations, and each one's
 // tolerance is the sum of three parts computed alongside it (docs/properties.md):

@@ -1,4 +1,4 @@
-# Pictures drawn by the device (issue 16): sphere charts, lobe plots, heat maps; PNG via libpng.
+# Pictures drawn by the device: sphere charts, lobe plots, heat maps; PNG via libpng.
 target_sources(brdfgen_conformance PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/image.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/font.cpp

@@ -35,7 +35,7 @@ std::string addComparePictures(const compare::CompareResult& result, backends::B
   std::vector<Shaded> shaded;
   std::vector<std::string> labels;
   for (const auto& v : result.variants) {
-    Target t;
+    VariantUnderTest t;
     t.key = v.variant.key;
     t.label = v.variant.label;
     t.lang = Language::glsl;  // the sphere shader is GLSL; the key is the same in both languages

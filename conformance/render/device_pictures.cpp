@@ -8,9 +8,9 @@
 #include <numbers>
 
 #include "conformance/backends/vulkan_graphics.h"
+#include "conformance/judge/verdict.h"
 #include "conformance/kernel/kernel.h"
 #include "conformance/vectors/vectors.h"
-#include "conformance/judge/verdict.h"
 #include "gen/emitter.h"
 #include "model/error.h"
 #include "model/format.h"
@@ -79,18 +79,18 @@ void main()
                      fmt::arg("r3", r3), fmt::arg("r", r));
 }
 
-std::string kernelLabel(const Target& t, const char* what) {
+std::string kernelLabel(const VariantUnderTest& t, const char* what) {
   return fmt::format("{} ({}, {}) {}", t.label.empty() ? "variant" : t.label, name(t.lang), name(t.precision), what);
 }
 
 // The check kernel of the target in the given stage, as check loads it.
-std::unique_ptr<backends::Program> checkProgram(backends::Backend& backend, const Target& t, Stage stage,
+std::unique_ptr<backends::Program> checkProgram(backends::Backend& backend, const VariantUnderTest& t, Stage stage,
                                                 const char* what) {
   const std::string label = kernelLabel(t, what);
   if (stage == Stage::fragment)
     return backends::fragmentCheckProgram(
-        backend, conformance::buildFragmentCheckKernel(t.include(), t.lang, t.precision, label));
-  return backend.load(conformance::buildCheckKernel(t.include(), t.lang, t.precision,
+        backend, conformance::buildFragmentCheckKernel(includeOf(t), t.lang, t.precision, label));
+  return backend.load(conformance::buildCheckKernel(includeOf(t), t.lang, t.precision,
                                                     conformance::apiOf(backend.device().backend), label));
 }
 
@@ -117,11 +117,11 @@ std::vector<float> runVectors(backends::Program& program, const std::vector<vect
 
 }  // namespace
 
-std::string Target::include() const {
-  return includeText.empty() ? emitInclude(key, {lang, precision, label}).text : includeText;
+std::string includeOf(const VariantUnderTest& t) {
+  return t.includeText.empty() ? emitInclude(t.key, {t.lang, t.precision, t.label}).text : t.includeText;
 }
 
-Shaded shadeSpheres(backends::Backend& backend, const Target& target, const SphereChart& chart, int cell,
+Shaded shadeSpheres(backends::Backend& backend, const VariantUnderTest& target, const SphereChart& chart, int cell,
                     const std::vector<Light>& lights) {
   if (target.lang != Language::glsl)
     throw UserError("render draws spheres with the GLSL include (the sphere shader is GLSL); use --lang glsl");
@@ -129,14 +129,14 @@ Shaded shadeSpheres(backends::Backend& backend, const Target& target, const Sphe
     throw UserError(fmt::format("--size {} is out of range; use 8..1024 pixels per sphere", cell));
   if (static_cast<int>(chart.cells.size()) != chart.cols * chart.rows)
     throw std::logic_error("sphere chart: cells != cols * rows");
-  Target t = target;
+  VariantUnderTest t = target;
   t.key = resolvedFor(target.key, target.precision);
   CompileRequest req;
   req.lang = Language::glsl;
   req.stage = Stage::fragment;
   req.source = sphereShader(t.precision);
   req.label = kernelLabel(t, "spheres [fragment]");
-  req.includes["brdf_direct.glsl"] = t.include();
+  req.includes["brdf_direct.glsl"] = includeOf(t);
   backends::GraphicsSource src;
   src.vertexSpirv = conformance::fullScreenVertexSpirv();
   src.fragmentSpirv = compile(req).words;
@@ -202,9 +202,9 @@ FloatImage Lobes::asImage() const {
   return img;
 }
 
-Lobes computeLobes(backends::Backend& backend, const Target& target, Stage stage, const Material& material,
+Lobes computeLobes(backends::Backend& backend, const VariantUnderTest& target, Stage stage, const Material& material,
                    const std::vector<float>& roughnesses, double thetaVDegrees, int samples) {
-  Target t = target;
+  VariantUnderTest t = target;
   t.key = resolvedFor(target.key, target.precision);
   Lobes lobes;
   lobes.thetaVDegrees = thetaVDegrees;
@@ -239,9 +239,9 @@ FloatImage ErrorMap::asImage() const {
   return img;
 }
 
-ErrorMap computeErrorMap(backends::Backend& backend, const Target& target, Stage stage, const Material& material,
-                         int size) {
-  Target t = target;
+ErrorMap computeErrorMap(backends::Backend& backend, const VariantUnderTest& target, Stage stage,
+                         const Material& material, int size) {
+  VariantUnderTest t = target;
   t.key = resolvedFor(target.key, target.precision);
   const ref::Format format = formatOf(t.precision);
   ErrorMap map;

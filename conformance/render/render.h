@@ -12,6 +12,7 @@
 
 #include "conformance/backends/backend.h"
 #include "conformance/render/image.h"
+#include "conformance/variant_under_test.h"
 #include "gen/compiler.h"
 #include "model/syntax.h"
 #include "model/variant_key.h"
@@ -47,15 +48,11 @@ SphereChart roughnessMetalnessGrid(int cols = 6, int rows = 3, std::array<float,
 // second, at one roughness (docs/pictures.md names the source table).
 SphereChart f0Chart(float roughness = 0.3f);
 
-// What the include under test is, and where it runs.
-struct Target {
-  VariantKey key;  // resolved for the precision by the functions below
-  std::string label;
-  Language lang = Language::glsl;
-  Precision precision = Precision::fp32;
-  std::string includeText;  // empty: emitted from the key
-  std::string include() const;
-};
+// What a picture draws: the variant under test (its key is resolved for the precision by the
+// functions below; its include emitted from the key when it has none of its own).
+using conformance::VariantUnderTest;
+// Its include's text: its own, or the one emitted from its key.
+std::string includeOf(const VariantUnderTest& target);
 
 struct Shaded {
   FloatImage radiance;       // linear, per pixel the sum over lights of brdf_direct * radiance
@@ -64,7 +61,7 @@ struct Shaded {
 };
 // Draws the chart, `cell` pixels per sphere, through a fragment shader on `backend`
 // (Vulkan). GLSL includes only (the sphere shader is GLSL); UserError otherwise.
-Shaded shadeSpheres(backends::Backend& backend, const Target& target, const SphereChart& chart, int cell,
+Shaded shadeSpheres(backends::Backend& backend, const VariantUnderTest& target, const SphereChart& chart, int cell,
                     const std::vector<Light>& lights);
 
 // The chart for display: tone-mapped spheres with the title, the labels and the caption
@@ -89,7 +86,7 @@ struct Lobes {
   std::vector<std::vector<float>> value;  // [roughness][sample]: luminance of brdf_direct
   FloatImage asImage() const;             // rows = roughnesses, columns = samples (RGB = value)
 };
-Lobes computeLobes(backends::Backend& backend, const Target& target, Stage stage, const Material& material,
+Lobes computeLobes(backends::Backend& backend, const VariantUnderTest& target, Stage stage, const Material& material,
                    const std::vector<float>& roughnesses, double thetaVDegrees = 45, int samples = 361);
 Canvas layoutLobes(const Lobes& lobes, const std::vector<std::string>& caption, int size = 320);
 
@@ -105,8 +102,8 @@ struct ErrorMap {
   uint64_t pass = 0, warn = 0, fail = 0;
   FloatImage asImage() const;  // RGB = units (NaN where the device is non-finite)
 };
-ErrorMap computeErrorMap(backends::Backend& backend, const Target& target, Stage stage, const Material& material,
-                         int size = 64);
+ErrorMap computeErrorMap(backends::Backend& backend, const VariantUnderTest& target, Stage stage,
+                         const Material& material, int size = 64);
 Canvas layoutErrorMap(const ErrorMap& map, const std::vector<std::string>& caption, int scale = 4);
 
 }  // namespace brdfgen::render

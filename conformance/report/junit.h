@@ -1,6 +1,18 @@
 // JUnit XML of check, check --full/--limit, properties and compile, for CI dashboards
 // (Jenkins, GitLab, GitHub test reports): `--junit FILE` (docs/integration.md).
-//
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "conformance/check/check.h"
+#include "conformance/check/compile_matrix.h"
+#include "conformance/check/sweep.h"
+#include "conformance/variant_under_test.h"
+
+namespace brdfgen::conformance {
+
+// The document Report writes:
 //   <testsuites name="brdfgen check" tests failures errors skipped time>
 //     <testsuite name="lecture [glsl, fp32, vulkan]" tests failures errors skipped time timestamp hostname>
 //       <properties> key, label, lang, precision, backend, device, driver </properties>
@@ -14,17 +26,6 @@
 // vector category (check), per key (check --full/--limit, compile) or per property
 // (properties). A target that cannot run is a suite of <skipped> cases with the reason, never
 // a pass. The schema the output follows is conformance/tests/junit.xsd.
-#pragma once
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "conformance/check/check.h"
-#include "conformance/check/compile_matrix.h"
-#include "conformance/check/sweep.h"
-#include "conformance/variant_under_test.h"
-
-namespace brdfgen::conformance {
 
 struct PropertyRow;
 

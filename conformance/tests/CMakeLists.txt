@@ -57,7 +57,7 @@ elseif(NOT BRDFGEN_FULL_CHECK STREQUAL "")
 endif()
 if(TEST FullKeySpaceCheck)
   set_tests_properties(FullKeySpaceCheck PROPERTIES LABELS full TIMEOUT 86400)
-  # Issue 13's split-and-merge at its own size: four shards of `check --limit 200 --key-seed 1`
+  # Split-and-merge at full size: four shards of `check --limit 200 --key-seed 1`
   # merged against the unsharded run (the default run does the same with 24 keys).
   add_test(NAME ShardMerge200 COMMAND brdfgen_tests --gtest_also_run_disabled_tests
            --gtest_filter=ShardMerge.DISABLED_FourShardsOf200KeysMergeToTheUnshardedRunKeyForKey)

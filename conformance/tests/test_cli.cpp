@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 #include "conformance/tests/cli_runner.h"
 
 namespace brdfgen {
@@ -104,9 +105,9 @@ TEST(Cli, ListShowsWhatEachPresetClaims) {
   for (const auto& p : j["presets"]) {
     ASSERT_EQ(p["claims"].size(), 5u) << p["name"];
     const bool reciprocal = p["claims"]["reciprocal"]["claimed"];
-    // reciprocal where neither n.v nor the denominator is guarded one-sidedly: gltf, of issue 11's
-    // presets three and gltf-viewer (saturated n.v, a visibility term symmetric in v and l), of
-    // issue 26's learnopengl (its + 0.0001 is symmetric) and unity-urp (l.h = v.h); not godot and
+    // reciprocal where neither n.v nor the denominator is guarded one-sidedly: gltf, three and
+    // gltf-viewer (saturated n.v, a visibility term symmetric in v and l), learnopengl (its
+    // + 0.0001 is symmetric) and unity-urp (l.h = v.h); not godot and
     // bevy (n.v >= 1e-4, and bevy's compensation reads n.v), nor babylon (|n.v| + 1e-7)
     const std::string name = p["name"];
     const bool expected = name == "gltf" || name == "three" || name == "gltf-viewer" || name == "learnopengl" ||

@@ -1,4 +1,4 @@
-// The compile matrix (issue 3): every preset, every axis value (in a valid key) and the
+// The compile matrix: every preset, every axis value (in a valid key) and the
 // pairwise covering set, each in GLSL and HLSL at fp32 and fp16, emitted, compiled with
 // glslang and validated with SPIRV-Tools inside the check kernel, in parallel.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Cross-language agreement on the device (issue 4): for every key of the pairwise covering
+// Cross-language agreement on the device: for every key of the pairwise covering
 // set (every allowed pair of axis values in some key), the GLSL and the HLSL emission run
 // over the same vectors, each judged against the reference, in fp32 and fp16. Presets get
 // the same in test_preset_suites.cpp, per category and with the OpenGL path as well.

@@ -1,4 +1,4 @@
-// Issue 11, items 3 and 4: the axis values for what engines write (ndotv=saturate-eps, dclamp,
+// The axis values for what engines write (ndotv=saturate-eps, dclamp,
 // vclamp) and the presets of the engines reproduced from their public sources. The includes under
 // conformance/tests/data/ are clean-room reproductions written for these tests (each header names
 // the source file and commit it follows); none is brdfgen's own output.
@@ -96,7 +96,7 @@ TEST_F(EngineIncludes, IdentifyNamesEachEnginesPreset) {
     const std::string expected = std::string(e.preset) == "unity-urp-mobile" ? "unity-urp" : e.preset;
     EXPECT_EQ(r.nearestPreset, expected) << e.file << "\n" << conformance::formatIdentify(r);
     EXPECT_TRUE(r.differsFromPreset.empty()) << e.file << "\n" << conformance::formatIdentify(r);
-    // issue 11's target is under 30 s per include on 2 cores; docs/identify.md has the measured
+    // the target is under 30 s per include on 2 cores; docs/identify.md has the measured
     // figures (not asserted here: a shared CI machine's load would make it a flaky test)
     std::printf("identify %s: %.1f s in all (%zu keys, %.1f s search)\n", e.file, s, r.keysExamined, r.searchSeconds);
   }
@@ -188,7 +188,7 @@ TEST_F(EngineIncludes, OneChangedNewAxisValueIsFound) {
   }
 }
 
-// explain (issue 11, item 2) over the new axes: an include with a clamp its preset lacks fails the
+// explain over the new axes: an include with a clamp its preset lacks fails the
 // preset's check, and the explanation names the clamp.
 TEST_F(EngineIncludes, ExplainNamesTheClamp) {
   struct Change {

@@ -1,4 +1,4 @@
-// The model side of issue 17: builtin alternatives (mix, normalize) in the interval model,
+// The model side of equivalent spellings: builtin alternatives (mix, normalize) in the interval model,
 // the equivalence claims of model/equivalence.h on the double model, the contract's domain,
 // and the random category's endpoints. No device needed.
 #include <gtest/gtest.h>
@@ -254,7 +254,7 @@ TEST(BlendSpellings, EveryFormIsThePresetsFunctionOnTheWholeDomain) {
     }
   }
   EXPECT_GT(compared, 100000);
-  EXPECT_GE(presetsWithBlends, 9);  // every preset of issue 28's time
+  EXPECT_GE(presetsWithBlends, 9);  // every preset that had blends when the test was written
 }
 
 // A spelling that is not the same function must not be declared: clamp=lecture clamps a2,

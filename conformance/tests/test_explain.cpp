@@ -1,4 +1,4 @@
-// explainFailures (issue 11, item 2): an include that differs from the preset in one axis
+// explainFailures: an include that differs from the preset in one axis
 // fails the preset's check, and the explanation names that axis and value, one test per
 // axis family (D, G/V, F, diffuse, split, clamp).
 #include <gtest/gtest.h>

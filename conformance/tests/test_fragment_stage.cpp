@@ -1,4 +1,4 @@
-// The fragment stage as a conformance target (issue 16): the emitted include #included in
+// The fragment stage as a conformance target: the emitted include #included in
 // a fragment shader of a real graphics pipeline (backends/vulkan_graphics.h), one vector per
 // pixel, judged with the same tolerance model as the compute stage. Skips with the reason
 // when there is no Vulkan device.

@@ -1,4 +1,4 @@
-// Issue 14's reproductions, one test each: no false pass, no hang, no crash, no replaced
+// Hardening, one test per hostile input: no false pass, no hang, no crash, no replaced
 // device file. Every CLI call is bounded by `timeout` so a regression fails instead of hanging.
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-// identify (issue 11, item 1): every preset's own include is identified as its preset (or a
+// identify: every preset's own include is identified as its preset (or a
 // key computing the same function: no in-contract vector fails), and an include made by
 // changing one axis of a preset is identified with that axis changed.
 #include <gtest/gtest.h>

@@ -99,7 +99,7 @@ TEST_F(IncludeFrontEnd, SelfIncludeIsALocatedError) {
   const auto r = runCli(check(f, "-I " + dir_.string()), "timeout 60");
   expectError(r, f + ":2:");
   EXPECT_NE(r.err.find("includes itself"), std::string::npos) << r.err;
-  // The spelling: the hidden kernel's include name is not reachable from the user's file.
+  // The reported spelling: the hidden kernel's include name is not reachable from the user's file.
   const std::string g = write("brdf_direct.glsl", "#include \"brdf_direct.glsl\"\n" + lecture());
   expectError(runCli(check(g, "-I " + dir_.string()), "timeout 60"), g + ":1:");
   expectError(runCli(check(g), "timeout 60"), "no -I directory given");
@@ -245,7 +245,7 @@ TEST_F(IncludeFrontEnd, DeclaredResourcesAreRejectedWithTheirLine) {
     const char* use;    // replaces "return " of brdf_direct's last statement
     const char* error;  // expected in the message
   } cases[] = {
-      // the example: compiled and ran, reading whatever memory is there
+      // the reported example: compiled and ran, reading whatever memory is there
       {"uniform block", "layout(set = 0, binding = 2) uniform BrdfExtra { float k; } extra;\n", "extra.k * ",
        "declares a buffer or uniform block 'extra'"},
       {"storage buffer", "layout(std430, binding = 3) buffer Scratch { float s[]; } scratch;\n", "scratch.s[0] * ",

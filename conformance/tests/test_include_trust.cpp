@@ -1,4 +1,4 @@
-// Verdicts on code brdfgen did not write (issue 17): legitimate rewrites of a preset's
+// Verdicts on code brdfgen did not write: legitimate rewrites of a preset's
 // include must pass `check --include`, and real differences must fail. Each rewrite is a
 // string replacement on the preset's emitted include, written in the templates' neutral
 // vocabulary and spelled per target by the emitter's own spell(), as an engine would

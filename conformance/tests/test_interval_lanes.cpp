@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "conformance/judge/judge_lanes.h"
+#include "conformance/judge/test_hooks.h"
 #include "conformance/judge/verdict.h"
 #include "conformance/vectors/vectors.h"
 #include "model/brdf_direct.h"

@@ -1,4 +1,4 @@
-// Issue 2's end-to-end slice: the lecture preset emits a usable include, compiles,
+// The end-to-end slice: the lecture preset emits a usable include, compiles,
 // passes on lavapipe, and a wrong shader is caught.
 #include <gtest/gtest.h>
 

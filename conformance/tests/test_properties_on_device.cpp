@@ -1,4 +1,4 @@
-// Physical properties measured on the device from the emitted include itself (issue 4):
+// Physical properties measured on the device from the emitted include itself:
 // every property a variant claims (conformance/judge/claims.h) must hold within its
 // derived tolerance, for every preset and every key of the pairwise covering set, in both
 // languages; and includes broken on purpose must be caught by the property they break.

@@ -1,4 +1,4 @@
-// `brdfgen render` (issue 16): sphere charts through the graphics path, judged per pixel
+// `brdfgen render`: sphere charts through the graphics path, judged per pixel
 // with the check's tolerance model; determinism; the error map of a broken include; the
 // encoders; the CLI's files and bad input.
 #include <gtest/gtest.h>
@@ -24,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 
-render::Target lectureTarget(Precision p = Precision::fp32) {
-  render::Target t;
+render::VariantUnderTest lectureTarget(Precision p = Precision::fp32) {
+  render::VariantUnderTest t;
   t.key = presetKey("lecture");
   t.label = "lecture";
   t.precision = p;
@@ -62,7 +62,7 @@ class Render : public testing::SharedVulkanDeviceTest<> {
   // gives for the inputs that pixel had (the device's n, v = +z, the light, the cell's
   // material), i.e. the check's tolerance per pixel, not a fixed epsilon. The device's
   // geometry is checked against a double ray-sphere separately.
-  static Golden golden(const render::Target& t) {
+  static Golden golden(const render::VariantUnderTest& t) {
     const render::SphereChart chart = render::roughnessMetalnessGrid(3, 2);
     const int cell = 16;
     const auto lights = oneLight();
@@ -118,7 +118,7 @@ TEST_F(Render, GoldenImageInsideThePerPixelTolerance) {
     // fp16 that mistake moves these pixels by less than fp16's tolerance (v.h = 0.77 is
     // fixed over the image: F changes by 7% on dielectrics whose specular is a few percent
     // of the pixel, and by < 0.1% on metals), so fp16 shows it can fail with pi missing in D.
-    render::Target broken = lectureTarget(p);
+    render::VariantUnderTest broken = lectureTarget(p);
     broken.includeText = p == Precision::fp32 ? withFresnelExponent4(p)
                                               : withMistake(p, "return a2 / (PI * denomToSquare * denomToSquare);",
                                                             "return a2 / (denomToSquare * denomToSquare);");
@@ -155,7 +155,7 @@ TEST_F(Render, BrokenIncludeFailsWhereTheBrokenTermActs) {
   EXPECT_EQ(good.pass + good.warn + good.fail, size_t(size) * size);
   for (Stage stage : {Stage::compute, Stage::fragment}) {
     SCOPED_TRACE(conformance::name(stage));
-    render::Target broken = lectureTarget();
+    render::VariantUnderTest broken = lectureTarget();
     broken.includeText = withFresnelExponent4(Precision::fp32);
     const auto map = render::computeErrorMap(*backend_, broken, stage, plastic, size);
     ASSERT_GT(map.fail, 0u);

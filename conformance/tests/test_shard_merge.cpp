@@ -1,4 +1,4 @@
-// Issue 13, items 3 and 4: `check --full/--limit --shard I/N` splits the keys, `brdfgen
+// `check --full/--limit --shard I/N` splits the keys, `brdfgen
 // merge` combines the shards' --json files into what one unsharded run writes, key for key;
 // `--pipeline-cache DIR` keeps pipelines between runs and the projection says cold or warm.
 #include <gtest/gtest.h>
@@ -111,7 +111,7 @@ void fourShardsMergeToTheUnshardedRun(size_t keys, const std::string& name) {
 
 TEST(ShardMerge, FourShardsOf24KeysMergeToTheUnshardedRunKeyForKey) { fourShardsMergeToTheUnshardedRun(24, "24"); }
 
-// The issue's own size; behind -DBRDFGEN_FULL_CHECK (ctest -L full): ~4x the time of the above.
+// The full size; behind -DBRDFGEN_FULL_CHECK (ctest -L full): ~4x the time of the above.
 TEST(ShardMerge, DISABLED_FourShardsOf200KeysMergeToTheUnshardedRunKeyForKey) {
   fourShardsMergeToTheUnshardedRun(200, "200");
 }

@@ -1,10 +1,6 @@
 // CI shards this binary (GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX). The test runs the
 // binary itself (/proc/self/exe) on a small filter, unsharded and as both shards of 2,
 // and checks that the shards together cover every test of the unsharded list exactly once.
-//
-// Note: GoogleTest's --gtest_list_tests ignores the sharding variables (1.12 lists every
-// test on every shard), so what a shard takes is read from what it runs, via its JSON
-// report; the unsharded universe comes from --gtest_list_tests.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,6 +14,10 @@
 #include <vector>
 
 namespace brdfgen {
+// Note: GoogleTest's --gtest_list_tests ignores the sharding variables (1.12 lists every
+// test on every shard), so what a shard takes is read from what it runs, via its JSON
+// report; the unsharded universe comes from --gtest_list_tests.
+
 namespace {
 
 constexpr const char* kChildVar = "BRDFGEN_SHARDING_CHILD";

@@ -1,4 +1,4 @@
-// The term table (model/terms.def) against the templates and the reference (issue 3): every
+// The term table (model/terms.def) against the templates and the reference: every
 // term template is reachable from a valid key, every axis value has rows, G and V come in
 // pairs, each value compiles in every target, and a few reference terms are checked
 // against closed forms they must satisfy.

@@ -1,4 +1,4 @@
-// Variant keys (issue 3): canonical parse/print, error messages that list what is accepted,
+// Variant keys: canonical parse/print, error messages that list what is accepted,
 // parameters, the validity predicates, and clamp=auto's derived parameter.
 #include <gtest/gtest.h>
 
@@ -119,7 +119,7 @@ TEST(VariantKey, KeyAtIndexIsTheVisitsKey) {
 // (g, denom, vclamp): vclamp=none only with the two G-form denominators (7 x 2), three vclamp values
 // for the 6 g values with a V that is not constant under denom=visibility, one for g=implicit;
 // (fresnel, f90): 3 x 2 - 1 (dielectric-exact needs f90=one); (diffuse, split): 4 x 3 + 1 (none with
-// none). Before issue 11: 4 x 2 x 4 x 21 x 3 x 5 x 13 = 131 040.
+// none). Before the parameterized values: 4 x 2 x 4 x 21 x 3 x 5 x 13 = 131 040.
 TEST(VariantKey, CountFollowsFromTheAxesAndThePredicates) {
   // ndf x dclamp: three dclamp values for ggx, ggx-lagrange, beckmann, two for blinn-phong (no
   // eps) and for ggx-urp (its own guard), which goes with g=urp only.
@@ -220,7 +220,7 @@ TEST(VariantKey, ParametersRoundTrip) {
   EXPECT_EQ(d[Axis::ndotv].param, 1e-5);
   EXPECT_NE(d.str().find("clamp=perceptual:0.045"), std::string::npos) << d.str();
   EXPECT_EQ(VariantKey::parse(d.str()), d);
-  // issue 11's parameterized values: their defaults, printed
+  // the parameterized values: their defaults, printed
   const VariantKey c = lectureWith("denom=visibility,ndotv=saturate-eps,dclamp=eps,vclamp=max");
   EXPECT_EQ(c[Axis::ndotv].param, 1e-5);
   EXPECT_EQ(c[Axis::dclamp].param, 1e-6);
