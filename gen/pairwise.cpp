@@ -1,9 +1,11 @@
 #include "gen/pairwise.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/presets.h"
 
@@ -37,6 +39,67 @@ class PairFlags {
  private:
   size_t v_;
   std::vector<uint8_t> flags_;
+};
+
+// The rows as one bit set per value (bit r of value g's set: row r has g), 64 rows a word. The
+// rows holding a partial tuple are the AND of its values' sets, kept as their nonzero words: a
+// greedy step finds its seed pair's rows in one pass of rows / 64 words, not of every row, and
+// each column it fixes keeps only the words it still meets.
+class RowSets {
+ public:
+  struct Word {
+    uint32_t index;  // rows 64 index .. 64 index + 63
+    uint64_t bits;
+  };
+  RowSets(const std::vector<ValueCode>& rows, size_t columns, const std::vector<size_t>& offset)
+      : words_((rows.size() + 63) / 64), bits_(offset[columns] * words_, 0), span_(offset[columns], {words_, 0}) {
+    for (size_t c = 0; c < columns; ++c) {
+      uint64_t* column = &bits_[offset[c] * words_];
+      for (size_t r = 0; r < rows.size(); ++r) column[rows[r][c] * words_ + r / 64] |= uint64_t(1) << (r % 64);
+    }
+    for (size_t g = 0; g < span_.size(); ++g)
+      for (size_t w = 0; w < words_; ++w)
+        if (set(g)[w]) span_[g] = {std::min(span_[g].first, w), w + 1};
+  }
+  // Whether some row holds both g and h.
+  bool meet(size_t g, size_t h) const {
+    const uint64_t *a = set(g), *b = set(h);
+    for (size_t w = std::max(span_[g].first, span_[h].first); w < std::min(span_[g].second, span_[h].second); ++w)
+      if (a[w] & b[w]) return true;
+    return false;
+  }
+  // The rows holding both g and h.
+  void both(size_t g, size_t h, std::vector<Word>& out) const {
+    out.clear();
+    const uint64_t *a = set(g), *b = set(h);
+    for (size_t w = std::max(span_[g].first, span_[h].first); w < std::min(span_[g].second, span_[h].second); ++w)
+      if (const uint64_t m = a[w] & b[w]) out.push_back({static_cast<uint32_t>(w), m});
+  }
+  // Whether some row of `rows` holds g.
+  bool meets(size_t g, const std::vector<Word>& rows) const {
+    const uint64_t* a = set(g);
+    for (const Word& x : rows)
+      if (x.bits & a[x.index]) return true;
+    return false;
+  }
+  // `rows` less the rows that do not hold g.
+  void keep(size_t g, std::vector<Word>& rows) const {
+    const uint64_t* a = set(g);
+    size_t kept = 0;
+    for (const Word& x : rows)
+      if (const uint64_t m = x.bits & a[x.index]) rows[kept++] = {x.index, m};
+    rows.resize(kept);
+  }
+  // The lowest row of a nonempty set.
+  static size_t first(const std::vector<Word>& rows) {
+    return size_t(rows.front().index) * 64 + static_cast<size_t>(std::countr_zero(rows.front().bits));
+  }
+
+ private:
+  const uint64_t* set(size_t g) const { return &bits_[g * words_]; }
+  size_t words_;
+  std::vector<uint64_t> bits_;
+  std::vector<std::pair<size_t, size_t>> span_;  // per value: the words its rows lie in, [first, last)
 };
 
 // The valid keys as value indices, found once.
@@ -94,28 +157,28 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
   const size_t values = offset[columns];
   auto id = [&](size_t c, size_t v) { return offset[c] + v; };
 
-  // Every allowed pair starts uncovered; pending[g] counts the uncovered pairs of value g.
-  PairCover result;
-  PairFlags uncovered(values);
-  std::vector<size_t> pending(values, 0);
-  for (const ValueCode& row : rows)
-    for (size_t i = 0; i < columns; ++i)
-      for (size_t j = i + 1; j < columns; ++j) {
-        uint8_t& f = uncovered.at(id(i, row[i]), id(j, row[j]));
-        if (f) continue;
-        f = 1;
-        ++pending[id(i, row[i])];
-        ++pending[id(j, row[j])];
-        ++result.allowedPairs;
-      }
-  size_t remaining = result.allowedPairs;
-
   std::vector<size_t> columnOf(values);
   for (size_t c = 0; c < columns; ++c)
     for (size_t v = 0; v < sizes[c]; ++v) columnOf[id(c, v)] = c;
 
+  // Every allowed pair (some row holds both values: their sets meet) starts uncovered;
+  // pending[g] counts the uncovered pairs of value g.
+  const RowSets sets(rows, columns, offset);
+  PairCover result;
+  PairFlags uncovered(values);
+  std::vector<size_t> pending(values, 0);
+  for (size_t g = 0; g < values; ++g)
+    for (size_t h = g + 1; h < values; ++h)
+      if (columnOf[g] != columnOf[h] && sets.meet(g, h)) {
+        uncovered.at(g, h) = 1;
+        ++pending[g];
+        ++pending[h];
+        ++result.allowedPairs;
+      }
+  size_t remaining = result.allowedPairs;
+
   SplitMix64 rng{0x62726466'67656e33ull};  // "brdfgen3"
-  std::vector<uint32_t> seedRows, candidate;
+  std::vector<RowSets::Word> seedRows, candidate;
   std::vector<size_t> order, fixed;
   std::vector<uint8_t> present;
   while (remaining > 0) {
@@ -125,17 +188,13 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
     size_t h = values;
     for (size_t k = 0; k < values; ++k)
       if (columnOf[k] != columnOf[g] && uncovered.at(g, k) && (h == values || pending[k] > pending[h])) h = k;
-    const size_t cg = columnOf[g], ch = columnOf[h];
-    const size_t vg = g - offset[cg], vh = h - offset[ch];
-    seedRows.clear();
-    for (size_t r = 0; r < rows.size(); ++r)
-      if (rows[r][cg] == vg && rows[r][ch] == vh) seedRows.push_back(static_cast<uint32_t>(r));
+    sets.both(g, h, seedRows);
 
-    size_t bestRow = seedRows.front(), bestGain = 0;
+    size_t bestRow = RowSets::first(seedRows), bestGain = 0;
     for (int cand = 0; cand < kCandidates; ++cand) {
       order.clear();
       for (size_t c = 0; c < columns; ++c)
-        if (c != cg && c != ch) order.push_back(c);
+        if (c != columnOf[g] && c != columnOf[h]) order.push_back(c);
       if (cand > 0)
         for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
       // Fix one column at a time to the value, among the rows still possible, that covers the
@@ -148,7 +207,7 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
       size_t gain = 1;
       for (size_t c : order) {
         present.assign(sizes[c], 0);
-        for (uint32_t r : candidate) present[rows[r][c]] = 1;
+        for (size_t v = 0; v < sizes[c]; ++v) present[v] = sets.meets(id(c, v), candidate);
         size_t best = sizes[c], bestNew = 0;
         for (size_t v = 0; v < sizes[c]; ++v) {
           if (!present[v]) continue;
@@ -161,11 +220,11 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
         }
         gain += bestNew;
         fixed.push_back(id(c, best));
-        std::erase_if(candidate, [&](uint32_t r) { return rows[r][c] != best; });
+        sets.keep(id(c, best), candidate);
       }
       if (gain > bestGain) {
         bestGain = gain;
-        bestRow = candidate.front();
+        bestRow = RowSets::first(candidate);
       }
     }
 
@@ -185,8 +244,8 @@ PairCover coverPairs(const std::vector<ValueCode>& rows, const std::vector<size_
 }
 
 PairwiseSet pairwiseKeys() {
-  // Built once per process: over the 755 040 valid keys it takes seconds of CPU, and the
-  // table it depends on is compiled in.
+  // Built once per process: the table it depends on is compiled in (over its 4 417 728 valid
+  // keys, enumerating them takes most of the second of CPU it costs: docs/performance.md).
   static const PairwiseSet set = [] {
     const KeySpace space = enumerateKeySpace();
     const PairCover cover = coverPairs(space.valid, space.sizes);

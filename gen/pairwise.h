@@ -5,9 +5,9 @@
 //
 // A pair (a=x, b=y) of different axes is "allowed" when some valid key contains both.
 // The valid keys are enumerated once (an odometer over axisValues() filtered by
-// invalidReason(), as allValidKeys() does) to find the allowed pairs; the set is then
-// built greedily, AETG-style, choosing values only among valid keys, so every key it
-// returns is valid. Parameterized values carry their default parameter.
+// invalidReason(), as allValidKeys() does), and held as one bit set per value; the set is
+// built greedily, AETG-style, choosing values only among valid keys (ANDs of those sets), so
+// every key it returns is valid. Parameterized values carry their default parameter.
 #pragma once
 #include <array>
 #include <cstddef>

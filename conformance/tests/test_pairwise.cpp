@@ -1,8 +1,8 @@
 // The pairwise covering set (gen/pairwise.h): every pair of axis values that some valid key
 // contains is in some generated key, checked against a brute-force enumeration of
-// allValidKeys(); every key valid; the same set on every run. The algorithm is also run on
-// a synthetic space larger than terms.def's, with constraints that forbid pairs only
-// through a third axis.
+// allValidKeys(); every key valid; the same set on every run, and the same rows in the same
+// order as the frozen scanning cover (conformance/tests/oracle/pairwise_scan.h). The algorithm
+// is also run on synthetic spaces, with constraints that forbid pairs only through a third axis.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <functional>
 #include <set>
 
+#include "conformance/tests/oracle/pairwise_scan.h"  // the cover before bit sets, brdfgen::oracle
 #include "gen/pairwise.h"
 #include "model/presets.h"
 
@@ -104,6 +105,32 @@ TEST(Pairwise, IsDeterministic) {
   const auto a = pairwiseKeys().keys, b = pairwiseKeys().keys;
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].str(), b[i].str());
+}
+
+// The table's valid keys in allValidKeys() order, as coverPairs takes them.
+std::vector<ValueCode> tableRows() {
+  std::vector<ValueCode> rows;
+  forEachValidCode([&](const ValueIndices& code) { rows.push_back(code); });
+  return rows;
+}
+
+std::vector<size_t> tableSizes() {
+  std::vector<size_t> sizes;
+  for (const auto& a : axes()) sizes.push_back(axisValues(a.axis).size());
+  return sizes;
+}
+
+TEST(Pairwise, TheTablesCoverIsTheScanningCovers) {
+  const std::vector<ValueCode> rows = tableRows();
+  const PairCover cover = coverPairs(rows, tableSizes()), scan = oracle::coverPairsByScan(rows, tableSizes());
+  EXPECT_EQ(cover.rows, scan.rows);
+  EXPECT_EQ(cover.allowedPairs, scan.allowedPairs);
+  ASSERT_EQ(pairwiseKeys().keys.size(), scan.rows.size());
+  for (size_t i = 0; i < scan.rows.size(); ++i) {
+    std::array<size_t, kAxisCount> code{};
+    for (size_t c = 0; c < kAxisCount; ++c) code[c] = rows[scan.rows[i]][c];
+    EXPECT_EQ(indicesOf(pairwiseKeys().keys[i]), code) << "key " << i << ": " << pairwiseKeys().keys[i].str();
+  }
 }
 
 TEST(Pairwise, ValueCoveringKeysHaveEveryUsableValue) {
@@ -200,6 +227,44 @@ TEST(Pairwise, ScalesToALargeConstrainedSpace) {
   RecordProperty("synthetic_rows", static_cast<int>(cover.rows.size()));
   RecordProperty("synthetic_seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 5.0);
+}
+
+// Synthetic spaces of several shapes, their rows in odometer order and shuffled (the cover reads
+// no order into them), with a column of one value and one of 64 (a set's whole word): the same
+// rows in the same order as the scanning cover.
+TEST(Pairwise, SyntheticCoversAreTheScanningCovers) {
+  struct Shape {
+    std::vector<size_t> sizes;
+    std::function<bool(const ValueCode&)> allowed;
+  };
+  const Shape shapes[] = {
+      {{2, 2, 2}, [](const ValueCode&) { return true; }},
+      {{3}, [](const ValueCode&) { return true; }},
+      {{5, 1, 4, 3}, [](const ValueCode& k) { return !(k[0] == 4 && k[3] == 2); }},
+      {{7, 6, 5, 4, 4, 3, 3, 3, 2, 2},
+       [](const ValueCode& k) {
+         if ((k[2] == 0) != (k[3] == 0)) return false;
+         if (k[0] == 6 && k[1] == 5) return false;
+         if (k[7] == 1 && k[8] != 0) return false;
+         return !(k[8] == 0 && k[0] == 3);
+       }},
+      {{64, 3, 2, 5}, [](const ValueCode& k) { return (k[0] + k[1] + k[3]) % 3 != 0 || k[2] == 1; }},
+  };
+  uint64_t state = 1;
+  for (const Shape& shape : shapes) {
+    Space s = product(shape.sizes, shape.allowed);
+    for (int shuffled = 0; shuffled < 2; ++shuffled) {
+      if (shuffled)
+        for (size_t i = s.rows.size(); i > 1; --i) {
+          state = state * 6364136223846793005ull + 1442695040888963407ull;
+          std::swap(s.rows[i - 1], s.rows[(state >> 33) % i]);
+        }
+      const PairCover cover = coverPairs(s.rows, s.sizes), scan = oracle::coverPairsByScan(s.rows, s.sizes);
+      EXPECT_EQ(cover.rows, scan.rows) << s.rows.size() << " rows" << (shuffled ? ", shuffled" : "");
+      EXPECT_EQ(cover.allowedPairs, scan.allowedPairs);
+      expectCovers(s, cover);
+    }
+  }
 }
 
 }  // namespace
