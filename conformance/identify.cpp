@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -77,6 +79,98 @@ KeyScore score(const VariantKey& key, Precision precision, const Captured& cap, 
   return s;
 }
 
+// What the search (step 3 of identify) compares of a key: its counts on the pruning subset.
+struct SubsetTally {
+  VariantKey key;
+  uint64_t admitted = 0, fail = 0;
+  // Every subset vector judged; otherwise the key was stopped, admitted is a lower bound and
+  // reach (admitted plus the vectors not judged, `rest`) an upper bound of what it admits.
+  bool complete = true;
+  uint64_t reach = 0;
+  std::vector<uint32_t> rest;
+};
+
+// Judges keys on the pruning subset, the vectors the keys before it did not admit first (where
+// keys part), a few at a time, and stops a key once the vectors it admitted plus those not yet
+// judged are at most `floor`: the search cannot take such a key (identify says where the floor
+// comes from), and the rest of its judgements would change nothing.
+class SubsetJudge {
+ public:
+  SubsetJudge(const Captured& cap, const std::vector<size_t>& subset, Precision precision, bool workflowF0)
+      : cap_(cap), subset_(subset), precision_(precision), workflowF0_(workflowF0), misses_(subset.size(), 0) {}
+
+  SubsetTally score(const VariantKey& key, std::optional<uint64_t> floor) {
+    std::vector<uint32_t> order(subset_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return misses_[a] > misses_[b]; });
+    SubsetTally t{key};
+    judge(t, order, floor);
+    return t;
+  }
+  // A stopped key judged on the rest of the subset.
+  void finish(SubsetTally& t) {
+    const std::vector<uint32_t> rest = std::move(t.rest);
+    t.complete = true;
+    t.reach = 0;
+    judge(t, rest, std::nullopt);
+  }
+  uint64_t judgements() const { return judgements_; }
+
+ private:
+  void judge(SubsetTally& t, const std::vector<uint32_t>& order, std::optional<uint64_t> floor) {
+    const JudgeSetup setup = judgeSetup(resolvedFor(t.key, precision_), ref::formatOf(precision_),
+                                        /*equivalentSpellings=*/true, workflowF0_);
+    std::vector<uint8_t> verdict;
+    size_t judged = 0;
+    while (judged < order.size()) {
+      // a key is stopped no sooner than it has missed `need` more vectors: judged that many at a
+      // time (or kFewest, split into blocks over the cores), it is stopped as soon as it can be
+      const size_t left = order.size() - judged;
+      if (floor && t.admitted + left <= *floor) {
+        t.complete = false;
+        t.reach = t.admitted + left;
+        t.rest.assign(order.begin() + static_cast<std::ptrdiff_t>(judged), order.end());
+        break;
+      }
+      const size_t need = floor ? static_cast<size_t>(t.admitted + left - *floor) : left;
+      const size_t count = std::min(left, std::max(need, kFewest));
+      verdict.assign(count, 0);
+      parallelFor((count + kBlock - 1) / kBlock, [&](size_t b) {
+        const size_t first = b * kBlock, n = std::min(kBlock, count - first);
+        std::array<vectors::BrdfInput, kBlock> in;
+        std::array<float, 3 * kBlock> out{};
+        std::array<Judgement, kBlock> j;
+        for (size_t c = 0; c < n; ++c) {
+          const size_t i = subset_[order[judged + first + c]];
+          in[c] = cap_.inputs[i];
+          std::copy_n(&cap_.outputs[i * 3], 3, &out[3 * c]);
+        }
+        judgeBatch(setup, {in.data(), n}, out.data(), 3, j.data());
+        for (size_t c = 0; c < n; ++c)
+          verdict[first + c] = admitsAnything(j[c]) ? kNoEvidence : static_cast<uint8_t>(j[c].verdict);
+      });
+      for (size_t c = 0; c < count; ++c) {
+        const uint8_t v = verdict[c];
+        if (v == kNoEvidence || v == static_cast<uint8_t>(Verdict::fail)) ++misses_[order[judged + c]];
+        if (v == kNoEvidence) continue;
+        ++(v == static_cast<uint8_t>(Verdict::fail) ? t.fail : t.admitted);
+      }
+      judged += count;
+    }
+    judgements_ += judged;
+  }
+
+  // Two blocks per core of a 2-core machine at the least: a key that fails every vector where the
+  // descent's best admits all is stopped after 32.
+  static constexpr size_t kBlock = 8, kFewest = 32;
+  const Captured& cap_;
+  const std::vector<size_t>& subset_;
+  Precision precision_;
+  bool workflowF0_;
+  std::vector<uint32_t> misses_;  // per subset vector: the keys judged on it that did not admit it
+  uint64_t judgements_ = 0;
+};
+
 // The family of a key's D: the GGX spellings are one family (ggx-urp is GGX in other units).
 std::string_view ndfFamily(const VariantKey& k) {
   const std::string& v = k[Axis::ndf].value;
@@ -107,9 +201,18 @@ std::string describeResidue(const KeyScore& s, const Captured& cap, const std::v
          return double(x.n[0]) * x.l[0] + double(x.n[1]) * x.l[1] + double(x.n[2]) * x.l[2];
        }},
   };
-  std::vector<std::array<double, 4>> failing, admitted;
+  std::vector<vectors::BrdfInput> in;
+  std::vector<float> out;
   for (size_t i : which) {
-    const Judgement j = judge(setup, cap.inputs[i], &cap.outputs[i * 3]);
+    in.push_back(cap.inputs[i]);
+    out.insert(out.end(), &cap.outputs[i * 3], &cap.outputs[i * 3 + 3]);
+  }
+  std::vector<Judgement> judged(in.size());
+  judgeBatch(setup, in, out.data(), 3, judged.data());
+  std::vector<std::array<double, 4>> failing, admitted;
+  for (size_t k = 0; k < which.size(); ++k) {
+    const size_t i = which[k];
+    const Judgement& j = judged[k];
     if (admitsAnything(j)) continue;
     std::array<double, 4> f{};
     for (size_t k = 0; k < 4; ++k) f[k] = features[k].of(cap.inputs[i]);
@@ -213,21 +316,22 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
   const size_t step = std::max<size_t>(1, all.size() / req.subset);
   for (size_t i = 0; i < all.size(); i += step) subset.push_back(i);
+  SubsetJudge subsetJudge(cap, subset, req.precision, r.workflowInputs);
   std::set<std::string> examined;
-  std::vector<KeyScore> all_scored;  // every key examined, with its subset score
-  auto scored = [&](const VariantKey& k) {
+  std::vector<SubsetTally> all_scored;  // every key examined, with its subset score
+  auto scored = [&](const VariantKey& k, std::optional<uint64_t> floor) {
     examined.insert(k.str());
-    KeyScore s = score(k, req.precision, cap, subset, r.workflowInputs);
-    all_scored.push_back(s);
-    return s;
+    all_scored.push_back(subsetJudge.score(k, req.stopEarly ? floor : std::nullopt));
+    return all_scored.back();
   };
   // 3. Coordinate descent from the presets nearest the outputs: every preset is scored on the
   //    subset, and the descent starts from the kStarts best (and every preset tied with the last
   //    of them). With 15 presets a descent from each examined 900-1200 keys (25-40 s); the
-  //    presets far from the outputs end where the near ones do, or lower.
-  std::vector<KeyScore> starts;
-  for (const auto& p : presets()) starts.push_back(scored(presetKey(p.name)));
-  std::stable_sort(starts.begin(), starts.end(), [](const KeyScore& a, const KeyScore& b) {
+  //    presets far from the outputs end where the near ones do, or lower. A key that cannot
+  //    admit more than the descent's best is stopped (SubsetJudge): it cannot become the best.
+  std::vector<SubsetTally> starts;
+  for (const auto& p : presets()) starts.push_back(scored(presetKey(p.name), std::nullopt));
+  std::stable_sort(starts.begin(), starts.end(), [](const SubsetTally& a, const SubsetTally& b) {
     return a.admitted != b.admitted ? a.admitted > b.admitted : a.fail < b.fail;
   });
   constexpr size_t kStarts = 3;
@@ -236,9 +340,9 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
          starts[keep].fail == starts[keep - 1].fail)
     ++keep;
   starts.resize(keep);
-  std::vector<KeyScore> ends;
-  for (KeyScore& start : starts) {
-    KeyScore best = std::move(start);
+  std::vector<SubsetTally> ends;
+  for (SubsetTally& start : starts) {
+    SubsetTally best = std::move(start);
     for (int round = 0; round < 4; ++round) {
       bool improved = false;
       for (const auto& a : axes())
@@ -246,7 +350,7 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
           if (v == best.key[a.axis].value) continue;
           const auto k = withAxisValue(best.key, a.axis, v);
           if (!k || examined.count(k->str())) continue;
-          KeyScore s = scored(*k);
+          SubsetTally s = scored(*k, best.admitted);
           if (s.admitted > best.admitted) {
             best = std::move(s);
             improved = true;
@@ -258,15 +362,33 @@ IdentifyResult identify(const IdentifyRequest& req, backends::Backend& backend) 
   }
   // 4. The end points and the best keys on the subset (a key the subset ranks a little
   //    lower may fail fewer vectors in all), judged on every vector; fewest failures first,
-  //    then the fewest axes away from a preset (the simpler explanation).
-  std::stable_sort(all_scored.begin(), all_scored.end(),
-                   [](const KeyScore& a, const KeyScore& b) { return a.admitted > b.admitted; });
+  //    then the fewest axes away from a preset (the simpler explanation). The best keys are
+  //    taken from the front of every examined key sorted by admitted (ties: examined first), a
+  //    stopped key placed by its reach: where the entries taken and passed are all complete, a
+  //    stopped key's own count would place it behind them too, so they are the same; otherwise
+  //    the stopped keys among them are judged on the rest of the subset, and the keys taken again.
+  constexpr size_t kMoreFinalists = 12;
   std::vector<VariantKey> finalists;
-  std::set<std::string> seen;
-  for (const auto& e : ends)
-    if (seen.insert(e.key.str()).second) finalists.push_back(e.key);
-  for (size_t i = 0; i < all_scored.size() && finalists.size() < ends.size() + 12; ++i)
-    if (seen.insert(all_scored[i].key.str()).second) finalists.push_back(all_scored[i].key);
+  for (bool settled = false; !settled;) {
+    std::vector<size_t> sorted(all_scored.size());
+    std::iota(sorted.begin(), sorted.end(), size_t(0));
+    auto placed = [&](size_t i) { return all_scored[i].complete ? all_scored[i].admitted : all_scored[i].reach; };
+    std::stable_sort(sorted.begin(), sorted.end(), [&](size_t a, size_t b) { return placed(a) > placed(b); });
+    finalists.clear();
+    std::set<std::string> seen;
+    for (const auto& e : ends)
+      if (seen.insert(e.key.str()).second) finalists.push_back(e.key);
+    settled = true;
+    for (size_t i = 0; i < sorted.size() && finalists.size() < ends.size() + kMoreFinalists; ++i) {
+      SubsetTally& t = all_scored[sorted[i]];
+      if (!t.complete) {
+        subsetJudge.finish(t);
+        settled = false;
+      }
+      if (seen.insert(t.key.str()).second) finalists.push_back(t.key);
+    }
+  }
+  r.subsetJudgements = subsetJudge.judgements();
   auto axesFromPresets = [](const VariantKey& k) {
     size_t fewest = kAxisCount;
     for (const auto& p : presets()) {

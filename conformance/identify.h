@@ -26,6 +26,10 @@ struct IdentifyRequest {
   // the base colour and metalness, mix(0.04, albedo, metalness)), or automatic: the include runs a
   // second time with another f0 in every vector, and workflow is taken when no output changes.
   F0Inputs inputs = F0Inputs::automatic;
+  // Stop judging a key on the subset once it can change nothing the search decides (identify.cpp,
+  // step 3). false judges every examined key on the whole subset: the same result, slower (the
+  // tests and brdfgen_bench compare the two).
+  bool stopEarly = true;
 };
 
 struct KeyScore {
@@ -53,6 +57,7 @@ struct IdentifyResult {
   std::string inputsNote;                      // one line when identify chose the workflow by itself
   std::string residue;                         // NO MATCH: where the best key's failures lie, if simple
   size_t keysExamined = 0;
+  uint64_t subsetJudgements = 0;  // vectors the search judged, over every key it examined
   uint64_t vectors = 0;
   double deviceSeconds = 0, searchSeconds = 0;
   backends::DeviceInfo device;
