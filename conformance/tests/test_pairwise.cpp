@@ -230,7 +230,7 @@ TEST(Pairwise, ScalesToALargeConstrainedSpace) {
 }
 
 // Synthetic spaces of several shapes, their rows in odometer order and shuffled (the cover reads
-// no order into them), with a column of one value and one of 64 (a set's whole word): the same
+// no order into them), with a column of one value and one of 64 values: the same
 // rows in the same order as the scanning cover.
 TEST(Pairwise, SyntheticCoversAreTheScanningCovers) {
   struct Shape {
