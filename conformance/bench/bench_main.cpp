@@ -31,16 +31,16 @@
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/backends/wgsl/node_worker.h"
 #include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
+#include "conformance/check/identify.h"
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/judge/judge_lanes.h"
 #include "conformance/judge/test_hooks.h"
 #include "conformance/judge/verdict.h"
 #include "conformance/kernel/kernel.h"
 #include "conformance/parallel.h"  // threadCpuSeconds: what the judge costs, whatever else the machine runs
+#include "conformance/tests/oracle/pairwise_scan.h"  // the pairwise cover before bit sets
 #include "conformance/vectors/batch.h"
 #include "conformance/vectors/random_batch.h"
-#include "conformance/check/identify.h"
-#include "conformance/tests/oracle/pairwise_scan.h"  // the pairwise cover before bit sets
 #include "conformance/vectors/vectors.h"
 #include "gen/compiler.h"
 #include "gen/emitter.h"
