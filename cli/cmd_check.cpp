@@ -157,7 +157,7 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
     o.backend = run.backend;
     const std::vector<Stage> stages = stagesOf(o);
     const bool glslEsOnly = std::all_of(run.selections.begin(), run.selections.end(),
-                                        [](const Selected& s) { return s.lang == Language::glsl_es; });
+                                        [](const VariantUnderTest& s) { return s.lang == Language::glsl_es; });
     if (o.backend != "vulkan" && stages.back() == Stage::fragment && !(o.backend == "opengl" && glslEsOnly))
       throw UserError("--stage " + o.stage +
                       " runs on the vulkan backend (GLSL ES's also on opengl); use --backend vulkan or --stage "
