@@ -49,6 +49,22 @@
 #include "model/terms.h"
 
 namespace brdfgen::bench {
+
+// The Vulkan device openVulkan("") picks (lavapipe where installed), or null with the reason.
+backends::Backend* device(std::string* why) {
+  static std::string error;
+  static std::unique_ptr<backends::Backend> backend = [] {
+    try {
+      return backends::openVulkan("");
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::unique_ptr<backends::Backend>();
+    }
+  }();
+  *why = error;
+  return backend.get();
+}
+
 namespace {
 
 using conformance::threadCpuSeconds;
@@ -68,21 +84,6 @@ const std::vector<vectors::BrdfInput>& randomVectors() {
     return out;
   }();
   return v;
-}
-
-// The Vulkan device openVulkan("") picks (lavapipe where installed), or null with the reason.
-backends::Backend* device(std::string* why) {
-  static std::string error;
-  static std::unique_ptr<backends::Backend> backend = [] {
-    try {
-      return backends::openVulkan("");
-    } catch (const std::exception& e) {
-      error = e.what();
-      return std::unique_ptr<backends::Backend>();
-    }
-  }();
-  *why = error;
-  return backend.get();
 }
 
 CompileRequest checkRequest(const std::string& include) {

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 #include <time.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +21,7 @@ namespace brdfgen::bench {
 namespace {
 
 using conformance::threadCpuSeconds;
+using Clock = std::chrono::steady_clock;
 
 // ---- pairwise and identify ---------------------------------------------------------------------
 
