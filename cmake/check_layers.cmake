@@ -6,7 +6,7 @@
 #   cli/          the command line                                      (anything)
 # conformance/ is itself in stages, ranked the same way (a stage includes its own and those below):
 #   backends < vectors < judge < kernel < check < properties < report < compare < render, recommend
-#   < bench; the headers at conformance/'s root are shared by every stage and include none.
+#   < bench, tests; the headers at conformance/'s root are shared by every stage and include none.
 # conformance/tests/ (the GoogleTest suites) tests every layer, the command line's own parsers
 # included, so it sits beside cli/ on top and is not checked.
 # Run as: cmake -DROOT=<source tree> -P check_layers.cmake. Exits non-zero naming every upward
@@ -28,6 +28,7 @@ set(stage_compare 8)
 set(stage_render 9)
 set(stage_recommend 9)
 set(stage_bench 10)
+set(stage_tests 10)  # on top, beside bench/ (which compares with tests/oracle/'s frozen copies)
 # The stage of a path under conformance/ ("conformance/judge/verdict.h" -> judge).
 function(stage_of path out)
   if(path MATCHES "^conformance/([a-z_]+)/")
