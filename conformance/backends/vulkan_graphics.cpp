@@ -313,8 +313,8 @@ class FragmentCheckProgram final : public Program {
     if (count == 0) return out_;
     const uint32_t width = std::min(count, kFragmentCheckWidth);
     const uint32_t height = (count + width - 1) / width;
-    const uint32_t push[4] = {count, width, 0, 0};
-    const auto pixels = g_->draw(width, height, std::as_bytes(std::span(push)))[0];
+    const FragmentPushConstants push{.count = count, .width = width};
+    const auto pixels = g_->draw(width, height, std::as_bytes(std::span(&push, 1)))[0];
     const size_t per = count ? outputFloats / count : 0;  // 3 for the check kernel
     for (size_t i = 0; i < count; ++i)
       for (size_t c = 0; c < per && c < 4; ++c) out_[i * per + c] = pixels[i * 4 + c];

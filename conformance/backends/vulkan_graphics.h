@@ -51,11 +51,10 @@ std::unique_ptr<GraphicsProgram> loadGraphics(Backend& backend, const GraphicsSo
 uint32_t maxGraphicsExtent(Backend& backend);
 
 // The check kernel's Program over a fragment shader: invocation i is the pixel
-// (i % width, i / width) of a width-wide target; the shader's push block is
-// { uint count; uint width; } and it writes vec4(brdf_direct(...), 1) to location 0.
+// (i % width, i / width) of a kFragmentCheckWidth-wide target; the shader's push block is
+// kernel_abi.h's FragmentPushConstants and it writes vec4(brdf_direct(...), 1) to location 0.
 // run() returns the first three channels of each pixel; it cannot time (returns -1, and
 // time() throws UserError).
-constexpr uint32_t kFragmentCheckWidth = 256;
 std::unique_ptr<Program> fragmentCheckProgram(Backend& backend, const GraphicsSource& source);
 
 }  // namespace brdfgen::backends

@@ -117,6 +117,19 @@ std::string computeResources(Language lang, Api api, uint32_t localSize) {
   return "";
 }
 
+std::string fragmentPushBlock(Language lang) {
+  std::string fields;
+  for (std::string_view f : backends::kFragmentPushFields)
+    fields += lang == Language::glsl_es ? fmt::format("uniform uint brdf_push_{};\n", f) : fmt::format(" uint {};", f);
+  switch (lang) {
+    case Language::glsl: return "layout(push_constant) uniform BrdfPush {" + fields + " } brdf_push;\n";
+    case Language::glsl_es: return fields;  // 300 es uniforms have no locations: found by name
+    case Language::hlsl: return "struct BrdfPush {" + fields + " };\n[[vk::push_constant]] BrdfPush brdf_push;\n";
+    case Language::wgsl: break;
+  }
+  throw UserError("the fragment path takes GLSL, HLSL and GLSL ES; wgsl runs as a compute kernel");
+}
+
 std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& inc) {
   const unsigned record = vectors::kInputFloats, out = vectors::kOutputFloats;
   static_assert(vectors::kOutputFloats == 3, "the kernels store x, y, z");
@@ -201,8 +214,7 @@ std::string fragmentCheckSource(Language lang, Precision prec, const std::string
 #include "{inc}"
 
 layout(std430, set = 0, binding = 0) readonly buffer BrdfInputs {{ float brdf_in[]; }};
-layout(push_constant) uniform BrdfPush {{ uint count; uint width; }} brdf_push;
-layout(location = 0) out vec4 brdf_colour;
+{push}layout(location = 0) out vec4 brdf_colour;
 
 {load3}
 void main()
@@ -215,7 +227,7 @@ void main()
 }}
 )",
                        fmt::arg("inc", inc), fmt::arg("load3", load3(lang, prec)), fmt::arg("record", record),
-                       fmt::arg("call", call));
+                       fmt::arg("call", call), fmt::arg("push", fragmentPushBlock(lang)));
   if (lang == Language::glsl_es)
     // GLSL ES 3.00 has no storage buffers in the fragment stage: the records arrive as the texels of
     // an R32F texture, brdf_in_width wide (float k of the input is texel (k % width, k / width)),
@@ -231,16 +243,14 @@ precision highp sampler2D;
 
 uniform sampler2D brdf_in_texels;
 uniform uint brdf_in_width;
-uniform uint brdf_count;
-uniform uint brdf_width;
-layout(location = 0) out vec4 brdf_colour;
+{push}layout(location = 0) out vec4 brdf_colour;
 
 float brdf_in[{record}];
 {load3}
 void main()
 {{
-    uint i = uint(gl_FragCoord.y) * brdf_width + uint(gl_FragCoord.x);
-    if (i >= brdf_count) {{ brdf_colour = vec4(0.0); return; }}
+    uint i = uint(gl_FragCoord.y) * brdf_push_width + uint(gl_FragCoord.x);
+    if (i >= brdf_push_count) {{ brdf_colour = vec4(0.0); return; }}
     for (uint k = 0u; k < {record}u; ++k)
     {{
         uint at = i * {record}u + k;
@@ -252,14 +262,12 @@ void main()
 }}
 )",
                        fmt::arg("inc", inc), fmt::arg("load3", load3(lang, prec)), fmt::arg("record", record),
-                       fmt::arg("call", call));
+                       fmt::arg("call", call), fmt::arg("push", fragmentPushBlock(lang)));
   if (lang == Language::wgsl)
     throw UserError("the fragment path takes GLSL, HLSL and GLSL ES; wgsl runs as a compute kernel");
   return fmt::format(R"(#include "{inc}"
 
-struct BrdfPush {{ uint count; uint width; }};
-[[vk::push_constant]] BrdfPush brdf_push;
-[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
+{push}[[vk::binding(0, 0)]] StructuredBuffer<float> brdf_in;
 
 {load3}
 float4 main(float4 brdf_position : SV_Position) : SV_Target0
@@ -272,7 +280,7 @@ float4 main(float4 brdf_position : SV_Position) : SV_Target0
 }}
 )",
                      fmt::arg("inc", inc), fmt::arg("load3", load3(lang, prec)), fmt::arg("record", record),
-                     fmt::arg("call", call));
+                     fmt::arg("call", call), fmt::arg("push", fragmentPushBlock(lang)));
 }
 
 std::string entryPointSignature(Language lang, Precision prec) {

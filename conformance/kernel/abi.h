@@ -38,9 +38,13 @@ std::string computeResources(Language lang, Api api, uint32_t localSize = kLocal
 // A compute shader evaluating brdf_direct once per input record (vectors::BrdfInput).
 std::string checkKernelSource(Language lang, Precision prec, Api api, const std::string& includeName);
 
+// The fragment check kernel's push block, with the fields of backends::kFragmentPushFields:
+// Vulkan's push constants (brdf_push.count), GL ES's uniforms (brdf_push_count), found by name.
+std::string fragmentPushBlock(Language lang);
+
 // The same evaluation in a fragment shader (Vulkan): vector i is the pixel
 // (i % width, i / width), read from set 0 binding 0 and written as vec4(result, 1) to
-// location 0 (push block { uint count; uint width; }; see backends/vulkan_graphics.h).
+// location 0 (fragmentPushBlock; see backends/vulkan_graphics.h).
 // GLSL ES: a "#version 300 es" fragment shader for the GL ES context, the records read from an
 // R32F texture (backends/opengl/fragment_program.h).
 std::string fragmentCheckSource(Language lang, Precision prec, const std::string& includeName);

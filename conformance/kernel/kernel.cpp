@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "conformance/backends/kernel_abi.h"
 #include "conformance/kernel/compile_user.h"
 #include "conformance/kernel/gl_paste.h"
 #include "conformance/kernel/include_abi.h"
@@ -94,7 +95,7 @@ backends::GraphicsSource buildFragmentCheckKernel(const std::string& includeText
   g.vertexSpirv = fullScreenVertexSpirv();
   g.fragmentSpirv = compile(req).words;
   g.colourTargets = 1;
-  g.pushBytes = 16;
+  g.pushBytes = sizeof(backends::FragmentPushConstants);
   g.usesFloat16 = prec == Precision::fp16;
   g.label = req.label;
   return g;

@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
+#include <string_view>
 
+#include "conformance/backends/kernel_abi.h"
 #include "conformance/backends/opengl/device_wait.h"
 #include "conformance/backends/opengl/program.h"
 #include "model/error.h"
@@ -22,9 +25,8 @@ void main()
 }
 )";
 
-// The colour target's width, Vulkan's kFragmentCheckWidth (vulkan_graphics.h), so both
-// fragment paths put a vector on the same pixel.
-constexpr GLsizei kWidth = 256;
+// The colour target's width: kernel_abi.h's, so both fragment paths put a vector on the same pixel.
+constexpr GLsizei kWidth = static_cast<GLsizei>(kFragmentCheckWidth);
 // The input texture's width in texels (floats); 2048 is every ES 3 context's least
 // GL_MAX_TEXTURE_SIZE.
 constexpr GLsizei kInputWidth = 2048;
@@ -34,8 +36,10 @@ class FragmentCheckProgram final : public Program {
   FragmentCheckProgram(std::shared_ptr<Context> ctx, GLuint program, std::string label)
       : ctx_(std::move(ctx)), program_(program), label_(std::move(label)) {
     const Gl& gl = ctx_->gl;
-    for (const char* name : {"brdf_in_texels", "brdf_in_width", "brdf_count", "brdf_width"})
+    for (const char* name : {"brdf_in_texels", "brdf_in_width"})
       locations_.push_back(gl.GetUniformLocation(program_, name));
+    for (std::string_view field : kFragmentPushFields)  // brdf_push_count, brdf_push_width
+      locations_.push_back(gl.GetUniformLocation(program_, ("brdf_push_" + std::string(field)).c_str()));
     gl.GenVertexArrays(1, &vertexArray_);
     gl.GenFramebuffers(1, &framebuffer_);
     gl.GenTextures(1, &input_);
