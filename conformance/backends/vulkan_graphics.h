@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "conformance/backends/backend.h"
+#include "conformance/backends/kernel_abi.h"
 
 namespace brdfgen::backends {
 
