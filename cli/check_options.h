@@ -31,7 +31,8 @@ struct CheckOptions {
   // the contract's domain, stability, include mode (docs/tolerance.md)
   bool strictDomain = false, requireStable = false, lenient = false, ownSpelling = false;
   std::string inputs = "given";
-  bool timing = false;  // --timing: where each check's time went
+  bool timing = false;     // --timing: where each check's time went
+  bool fullJudge = false;  // --full-judge: every vector's interval (no filter), the resolution over all
 };
 
 // The default random vectors of one check in a sweep: the stiff categories carry the

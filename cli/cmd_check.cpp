@@ -65,6 +65,7 @@ conformance::CheckRequest requestFor(const CheckOptions& o, const VariantUnderTe
   req.selection = selectionOf(o);
   req.keepFailures = o.failures;
   req.strictDomain = o.strictDomain;
+  req.fullJudge = o.fullJudge;
   req.requireStable = o.requireStable;
   req.workflowInputs = o.inputs == "workflow";
   req.equivalentSpellings = !include.empty() && !o.ownSpelling;
@@ -209,12 +210,21 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
         const std::string how = lanes == 8   ? "8 lanes (AVX-512)"
                                 : lanes == 4 ? "4 lanes (AVX2)"
                                              : "one vector at a time";
+        // the filter's share: vectors decided without their interval
+        const uint64_t certified = result.total.certified + result.stressTotal.certified;
+        const uint64_t all = result.total.vectors + result.stressTotal.vectors;
+        const std::string filter =
+            o.fullJudge  ? "filter off (--full-judge)"
+            : lanes == 0 ? "filter off (no lanes)"
+                         : fmt::format("filter {:.1f} % ({} of {} vectors decided without their interval)",
+                                       all ? 100.0 * static_cast<double>(certified) / static_cast<double>(all) : 0.0,
+                                       certified, all);
         fmt::print(
             "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
-            "report {:.3f} s; wall {:.3f} s\n",
+            "report {:.3f} s; wall {:.3f} s; {}\n",
             result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
             result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, how, report,
-            result.wallSeconds + report);
+            result.wallSeconds + report, filter);
       }
       fmt::print("\n");
       allPassed = allPassed && result.passed();
@@ -415,6 +425,10 @@ void addCheck(CLI::App& app, Runner& run) {
   addTimeout(*cmd);
   cmd->add_flag("--timing", o->timing,
                 "print where each check's time went: vector generation, device, judge (wall and CPU), report");
+  cmd->add_flag("--full-judge", o->fullJudge,
+                "compute every vector's interval: no filter, and the resolution over every vector (default: the "
+                "filter decides most vectors without their interval, and the resolution is over the first "
+                "131072 vectors of each category and every 16th after them); the verdicts are the same");
   cmd->add_flag("--strict-domain", o->strictDomain,
                 "judge stress vectors (outside the contract: non-unit n, v, l; albedo, f0, roughness, metalness "
                 "outside [0, 1]) for conformance too, not for robustness only");

@@ -12,6 +12,8 @@
 //   vectors/...        a category's vectors one at a time (Category::make) and in batches
 //                      (vectors::fill), side by side, ns per vector (median of 5 repetitions)
 //   pairwise/..., identify/...  the searches (search_bench.cpp)
+//   check/...          `check` end to end: process CPU per extra vector against plain float on
+//                      one thread, and wall against device time (check_bench.cpp)
 // Every per-variant benchmark runs once per preset (presets() at run time).
 #include <benchmark/benchmark.h>
 
@@ -487,6 +489,7 @@ int main(int argc, char** argv) {
         ->Repetitions(5)
         ->ReportAggregatesOnly(true);
   registerSearchBenchmarks();
+  registerCheckBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

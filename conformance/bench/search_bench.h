@@ -12,5 +12,7 @@ namespace brdfgen::bench {
 backends::Backend* device(std::string* why);
 
 void registerSearchBenchmarks();
+// check/cpu-per-vector-vs-native/... (check_bench.cpp)
+void registerCheckBenchmarks();
 
 }  // namespace brdfgen::bench

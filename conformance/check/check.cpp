@@ -1,6 +1,7 @@
 #include "conformance/check/check.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -28,7 +29,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void add(CategoryTally& t, const Judgement& j) {
+void add(CategoryTally& t, const Judgement& j, bool inResolutionSample = true) {
   ++t.vectors;
   if (j.verdict == Verdict::pass) ++t.pass;
   if (j.verdict == Verdict::warn) ++t.warn;
@@ -42,11 +43,19 @@ void add(CategoryTally& t, const Judgement& j) {
     t.sumRelError += j.relError;
   }
   if (std::isfinite(j.ulpError)) t.maxUlpError = std::max(t.maxUlpError, j.ulpError);
-  if (!std::isnan(j.margin)) {
+  if (j.certified) {
+    // its interval is finite and its device value too, so the full judge would count its margin;
+    // judgeAll asked the filter for a margin no larger than this tally's maximum, which it keeps
+    ++t.certified;
+    ++t.marginVectors;
+  } else if (!std::isnan(j.margin)) {
     t.maxMargin = std::max(t.maxMargin, j.margin);
     ++t.marginVectors;
   }
-  t.resolution.add(j.resolution);
+  if (inResolutionSample)
+    t.resolution.add(j.resolution);
+  else
+    ++t.outsideResolutionSample;
 }
 
 template <class K, class V>
@@ -73,6 +82,8 @@ void merge(CategoryTally& into, const CategoryTally& t) {
   into.maxMargin = std::max(into.maxMargin, t.maxMargin);
   into.marginVectors += t.marginVectors;
   into.resolution.merge(t.resolution);
+  into.certified += t.certified;
+  into.outsideResolutionSample += t.outsideResolutionSample;
 }
 
 // Robustness of a stress vector (outside the contract): the device must be finite where
@@ -96,19 +107,44 @@ bool unstable(const Judgement& j) {
 
 }  // namespace
 
+namespace {
+// 2^(q/4) for q = 0..4, rounded to nearest: the quarter-octave edges within a binade.
+constexpr double kQuarterEdges[5] = {1.0, 1.189207115002721, 1.4142135623730951, 1.681792830507429, 2.0};
+}  // namespace
+
+int ResolutionHistogram::binOf(double x) {
+  if (!(x < ref::kInf)) return kBins - 1;
+  constexpr double kFloor = [] {  // 2^kMinExp
+    double r = 1;
+    for (int i = 0; i < -kMinExp; ++i) r /= 2;
+    return r;
+  }();
+  if (x <= kFloor) return 0;
+  // The bin is 1 + floor((log2(x) - kMinExp) * kBinsPerOctave) as the library's log2 rounds it.
+  // x = m 2^e with m in [1, 2): the bin is that of e and of the quarter of [1, 2) m lies in,
+  // which the exact edges decide, except where m lies within 2^-40 of an edge: there the
+  // rounded log2 (and the rounded sum) may fall on the edge's other side, and the library
+  // decides, as it always did. (A relative 2^-40 is far beyond log2's error of an ULP or two
+  // and the sum's half ULP, 2^-52 of values below 2^7.)
+  // (x is normal here: above 2^kMinExp and finite; its exponent and significand from its bits)
+  const uint64_t bits = std::bit_cast<uint64_t>(x);
+  const int e = static_cast<int>(bits >> 52) - 1023;
+  const double m = std::bit_cast<double>((bits & ((uint64_t{1} << 52) - 1)) | (uint64_t{1023} << 52));
+  int q = 0;
+  while (q < 3 && m >= kQuarterEdges[q + 1]) ++q;
+  const double nearest = std::min(m - kQuarterEdges[q], kQuarterEdges[q + 1] - m);
+  int b;
+  if (nearest <= 0x1p-40 * m)
+    b = 1 + static_cast<int>(std::floor((std::log2(x) - kMinExp) * kBinsPerOctave));
+  else
+    b = 1 + (e - kMinExp) * kBinsPerOctave + q;
+  return std::clamp(b, 1, kBins - 2);
+}
+
 void ResolutionHistogram::add(double x) {
   // unbounded intervals are counted in their own column; the resolution is over the rest
   if (std::isnan(x) || std::isinf(x)) return;
-  int b;
-  if (!(x < ref::kInf)) {
-    b = kBins - 1;
-  } else if (x <= std::ldexp(1.0, kMinExp)) {
-    b = 0;
-  } else {
-    b = 1 + static_cast<int>(std::floor((std::log2(x) - kMinExp) * kBinsPerOctave));
-    b = std::clamp(b, 1, kBins - 2);
-  }
-  ++bins[b];
+  ++bins[binOf(x)];
   ++count;
 }
 
@@ -143,6 +179,8 @@ struct PathRun::State {
   std::vector<uint64_t> indexInCategory;
   std::vector<Judgement> judgements;
   std::vector<uint8_t> inContract;
+  std::vector<uint8_t> resolutionSample;           // per vector of the chunk: inResolutionSample
+  std::vector<double> marginCap;                   // per vector of the chunk: judgeBatchFiltered's
   std::vector<uint32_t> sampledFail, sampledPass;  // samples kept per category
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 };
@@ -234,14 +272,34 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   // The reference is the expensive part (two interval evaluations per miss): share it.
   s.judgements.resize(n);
   s.inContract.resize(n);
+  // The filter (judgeBatchFiltered) decides a vector only outside the resolution sample, and only
+  // with a margin no larger than its tally's maximum so far: the maximum only grows, so the
+  // tally's maximum margin is the full judge's. (Its first kResolutionPrefix vectors, judged in
+  // full, set that maximum.)
+  const bool filter = !s.req.fullJudge;
+  s.resolutionSample.resize(n);
+  {
+    std::vector<uint64_t> next(s.indexInCategory);
+    for (size_t i = 0; i < n; ++i) s.resolutionSample[i] = !filter || inResolutionSample(next[category[i]]++);
+  }
+  if (filter) s.marginCap.resize(n);
   const auto judgeStart = std::chrono::steady_clock::now();
   // in blocks, so that judgeBatch can take four vectors at a time
-  constexpr size_t kBlock = 64;
+  constexpr size_t kBlock = 256;
   s.result.judgeCpuSeconds += parallelForCpu((n + kBlock - 1) / kBlock, [&](size_t b) {
     const size_t first = b * kBlock, count = std::min(kBlock, n - first);
-    judgeBatch(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats], vectors::kOutputFloats,
-               &s.judgements[first]);
     for (size_t i = first; i < first + count; ++i) s.inContract[i] = inContract(inputs[i], s.format);
+    if (!filter) {
+      judgeBatch(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats],
+                 vectors::kOutputFloats, &s.judgements[first]);
+      return;
+    }
+    for (size_t i = first; i < first + count; ++i) {
+      const CategoryTally& t = s.tallies[2 * category[i] + !s.inContract[i]];
+      s.marginCap[i] = s.resolutionSample[i] || t.marginVectors == 0 ? -1.0 : t.maxMargin;
+    }
+    judgeBatchFiltered(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats],
+                       vectors::kOutputFloats, &s.marginCap[first], &s.judgements[first]);
   });
   s.result.judgeSeconds += secondsSince(judgeStart);
   for (size_t i = 0; i < n; ++i) {
@@ -256,7 +314,7 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
       ++s.tallies[2 * c + stress].warnAsFail;
     }
     CategoryTally& t = s.tallies[2 * c + stress];
-    add(t, j);
+    add(t, j, s.resolutionSample[i]);
     if (j.spelling >= 0 && j.verdict != Verdict::fail) ++t.spellings[s.setup.alternatives[j.spelling].label];
     if (stress) {
       t.findings += robustnessFinding(j, s.claimsNonNegative);

@@ -36,6 +36,9 @@ struct CheckRequest : VariantUnderTest {
   bool strictDomain = false;    // judge stress vectors (outside the contract) for conformance too
   bool requireStable = false;   // in-contract device non-finite where the model is finite fails
   bool workflowInputs = false;  // f0 = mix(0.04, albedo, metalness) in every vector, and in the model
+  // Judge every vector with its full interval: no filter (judgeBatchFiltered), and the resolution
+  // over every vector rather than over the resolution sample (kResolutionPrefix, kResolutionStride).
+  bool fullJudge = false;
   // Include mode, stability: the preset's own include's unstable in-contract vectors per
   // category on these vectors (holdToOwnInclude). More on the user's include, beyond
   // kStabilityAllowance, fails the check (a finding only with lenientStability).
@@ -58,9 +61,21 @@ struct ResolutionHistogram {
   std::array<uint64_t, kBins> bins{};  // [0]: below 2^kMinExp (or 0); [kBins-1]: unbounded
   uint64_t count = 0;
   void add(double relHalfWidth);
+  static int binOf(double relHalfWidth);  // the bin add() counts a finite value in
   void merge(const ResolutionHistogram& o);
   double quantile(double q) const;  // the upper edge of the bin; NaN when empty
 };
+
+// The filtered judge decides most vectors without their interval, so it cannot report their
+// resolution (the interval's relative half-width). The resolution is then taken over a fixed
+// sample, the same whatever the device returns: the first kResolutionPrefix vectors of each
+// category and every kResolutionStride-th after them, which the filter leaves to the full judge.
+// So a category of at most kResolutionPrefix vectors (check's default random count among them)
+// reports exactly what the full judge reports; --full-judge takes every vector.
+constexpr uint64_t kResolutionPrefix = uint64_t{1} << 17, kResolutionStride = 16;
+inline bool inResolutionSample(uint64_t indexInCategory) {
+  return indexInCategory < kResolutionPrefix || indexInCategory % kResolutionStride == 0;
+}
 
 struct CategoryTally {
   std::string category;
@@ -79,6 +94,8 @@ struct CategoryTally {
   double maxMargin = 0;                           // over vectors with a finite interval (<= 1: all inside)
   uint64_t marginVectors = 0;
   ResolutionHistogram resolution;
+  uint64_t certified = 0;                // vectors the filter decided (no interval computed)
+  uint64_t outsideResolutionSample = 0;  // vectors the resolution is not taken over (inResolutionSample)
 };
 
 struct Failure {

@@ -14,17 +14,23 @@
 namespace brdfgen::conformance::judge_lanes {
 
 // The two units' entry points (declared as they define them).
-#define BRDFGEN_DECLARE_WIDTH(ns)                                                                                \
-  namespace ns {                                                                                                 \
-  template <ref::Format F>                                                                                       \
-  void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,          \
-                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,           \
-                 std::array<double, 3>* model, const float* device, size_t stride, Summary* summary);            \
-  template <ref::Format F>                                                                                       \
-  void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out); \
-  template <ref::Format F>                                                                                       \
-  void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,           \
-                        const float* device, Summary* out);                                                      \
+#define BRDFGEN_DECLARE_WIDTH(ns)                                                                                  \
+  namespace ns {                                                                                                   \
+  template <ref::Format F>                                                                                         \
+  void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool terms,            \
+                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,             \
+                 std::array<double, 3>* model, const float* device, size_t stride, Summary* summary);              \
+  template <ref::Format F>                                                                                         \
+  void operationForTest(TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b, ref::Interval<F>* out);   \
+  template <ref::Format F>                                                                                         \
+  void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,             \
+                        const float* device, Summary* out);                                                        \
+  template <ref::Format F>                                                                                         \
+  void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,         \
+               const float* device, size_t stride, Certificate* out);                                              \
+  template <ref::Format F>                                                                                         \
+  void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0, \
+                       double innerScale, BracketForTest* out);                                                    \
   }
 BRDFGEN_DECLARE_WIDTH(w4)
 BRDFGEN_DECLARE_WIDTH(w8)
@@ -70,6 +76,32 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
   else
     w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model, device, stride, summary);
 }
+
+template <ref::Format F>
+void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+             const float* device, size_t stride, Certificate* out) {
+  if (lanes() == 8)
+    w8::certify<F>(plan, key, in, workflowF0, device, stride, out);
+  else
+    w4::certify<F>(plan, key, in, workflowF0, device, stride, out);
+}
+template void certify<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                         const float*, size_t, Certificate*);
+template void certify<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                         const float*, size_t, Certificate*);
+
+template <ref::Format F>
+void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+                     double innerScale, BracketForTest* out) {
+  if (lanes() == 8)
+    w8::bracketsForTest<F>(plan, key, in, workflowF0, innerScale, out);
+  else
+    w4::bracketsForTest<F>(plan, key, in, workflowF0, innerScale, out);
+}
+template void bracketsForTest<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                                 double, BracketForTest*);
+template void bracketsForTest<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                                 double, BracketForTest*);
 
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,

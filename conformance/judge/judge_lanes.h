@@ -53,4 +53,19 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
                std::array<double, 3>* model = nullptr, const float* device = nullptr, size_t stride = 3,
                Summary* summary = nullptr);
 
+// The filter (model/lanes/bracket.h) for in[0..lanes()-1] and their device values
+// (device[k * stride + c]): whether the brackets certify, without computing the intervals, that
+// every channel's device value lies inside the key's own interval; a bound on the margin the
+// full judge would report there; the error figures and the double model's value, bit for bit
+// those of intervals()' Summary and model. Requires available() and looseness 0.
+struct Certificate {
+  bool inside;
+  double marginBound;
+  double relError, ulpError;
+  std::array<double, 3> model;
+};
+template <ref::Format F>
+void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+             const float* device, size_t stride, Certificate* out);
+
 }  // namespace brdfgen::conformance::judge_lanes

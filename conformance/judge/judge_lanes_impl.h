@@ -38,6 +38,7 @@ BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
 // (GCC defines no __AVX2__ for a pragma's target: CTest LanesObjectIsSelfContained checks that
 // the units' code uses the target's registers)
 #include "model/brdf_direct.h"
+#include "model/lanes/bracket.h"
 #include "model/lanes/interval.h"
 #include "model/lanes/real.h"
 #include "model/lanes/simd.h"
@@ -89,6 +90,30 @@ BRDFGEN_INLINE ref::lanes::D fmaxOf(ref::lanes::D a, ref::lanes::D b) {
   return select(isnan(a), b, select(b > a, b, a));
 }
 
+// relError and ulpError (verdict.cpp's judgeGiven, format.h's ulpDistance) of the device values d
+// against the model's r, the same operations in the same order, on the lanes: the full judge's
+// summary and the filter's certificate share them.
+template <ref::Format F>
+BRDFGEN_INLINE void errorFigures(const ref::lanes::D (&r)[3], const ref::lanes::D (&d)[3], ref::lanes::D& relError,
+                                 ref::lanes::D& ulpError) {
+  using namespace ref::lanes;
+  const D zero = splat(0.0), inf = splat(ref::kInf);
+  D mag = zero;
+  for (int c = 0; c < 3; ++c) mag = fmaxOf(mag, fabs(r[c]));
+  const D floor = splat(ref::traits(F).minNormal());
+  relError = zero;
+  ulpError = zero;
+  for (int c = 0; c < 3; ++c) {
+    relError = fmaxOf(relError, fabs(d[c] - r[c]) / fmaxOf(mag, floor));
+    // ulpDistance(d, r): 0 where equal, inf where either is NaN or infinite, else |d - r| over
+    // the quantum at std::max(|d|, |r|)
+    const D ad = fabs(d[c]), ar = fabs(r[c]);
+    const D far = fabs(d[c] - r[c]) / quantum<F>(select(ad < ar, ar, ad));
+    const D ulps = select(d[c] == r[c], zero, select(isnan(d[c]) | isnan(r[c]) | isinf(d[c]) | isinf(r[c]), inf, far));
+    ulpError = fmaxOf(ulpError, ulps);
+  }
+}
+
 // judge_lanes.h's Summary: verdict.cpp's judgeGiven, marginOf, resolutionOf, inside and
 // format.h's ulpDistance, the same operations in the same order, on the lanes.
 template <ref::Format F>
@@ -103,26 +128,15 @@ void summarize(const ref::Vec3<ref::Lanes<F>>& iv, const ref::Vec3<ref::RealLane
     for (int k = 0; k < N; ++k) d[c][k] = device[k * stride + c];
   const D zero = splat(0.0), inf = splat(ref::kInf), nanD = splat(std::numeric_limits<double>::quiet_NaN());
   M modelNonFinite = splatM(0), deviceNonFinite = splatM(0), unbounded = splatM(0), inside = splatM(-1);
-  D mag = zero;
   for (int c = 0; c < 3; ++c) {
     modelNonFinite |= ~isfinite(r[c]);
     deviceNonFinite |= ~isfinite(d[c]);
     unbounded |= (ivs[c]->lo == -inf) & (ivs[c]->hi == inf);
-    mag = fmaxOf(mag, fabs(r[c]));
     // Interval::contains: NaN where the interval admits it, else lo <= x <= hi
     inside &= select(isnan(d[c]), ivs[c]->nan, (d[c] >= ivs[c]->lo) & (d[c] <= ivs[c]->hi));
   }
-  const D floor = splat(ref::traits(F).minNormal());
-  D relError = zero, ulpError = zero;
-  for (int c = 0; c < 3; ++c) {
-    relError = fmaxOf(relError, fabs(d[c] - r[c]) / fmaxOf(mag, floor));
-    // ulpDistance(d, r): 0 where equal, inf where either is NaN or infinite, else |d - r| over
-    // the quantum at std::max(|d|, |r|)
-    const D ad = fabs(d[c]), ar = fabs(r[c]);
-    const D far = fabs(d[c] - r[c]) / quantum<F>(select(ad < ar, ar, ad));
-    const D ulps = select(d[c] == r[c], zero, select(isnan(d[c]) | isnan(r[c]) | isinf(d[c]) | isinf(r[c]), inf, far));
-    ulpError = fmaxOf(ulpError, ulps);
-  }
+  D relError, ulpError;
+  errorFigures<F>(r, d, relError, ulpError);
   // marginOf: the largest distance from the centre in half-widths over the channels with a
   // finite interval and value (NaN where none); and each channel's relative half-width, for
   // resolutionOf
@@ -174,6 +188,70 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
   for (int k = 0; k < ref::lanes::N; ++k) model[k] = {m.x.v[k], m.y.v[k], m.z.v[k]};
   if (device && summary) summarize<F>(r, m, device, stride, summary);
 }
+
+// judge_lanes.h's certify: the brackets of brdf_direct (model/lanes/bracket.h), and per lane
+// whether every channel's device value lies within its inner radius of the model's value.
+template <ref::Format F>
+void brackets(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+              ref::Vec3<ref::Bracket<F>>& out) {
+  const Transposed batch = transposed(in);
+  const auto inputs = inputsOf<ref::Bracket<F>>(
+      in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Bracket<F>::of(x); });
+  out = ref::brdf_direct(plan, key, inputs);
+}
+
+template <ref::Format F>
+void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+             const float* device, size_t stride, Certificate* out) {
+  using namespace ref::lanes;
+  constexpr int N = ref::lanes::N;
+  ref::Vec3<ref::Bracket<F>> b;
+  brackets<F>(plan, key, in, workflowF0, b);
+  const ref::Bracket<F>* bs[3] = {&b.x, &b.y, &b.z};
+  const D m[3] = {b.x.m, b.y.m, b.z.m};
+  D d[3];
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < N; ++k) d[c][k] = device[k * stride + c];
+  D relError, ulpError;
+  errorFigures<F>(m, d, relError, ulpError);
+  const D zero = splat(0.0);
+  M inside = splatM(-1);
+  D bound = zero;
+  for (int c = 0; c < 3; ++c) {
+    const ref::Bracket<F>& x = *bs[c];
+    const D delta = fabs(d[c] - x.m);
+    inside &= ~x.bad & isfinite(d[c]) & (delta <= x.r);
+    // the interval [lo, hi] has lo in [m - R, m - r] and hi in [m + r, m + R]: the distance of d
+    // from its centre in half-widths is at most (R - r + 2 |d - m|) / (R + r)
+    const D sum = x.R + x.r;
+    const D c0 = select(sum > zero, (x.R - x.r + splat(2.0) * delta) / select(sum > zero, sum, splat(1.0)), zero);
+    bound = stdMax(bound, c0 * splat(1 + 0x1p-30) + splat(0x1p-40));
+  }
+  for (int k = 0; k < N; ++k)
+    out[k] = {inside[k] != 0, bound[k], relError[k], ulpError[k], {m[0][k], m[1][k], m[2][k]}};
+}
+
+template <ref::Format F>
+void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+                     double innerScale, BracketForTest* out) {
+  ref::tBracketInnerScale = innerScale;
+  ref::Vec3<ref::Bracket<F>> b;
+  brackets<F>(plan, key, in, workflowF0, b);
+  ref::tBracketInnerScale = 1;
+  const ref::Bracket<F>* bs[3] = {&b.x, &b.y, &b.z};
+  for (int k = 0; k < ref::lanes::N; ++k)
+    for (int c = 0; c < 3; ++c)
+      out[k].m[c] = bs[c]->m[k], out[k].r[c] = bs[c]->r[k], out[k].R[c] = bs[c]->R[k],
+      out[k].bad[c] = bs[c]->bad[k] != 0;
+}
+template void bracketsForTest<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                                 double, BracketForTest*);
+template void bracketsForTest<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                                 double, BracketForTest*);
+template void certify<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                         const float*, size_t, Certificate*);
+template void certify<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
+                                         const float*, size_t, Certificate*);
 
 template <ref::Format F>
 void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,

@@ -60,6 +60,15 @@ enum class TestOp {
 template <ref::Format F>
 void summarizeForTest(int width, const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
                       const float* device, Summary* out);
+// For the tests: the brackets (model/lanes/bracket.h) of brdf_direct for the lanes() vectors at
+// in, their inner radii scaled by innerScale (1: as the filter uses them).
+struct BracketForTest {
+  double m[3], r[3], R[3];
+  bool bad[3];
+};
+template <ref::Format F>
+void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
+                     double innerScale, BracketForTest* out);
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
                       ref::Interval<F>* out);

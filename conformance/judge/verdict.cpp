@@ -177,6 +177,8 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   const judge_lanes::Summary own = lanes ? *lanes : summaryOf<F>(iv, model, d);
   j.verdict = Verdict::fail;  // (each path below sets it)
   j.spelling = -1;
+  j.certified = false;
+  j.marginBound = std::numeric_limits<double>::quiet_NaN();
   j.reference = model;
   for (int c = 0; c < 3; ++c) {
     j.device[c] = d[c];
@@ -245,21 +247,85 @@ Judgement judgeIn(const SetupView& s, const vectors::BrdfInput& in, const float 
 }
 
 // n inputs, judge_lanes::lanes() at a time where the CPU has lanes (the same intervals, bit for
-// bit: judge_lanes.h), the rest one at a time.
+// bit: judge_lanes.h), the rest one at a time. With marginCap, the filter first (judgeBatchFiltered):
+// the vectors it cannot decide are gathered, lanes() at a time, for the full judge (a last partial
+// batch padded with copies of its last vector, whose results are dropped).
 template <ref::Format F>
 void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* device, size_t stride, size_t n,
-                Judgement* out) {
+                Judgement* out, const double* marginCap = nullptr, uint64_t* certified = nullptr) {
   size_t i = 0;
   const size_t k = static_cast<size_t>(judge_lanes::lanes());
   if (k > 0 && ref::tLooseness == 0) {
     Iv3<F> iv[judge_lanes::kMaxLanes];
     std::array<double, 3> model[judge_lanes::kMaxLanes];
     judge_lanes::Summary summary[judge_lanes::kMaxLanes];
-    for (; i + k <= n; i += k) {
-      judge_lanes::intervals<F>(s.plan, s.key, in + i, s.what == Output::terms, {}, s.workflowF0, iv, model,
-                                device + i * stride, stride, summary);
-      for (size_t c = 0; c < k; ++c)
-        judgeGivenInto<F>(out[i + c], s, in[i + c], device + (i + c) * stride, iv[c], model[c], &summary[c]);
+    // the full judge of lanes() vectors at in[0..k), device values at dev[c * dstride]
+    auto full = [&](const vectors::BrdfInput* at, const float* dev, size_t dstride, const size_t* index, size_t used) {
+      judge_lanes::intervals<F>(s.plan, s.key, at, s.what == Output::terms, {}, s.workflowF0, iv, model, dev, dstride,
+                                summary);
+      for (size_t c = 0; c < used; ++c)
+        judgeGivenInto<F>(out[index[c]], s, at[c], dev + c * dstride, iv[c], model[c], &summary[c]);
+    };
+    if (marginCap && s.what == Output::direct) {
+      judge_lanes::Certificate cert[judge_lanes::kMaxLanes];
+      vectors::BrdfInput pendingIn[judge_lanes::kMaxLanes];
+      float pendingDev[judge_lanes::kMaxLanes * 3];
+      size_t pendingIndex[judge_lanes::kMaxLanes], pending = 0;
+      uint64_t decided = 0;
+      auto flush = [&](size_t used) {
+        for (size_t c = used; c < k; ++c) {  // padding
+          pendingIn[c] = pendingIn[used - 1];
+          for (int ch = 0; ch < 3; ++ch) pendingDev[3 * c + ch] = pendingDev[3 * (used - 1) + ch];
+        }
+        full(pendingIn, pendingDev, 3, pendingIndex, used);
+        pending = 0;
+      };
+      for (; i + k <= n; i += k) {
+        bool any = false;  // a batch none of whose vectors may be filtered goes to the full judge
+        for (size_t c = 0; c < k; ++c) any = any || marginCap[i + c] >= 0;
+        if (!any) {
+          size_t index[judge_lanes::kMaxLanes];
+          for (size_t c = 0; c < k; ++c) index[c] = i + c;
+          full(in + i, device + i * stride, stride, index, k);
+          continue;
+        }
+        judge_lanes::certify<F>(s.plan, s.key, in + i, s.workflowF0, device + i * stride, stride, cert);
+        for (size_t c = 0; c < k; ++c) {
+          const size_t at = i + c;
+          const float* d = device + at * stride;
+          if (marginCap[at] >= 0 && cert[c].inside && cert[c].marginBound <= marginCap[at]) {
+            Judgement& j = out[at];
+            j.verdict = Verdict::pass;
+            j.spelling = -1;
+            j.deviceNonFinite = j.modelNonFinite = j.unbounded = false;
+            j.relError = cert[c].relError;
+            j.ulpError = cert[c].ulpError;
+            j.reference = cert[c].model;
+            for (int ch = 0; ch < 3; ++ch) {
+              j.device[ch] = d[ch];
+              j.lo[ch] = j.hi[ch] = std::numeric_limits<double>::quiet_NaN();
+              j.admitsNan[ch] = false;
+            }
+            j.margin = j.resolution = std::numeric_limits<double>::quiet_NaN();
+            j.certified = true;
+            j.marginBound = cert[c].marginBound;
+            ++decided;
+            continue;
+          }
+          pendingIn[pending] = in[at];
+          for (int ch = 0; ch < 3; ++ch) pendingDev[3 * pending + ch] = d[ch];
+          pendingIndex[pending++] = at;
+          if (pending == k) flush(k);
+        }
+      }
+      if (pending > 0) flush(pending);
+      if (certified) *certified += decided;
+    } else {
+      size_t index[judge_lanes::kMaxLanes];
+      for (; i + k <= n; i += k) {
+        for (size_t c = 0; c < k; ++c) index[c] = i + c;
+        full(in + i, device + i * stride, stride, index, k);
+      }
     }
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
@@ -388,6 +454,15 @@ void judgeBatch(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs,
     judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out);
 }
 
+void judgeBatchFiltered(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs, const float* device,
+                        size_t stride, const double* marginCap, Judgement* out, uint64_t* certified) {
+  const SetupView view{Output::direct, s.plan, s.key, s.workflowF0, &s.alternatives};
+  if (s.format == ref::Format::fp32)
+    judgeAllIn<ref::Format::fp32>(view, inputs.data(), device, stride, inputs.size(), out, marginCap, certified);
+  else
+    judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out, marginCap, certified);
+}
+
 std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input, int spelling) {
   return s.format == ref::Format::fp32 ? unstableTermIn<ref::Format::fp32>(s, input, spelling)
                                        : unstableTermIn<ref::Format::fp16>(s, input, spelling);
@@ -396,7 +471,14 @@ std::string unstableTerm(const JudgeSetup& s, const vectors::BrdfInput& input, i
 bool inContract(const vectors::BrdfInput& in, ref::Format format) {
   const double ulp1 = std::ldexp(1.0, 1 - ref::traits(format).digits);
   auto unit = [&](const float* x) {
-    const double len = std::sqrt(double(x[0]) * x[0] + double(x[1]) * x[1] + double(x[2]) * x[2]);
+    const double s = double(x[0]) * x[0] + double(x[1]) * x[1] + double(x[2]) * x[2];
+    // |len - 1| = |s - 1| / (len + 1): below 3.9 ULPs of s - 1 it is below 1.96, above 4.1 it is
+    // above 2.04 (len within 2.1 ULPs of 1, an ULP 2^-10 at most), far from 2 beyond the square
+    // root's rounding: the square root only between
+    const double d = std::fabs(s - 1.0);
+    if (d <= 3.9 * ulp1) return true;
+    if (d >= 4.1 * ulp1) return false;
+    const double len = std::sqrt(s);
     return std::fabs(len - 1.0) <= 2 * ulp1;
   };
   auto unitInterval = [](double x) { return x >= 0 && x <= 1; };

@@ -42,6 +42,11 @@ struct Judgement {
   // The interval's relative half-width at the largest channel: the smallest relative
   // change of the result this vector can detect (inf: unbounded; NaN: the result is 0).
   double resolution = std::numeric_limits<double>::quiet_NaN();
+  // The filter decided it (judgeBatch's marginCap): a pass, with the key's own spelling, whose
+  // interval was not computed. lo, hi, margin and resolution are NaN then; the margin the
+  // full judge would report is at most marginBound.
+  bool certified = false;
+  double marginBound = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Whether a judgement says nothing about whether the device computes the judged key: its
@@ -86,6 +91,16 @@ Judgement judge(const JudgeSetup& setup, const vectors::BrdfInput& input, const 
 // judges.
 void judgeBatch(const JudgeSetup& setup, std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride,
                 Judgement* out);
+
+// The same, filtered (check's judge): where the CPU has lanes, a vector i with marginCap[i] >= 0
+// is first put to the filter (model/lanes/bracket.h), which decides it without its interval where
+// it certifies that the device value is inside and that the full judge's margin would be at most
+// marginCap[i] (a Judgement with `certified` set: the same verdict, spelling, flags, error figures,
+// reference and device values as the full judge's). Every other vector (marginCap[i] < 0, or one
+// the filter cannot decide) is judged in full, as judgeBatch does, bit for bit. `certified`, where
+// not null, is increased by the number the filter decided.
+void judgeBatchFiltered(const JudgeSetup& setup, std::span<const vectors::BrdfInput> inputs, const float* device,
+                        size_t stride, const double* marginCap, Judgement* out, uint64_t* certified = nullptr);
 
 // The contract's domain: unit n, v, l (|x| within 2 ULPs of 1 in the format: what a
 // shader's normalize may return), roughness and metalness in [0, 1], albedo and f0 in

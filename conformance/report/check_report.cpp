@@ -50,6 +50,17 @@ std::string resolutionFindings(const CheckResult& r) {
       coarse * 100, bad, fine.empty() ? "" : "; the same terms are well-conditioned in " + fine);
 }
 
+// Where the filtered judge decided vectors without their interval, the resolution columns are
+// over the resolution sample (check.h's inResolutionSample): say so, with its size.
+std::string resolutionSample(const CheckResult& r) {
+  const CategoryTally& t = r.total;
+  if (t.outsideResolutionSample == 0) return "";
+  return fmt::format(
+      "  resolution: over {} of the {} vectors, the first {} of each category and every {}th after them (the "
+      "filter decided {} without their interval; --full-judge takes every vector)\n",
+      t.vectors - t.outsideResolutionSample, t.vectors, kResolutionPrefix, kResolutionStride, t.certified);
+}
+
 std::string vec(const float* f) { return fmt::format("({:a}, {:a}, {:a})", f[0], f[1], f[2]); }
 
 std::string counts(const std::map<std::string, uint64_t>& m) {
@@ -135,6 +146,7 @@ std::string formatCheckTable(const CheckResult& r) {
                        r.total.modelNonFinite, where);
   }
   out += resolutionFindings(r);
+  out += resolutionSample(r);
   return out;
 }
 
@@ -193,6 +205,10 @@ nlohmann::json toJson(const CheckResult& r) {
                           {"max_margin", t.marginVectors ? finiteOrNull(t.maxMargin) : nlohmann::json(nullptr)},
                           {"resolution_median", finiteOrNull(t.resolution.quantile(0.5))},
                           {"resolution_p99", finiteOrNull(t.resolution.quantile(0.99))},
+                          // the vectors the resolution is over (all but the unbounded and the zero
+                          // results, within the resolution sample) and those the filter decided
+                          {"resolution_vectors", t.resolution.count},
+                          {"certified", t.certified},
                           {"pass", t.pass},
                           {"warn", t.warn},
                           {"fail", t.fail},

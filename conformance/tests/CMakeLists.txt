@@ -39,6 +39,11 @@ add_test(NAME IntervalLanes1e6
          COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=IntervalLanesFull.*)
 set_tests_properties(IntervalLanes1e6 PROPERTIES LABELS full TIMEOUT 7200)
 
+# The filtered judge against the full one at full size (test_filter.cpp: 10^6 vectors per preset
+# and format).
+add_test(NAME Filter1e6 COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=FilterFull.*)
+set_tests_properties(Filter1e6 PROPERTIES LABELS full TIMEOUT 7200)
+
 # recommend's axes search on every example scene in fp32 and fp16 (test_recommend.cpp: minutes).
 add_test(NAME RecommendAxesExamples
          COMMAND brdfgen_tests --gtest_also_run_disabled_tests --gtest_filter=RecommendAxes.*)
