@@ -214,11 +214,12 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
         const uint64_t certified = result.total.certified + result.stressTotal.certified;
         const uint64_t all = result.total.vectors + result.stressTotal.vectors;
         const std::string filter =
-            o.fullJudge  ? "filter off (--full-judge)"
-            : lanes == 0 ? "filter off (no lanes)"
-                         : fmt::format("filter {:.1f} % ({} of {} vectors decided without their interval)",
-                                       all ? 100.0 * static_cast<double>(certified) / static_cast<double>(all) : 0.0,
-                                       certified, all);
+            o.fullJudge ? "filter off (--full-judge)"
+            : lanes == 0
+                ? "filter off (no lanes)"
+                : fmt::format("filter {:.1f} % ({} of {} vectors decided without their interval{})",
+                              all ? 100.0 * static_cast<double>(certified) / static_cast<double>(all) : 0.0, certified,
+                              all, result.filterTurnedOff ? "; then turned off: it decided too few to pay" : "");
         fmt::print(
             "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
             "report {:.3f} s; wall {:.3f} s; {}\n",

@@ -179,8 +179,12 @@ struct PathRun::State {
   std::vector<uint64_t> indexInCategory;
   std::vector<Judgement> judgements;
   std::vector<uint8_t> inContract;
-  std::vector<uint8_t> resolutionSample;           // per vector of the chunk: inResolutionSample
-  std::vector<double> marginCap;                   // per vector of the chunk: judgeBatchFiltered's
+  std::vector<uint8_t> resolutionSample;  // per vector of the chunk: inResolutionSample
+  std::vector<double> marginCap;          // per vector of the chunk: judgeBatchFiltered's
+  // The filter's record so far: vectors it was asked about and those it decided. Where it decides
+  // too few to pay for itself it is turned off for the rest of the run (only the time changes).
+  uint64_t filterAsked = 0, filterDecided = 0;
+  bool filterOff = false;
   std::vector<uint32_t> sampledFail, sampledPass;  // samples kept per category
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 };
@@ -276,11 +280,11 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   // with a margin no larger than its tally's maximum so far: the maximum only grows, so the
   // tally's maximum margin is the full judge's. (Its first kResolutionPrefix vectors, judged in
   // full, set that maximum.)
-  const bool filter = !s.req.fullJudge;
+  const bool filter = !s.req.fullJudge && !s.filterOff;
   s.resolutionSample.resize(n);
   {
     std::vector<uint64_t> next(s.indexInCategory);
-    for (size_t i = 0; i < n; ++i) s.resolutionSample[i] = !filter || inResolutionSample(next[category[i]]++);
+    for (size_t i = 0; i < n; ++i) s.resolutionSample[i] = s.req.fullJudge || inResolutionSample(next[category[i]]++);
   }
   if (filter) s.marginCap.resize(n);
   const auto judgeStart = std::chrono::steady_clock::now();
@@ -301,6 +305,15 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
     judgeBatchFiltered(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats],
                        vectors::kOutputFloats, &s.marginCap[first], &s.judgements[first]);
   });
+  if (filter) {
+    for (size_t i = 0; i < n; ++i) {
+      s.filterAsked += s.marginCap[i] >= 0;
+      s.filterDecided += s.judgements[i].certified;
+    }
+    // The filter costs about three quarters of the full judge per vector it is asked about
+    // (docs/performance.md, "The filtered judge"): below 85 % decided it does not pay.
+    if (s.filterAsked >= kFilterTrial && s.filterDecided < s.filterAsked / 100 * 85) s.filterOff = true;
+  }
   s.result.judgeSeconds += secondsSince(judgeStart);
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
@@ -343,6 +356,7 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
 CheckResult PathRun::finish() {
   State& s = *s_;
   s.result.lenientStability = s.req.lenientStability;
+  s.result.filterTurnedOff = s.filterOff;
   for (size_t c : s.req.selection.categories) {
     const CategoryTally& t = s.tallies[2 * c];
     if (s.req.ownUnstable) {

@@ -73,6 +73,8 @@ struct ResolutionHistogram {
 // So a category of at most kResolutionPrefix vectors (check's default random count among them)
 // reports exactly what the full judge reports; --full-judge takes every vector.
 constexpr uint64_t kResolutionPrefix = uint64_t{1} << 17, kResolutionStride = 16;
+// The vectors the filter is asked about before check judges whether it pays for itself.
+constexpr uint64_t kFilterTrial = uint64_t{1} << 16;
 inline bool inResolutionSample(uint64_t indexInCategory) {
   return indexInCategory < kResolutionPrefix || indexInCategory % kResolutionStride == 0;
 }
@@ -139,6 +141,9 @@ struct CheckResult {
   // them (wall, and the judging threads' own CPU time: not that of the generation and device
   // threads, which run beside the judge).
   double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
+  // The filter decided too few of the vectors it was asked about to pay for itself, and the
+  // rest were judged in full (the same results: only the time changes).
+  bool filterTurnedOff = false;
   bool passed() const {
     return total.fail == 0 && (!strictDomain || stressTotal.fail == 0) && (!requireStable || total.unstable == 0) &&
            (lenientStability || stabilityRegressions.empty());

@@ -226,18 +226,23 @@ void expectSameTally(const conformance::CategoryTally& a, const conformance::Cat
   EXPECT_EQ(a.marginVectors, b.marginVectors) << at;
 }
 
+// lecture fp32: the filter decides nearly every vector it is asked about; lecture fp16 and ue4 fp32
+// (whose device values sit so near the centre that the margin bound rarely stays under the
+// maximum): it decides fewer, and check turns it off after its trial. The figures are the same.
 TEST_F(FilteredCheck, EveryFigureButTheResolutionIsTheFullJudges) {
-  for (Precision prec : {Precision::fp32, Precision::fp16}) {
+  const std::pair<const char*, Precision> runs[] = {
+      {"lecture", Precision::fp32}, {"lecture", Precision::fp16}, {"ue4", Precision::fp32}};
+  for (const auto& [preset, prec] : runs) {
     conformance::CheckRequest req;
-    req.key = presetKey("lecture");
-    req.label = "lecture";
+    req.key = presetKey(preset);
+    req.label = preset;
     req.precision = prec;
     req.selection.randomCount = conformance::kResolutionPrefix + 100000;
     req.fullJudge = true;
     const auto full = conformance::runCheck(req, *backend_);
     req.fullJudge = false;
     const auto filtered = conformance::runCheck(req, *backend_);
-    const std::string at = std::string(name(prec));
+    const std::string at = std::string(preset) + " " + std::string(name(prec));
     ASSERT_EQ(full.categories.size(), filtered.categories.size());
     for (size_t c = 0; c < full.categories.size(); ++c) {
       expectSameTally(full.categories[c], filtered.categories[c], at + " " + full.categories[c].category);
@@ -247,14 +252,20 @@ TEST_F(FilteredCheck, EveryFigureButTheResolutionIsTheFullJudges) {
     EXPECT_EQ(full.failures.size(), filtered.failures.size());
     EXPECT_EQ(full.total.certified, 0u);
     EXPECT_EQ(full.total.outsideResolutionSample, 0u);
-    // the random category past the prefix: 15 of 16 vectors outside the sample, most decided
+    EXPECT_FALSE(full.filterTurnedOff);
+    // the random category past the prefix: 15 of 16 vectors outside the sample
     size_t r = 0;
     while (r < filtered.categories.size() && filtered.categories[r].category != "random") ++r;
     ASSERT_LT(r, filtered.categories.size());
     const auto& random = filtered.categories[r];
-    EXPECT_EQ(random.outsideResolutionSample,
-              100000u - (100000u + conformance::kResolutionStride - 1) / conformance::kResolutionStride);
-    EXPECT_GT(random.certified, random.outsideResolutionSample / 2) << at;
+    const uint64_t outside = 100000u - (100000u + conformance::kResolutionStride - 1) / conformance::kResolutionStride;
+    EXPECT_EQ(random.outsideResolutionSample, outside);
+    EXPECT_GT(random.certified, 0u) << at;
+    if (std::string(preset) == "lecture" && prec == Precision::fp32) {
+      EXPECT_GT(random.certified, outside / 10 * 9) << at;
+      EXPECT_FALSE(filtered.filterTurnedOff) << at;
+    }
+    if (filtered.filterTurnedOff) EXPECT_LT(random.certified, outside / 100 * 85) << at;
     // the enumerated categories lie within the prefix: their resolution is every vector's
     for (size_t c = 0; c < filtered.categories.size(); ++c)
       if (c != r)
