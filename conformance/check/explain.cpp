@@ -41,8 +41,22 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
     NeighbourScore& s = scores[k];
     s.change = keys[k].first;
     std::map<std::string, uint64_t> per;
-    for (const auto& f : r.failSamples) {
-      const Judgement j = judge(setup, f.input, f.device.data());
+    // the samples judged several at a time (judgeBatch: judge()'s judgements)
+    auto judgedAll = [&](const std::vector<Sample>& samples) {
+      std::vector<vectors::BrdfInput> in(samples.size());
+      std::vector<float> dev(3 * samples.size());
+      for (size_t i = 0; i < samples.size(); ++i) {
+        in[i] = samples[i].input;
+        for (int c = 0; c < 3; ++c) dev[3 * i + c] = samples[i].device[c];
+      }
+      std::vector<Judgement> out(samples.size());
+      judgeBatch(setup, in, dev.data(), 3, out.data());
+      return out;
+    };
+    const std::vector<Judgement> failing = judgedAll(r.failSamples), passing = judgedAll(r.passSamples);
+    for (size_t i = 0; i < r.failSamples.size(); ++i) {
+      const auto& f = r.failSamples[i];
+      const Judgement& j = failing[i];
       if (noEvidence(j)) {
         ++s.noEvidence;
         continue;
@@ -53,10 +67,10 @@ Explanation explainFailures(const CheckResult& r, const VariantKey& key, Precisi
         ++per[f.category];
       }
     }
-    for (const auto& p : r.passSamples) {
+    for (const Judgement& j : passing) {
       ++s.passing;
       // a passing vector is kept unless the neighbour contradicts it (no evidence is no contradiction)
-      s.passingKept += judge(setup, p.input, p.device.data()).verdict != Verdict::fail;
+      s.passingKept += j.verdict != Verdict::fail;
     }
     s.explainedPerCategory.assign(per.begin(), per.end());
   });

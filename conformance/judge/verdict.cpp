@@ -408,6 +408,26 @@ Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format fo
                                      : judgeFormat<ref::Format::fp16>(Output::terms, plan, key, input, device);
 }
 
+namespace {
+void judgeOutputBatch(Output what, const TermPlan& plan, const VariantKey& key, ref::Format format,
+                      std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride, Judgement* out) {
+  const SetupView view{what, plan, key, false, nullptr};
+  if (format == ref::Format::fp32)
+    judgeAllIn<ref::Format::fp32>(view, inputs.data(), device, stride, inputs.size(), out);
+  else
+    judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out);
+}
+}  // namespace
+
+void judgeTermsBatch(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                     std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride, Judgement* out) {
+  judgeOutputBatch(Output::terms, plan, key, format, inputs, device, stride, out);
+}
+void judgeBatch(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride, Judgement* out) {
+  judgeOutputBatch(Output::direct, plan, key, format, inputs, device, stride, out);
+}
+
 JudgeSetup judgeSetup(const VariantKey& resolvedKey, ref::Format format, bool equivalentSpellings, bool workflowF0,
                       bool blendSpellings) {
   JudgeSetup s;

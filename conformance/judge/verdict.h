@@ -121,6 +121,14 @@ Judgement judge(const TermPlan& plan, const VariantKey& key, ref::Format format,
 Judgement judgeTerms(const TermPlan& plan, const VariantKey& key, ref::Format format, const vectors::BrdfInput& input,
                      const float device[3]);
 
+// judgeTerms() of every input, judge_lanes::lanes() at a time where the CPU has lanes (the same
+// judgements, bit for bit, as judgeBatch's are judge()'s).
+void judgeTermsBatch(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                     std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride, Judgement* out);
+// judge(plan, key, format, ...) of every input, the same way.
+void judgeBatch(const TermPlan& plan, const VariantKey& key, ref::Format format,
+                std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride, Judgement* out);
+
 // The model's value alone.
 std::array<double, 3> referenceValue(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput& input);
 

@@ -168,11 +168,19 @@ struct PropertyRun::State {
     e.device = probe ? termsEval()(dev) : directEval()(dev);
     e.judged.resize(inputs.size());
     e.exact.resize(inputs.size());
-    parallelFor(inputs.size(), [&](size_t i) {
-      const float* d = &e.device[i * 3];
-      e.judged[i] = probe ? judgeTerms(plan, key, format, dev[i], d) : judge(plan, key, format, dev[i], d);
-      const auto x = probe ? ref::brdf_terms(plan, key, inputs[i]) : ref::brdf_direct(plan, key, inputs[i]);
-      e.exact[i] = {x.x, x.y, x.z};
+    // in blocks, judged several at a time (judgeBatch, judgeTermsBatch: judge()'s judgements)
+    constexpr size_t kBlock = 64;
+    parallelFor((inputs.size() + kBlock - 1) / kBlock, [&](size_t b) {
+      const size_t first = b * kBlock, count = std::min(kBlock, inputs.size() - first);
+      const auto block = std::span<const vectors::BrdfInput>(dev).subspan(first, count);
+      if (probe)
+        judgeTermsBatch(plan, key, format, block, &e.device[first * 3], 3, &e.judged[first]);
+      else
+        judgeBatch(plan, key, format, block, &e.device[first * 3], 3, &e.judged[first]);
+      for (size_t i = first; i < first + count; ++i) {
+        const auto x = probe ? ref::brdf_terms(plan, key, inputs[i]) : ref::brdf_direct(plan, key, inputs[i]);
+        e.exact[i] = {x.x, x.y, x.z};
+      }
     });
     return e;
   }
@@ -315,11 +323,25 @@ CountCheck PropertyRun::reciprocity(uint64_t pairs, uint64_t seed) {
   auto cosine = [](const float* a, const float* b) {
     return double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
   };
+  // the pairs' vectors with n.v, n.l >= 1e-3, judged several at a time (judgeBatch)
   std::vector<Judgement> judged(2 * pairs);
-  parallelFor(2 * pairs, [&](size_t i) {
-    if (cosine(in[i].n, in[i].l) >= 1e-3 && cosine(in[i].n, in[i].v) >= 1e-3)
-      judged[i] = judge(s_->plan, s_->key, s_->format, in[i], &out[i * 3]);
+  std::vector<size_t> used;
+  for (size_t i = 0; i < 2 * pairs; ++i)
+    if (cosine(in[i].n, in[i].l) >= 1e-3 && cosine(in[i].n, in[i].v) >= 1e-3) used.push_back(i);
+  std::vector<vectors::BrdfInput> usedIn(used.size());
+  std::vector<float> usedOut(3 * used.size());
+  std::vector<Judgement> usedJudged(used.size());
+  for (size_t k = 0; k < used.size(); ++k) {
+    usedIn[k] = in[used[k]];
+    for (int c = 0; c < 3; ++c) usedOut[3 * k + c] = out[3 * used[k] + c];
+  }
+  constexpr size_t kBlock = 64;
+  parallelFor((used.size() + kBlock - 1) / kBlock, [&](size_t b) {
+    const size_t first = b * kBlock, count = std::min(kBlock, used.size() - first);
+    judgeBatch(s_->plan, s_->key, s_->format, std::span<const vectors::BrdfInput>(usedIn).subspan(first, count),
+               &usedOut[first * 3], 3, &usedJudged[first]);
   });
+  for (size_t k = 0; k < used.size(); ++k) judged[used[k]] = usedJudged[k];
   for (uint64_t i = 0; i < pairs; ++i) {
     const auto& a = in[i];
     const double cl = cosine(a.n, a.l), cv = cosine(a.n, a.v);

@@ -10,6 +10,7 @@
 #include "conformance/backends/vulkan_graphics.h"
 #include "conformance/judge/verdict.h"
 #include "conformance/kernel/kernel.h"
+#include "conformance/parallel.h"
 #include "conformance/vectors/vectors.h"
 #include "gen/emitter.h"
 #include "model/error.h"
@@ -264,8 +265,16 @@ ErrorMap computeErrorMap(backends::Backend& backend, const VariantUnderTest& tar
   map.verdict.resize(n);
   map.nonFinite.resize(n);
   map.unbounded.resize(n);
+  // judged several at a time (judgeBatch: judge()'s judgements), in blocks over the cores
+  std::vector<conformance::Judgement> judged(n);
+  constexpr size_t kBlock = 64;
+  conformance::parallelFor((n + kBlock - 1) / kBlock, [&](size_t b) {
+    const size_t first = b * kBlock, count = std::min(kBlock, n - first);
+    conformance::judgeBatch(plan, t.key, format, std::span<const vectors::BrdfInput>(inputs).subspan(first, count),
+                            &out[first * 3], 3, &judged[first]);
+  });
   for (size_t i = 0; i < n; ++i) {
-    const conformance::Judgement j = conformance::judge(plan, t.key, format, inputs[i], &out[i * 3]);
+    const conformance::Judgement& j = judged[i];
     double units = 0;
     for (int c = 0; c < 3; ++c) {
       const double d = j.device[c], r = j.reference[c];

@@ -519,7 +519,9 @@ uint64_t judgeBatchCase(int width, uint64_t perCategory) {
   std::string first;
   for (const auto& p : presets())
     for (Precision precision : {Precision::fp32, Precision::fp16})
-      for (int mode = 0; mode < 3; ++mode) {  // the key alone; include mode (spellings); workflow inputs
+      // the key alone; include mode (spellings); workflow inputs; the term probe's output
+      // (judgeTermsBatch against judgeTerms); the plan-and-key form (judgeBatch against judge)
+      for (int mode = 0; mode < 5; ++mode) {
         const ref::Format format = ref::formatOf(precision);
         const VariantKey key = resolvedFor(presetKey(p.name), precision);
         const conformance::JudgeSetup setup = conformance::judgeSetup(key, format, mode == 1, mode == 2);
@@ -543,9 +545,17 @@ uint64_t judgeBatchCase(int width, uint64_t perCategory) {
           }
         }
         std::vector<conformance::Judgement> batch(in.size());
-        conformance::judgeBatch(setup, in, device.data(), 3, batch.data());
+        if (mode == 3)
+          conformance::judgeTermsBatch(setup.plan, setup.key, format, in, device.data(), 3, batch.data());
+        else if (mode == 4)
+          conformance::judgeBatch(setup.plan, setup.key, format, in, device.data(), 3, batch.data());
+        else
+          conformance::judgeBatch(setup, in, device.data(), 3, batch.data());
         for (size_t i = 0; i < in.size(); ++i) {
-          const conformance::Judgement one = conformance::judge(setup, in[i], &device[3 * i]);
+          const conformance::Judgement one =
+              mode == 3   ? conformance::judgeTerms(setup.plan, setup.key, format, in[i], &device[3 * i])
+              : mode == 4 ? conformance::judge(setup.plan, setup.key, format, in[i], &device[3 * i])
+                          : conformance::judge(setup, in[i], &device[3 * i]);
           std::string why;
           if (!sameJudgement(batch[i], one, &why) && mismatches++ == 0)
             first = std::string(p.name) + " " + std::string(name(precision)) + " mode " + std::to_string(mode) +
