@@ -51,13 +51,17 @@ struct Bracket {
   lanes::M bad{};
 
   Bracket() = default;
-  // A literal: the model's double; the interval is the format values either side of it.
+  // A literal: the model's double; the interval is the format values either side of it. (The same
+  // as of()'s, on one double: the rounding, the flush and the range, taken once rather than per lane.)
   BRDFGEN_INLINE Bracket(double v) {  // NOLINT: implicit, as the other vocabularies' literals
+    const double mn = traits(F).minNormal(), av = v < 0 ? -v : v;
+    double e = v - roundDown(v, F);
+    if (const double up = roundUp(v, F) - v; up > e) e = up;
+    if (av < e + mn) e += av + mn;
     m = lanes::splat(v);
     r = lanes::splat(0.0);
-    R = roundingOf(m);
-    bad = lanes::splatM(0);
-    settle();
+    R = lanes::splat(e);
+    bad = lanes::splatM(v == v && av + e < traits(F).maxFinite ? 0 : -1);
   }
   // An input, rounded to the format as Interval<F>(double) rounds it.
   BRDFGEN_INLINE static Bracket of(lanes::D x) {
@@ -79,6 +83,17 @@ struct Bracket {
     b.R = R;
     b.bad = bad;
     b.settle();
+    return b;
+  }
+  // The same for an exact operation (max, min, clamp, abs):
+  // the model's value is not rounded, the radii are selects and minima of the operands' (no
+  // rounding either), and the bounds are the operands' (no new flush or overflow): nothing to settle.
+  BRDFGEN_INLINE static Bracket exact(lanes::D m, lanes::D r, lanes::D R, lanes::M bad) {
+    Bracket b;
+    b.m = m;
+    b.r = r;
+    b.R = R;
+    b.bad = bad;
     return b;
   }
   BRDFGEN_INLINE RealLanes real() const { return RealLanes::of(m); }
@@ -136,7 +151,9 @@ struct Bracket {
 // -x: exact.
 template <Format F>
 BRDFGEN_INLINE Bracket<F> operator-(const Bracket<F>& a) {
-  return Bracket<F>::make(-a.m, a.r, a.R, a.bad);
+  Bracket<F> r = a;  // (exact: nothing to settle)
+  r.m = -a.m;
+  return r;
 }
 // a + b: the exact sum over the operands' intervals holds [ma + mb -+ (ra + rb)] and lies in
 // [ma + mb -+ (Ra + Rb)]; rounding outward adds at most a quantum of the larger bound.
@@ -205,7 +222,7 @@ BRDFGEN_INLINE Bracket<F> maxOrMin(const Bracket<F>& a, const Bracket<F>& b, lan
   const M aWins = isMax ? aAbove : bAbove, bWins = isMax ? bAbove : aAbove;
   const D inner = select(aWins, a.r, select(bWins, b.r, stdMin(a.r, b.r)));
   const D outer = select(aWins, a.R, select(bWins, b.R, stdMax(a.R, b.R)));
-  return Bracket<F>::make(m, inner, outer, a.bad | b.bad);
+  return Bracket<F>::exact(m, inner, outer, a.bad | b.bad);
 }
 template <Format F>
 BRDFGEN_INLINE Bracket<F> max(const Bracket<F>& a, const Bracket<F>& b) {
@@ -227,7 +244,7 @@ template <Format F>
 BRDFGEN_INLINE Bracket<F> clamp(const Bracket<F>& x, const Bracket<F>& lo, const Bracket<F>& hi) {
   // the model's clamp (std::min(std::max(x, lo), hi), RealLanes'), the bounds' rules of max and min
   const Bracket<F> r = min(max(x, lo), hi);
-  return Bracket<F>::make(clamp(x.real(), lo.real(), hi.real()).v, r.r, r.R, r.bad);
+  return Bracket<F>::exact(clamp(x.real(), lo.real(), hi.real()).v, r.r, r.R, r.bad);
 }
 // saturate: 1-Lipschitz, so within R of the model's value; [m -+ r] stays inside where it
 // stays within [0, 1], which min(r, m, 1 - m) ensures.
@@ -243,7 +260,7 @@ template <Format F>
 BRDFGEN_INLINE Bracket<F> abs(const Bracket<F>& x) {
   using namespace lanes;
   const D m = fabs(x.m);
-  return Bracket<F>::make(m, stdMin(x.r, m), x.R, x.bad);
+  return Bracket<F>::exact(m, stdMin(x.r, m), x.R, x.bad);
 }
 // hull of two spellings of one value: either one's inner bracket is inside the hull, and the
 // hull within the wider outer bracket, both taken about the first one's model value.
