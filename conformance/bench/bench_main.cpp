@@ -31,7 +31,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/backends/vulkan_backend.h"
 #include "conformance/backends/wgsl/node_worker.h"
-#include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
+#include "conformance/bench/native_inputs.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/bench/search_bench.h"
 #include "conformance/compare/timing_kernel.h"
 #include "conformance/judge/judge_lanes.h"
@@ -118,10 +118,7 @@ void EmitCompile(benchmark::State& state, std::string preset, bool optimizeToo) 
 
 // ---- native C++ --------------------------------------------------------------------------------
 
-ref::Inputs<ref::F32> toF32(const vectors::BrdfInput& in) {
-  auto v3 = [](const float* f) { return ref::Vec3<ref::F32>(f[0], f[1], f[2]); };
-  return {v3(in.n), v3(in.v), v3(in.l), v3(in.albedo), in.roughness, in.metalness, v3(in.f0)};
-}
+using ref::toF32;
 
 // ref::brdf_direct<F32> over every vector on kThreads threads; returns the seconds.
 double runNative(const TermPlan& plan, const VariantKey& key, std::vector<float>& out) {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "conformance/bench/native_float.h"  // before brdf_direct.h: F32's vocabulary
+#include "conformance/bench/native_inputs.h"  // before brdf_direct.h: F32's vocabulary
 #include "conformance/bench/search_bench.h"
 #include "conformance/check/check.h"
 #include "conformance/parallel.h"
@@ -62,10 +62,7 @@ double nativeNs(const std::string& preset) {
   const double t0 = conformance::threadCpuSeconds();
   for (int r = 0; r < rounds; ++r) {
     for (size_t i = 0; i < in.size(); ++i) {
-      const auto& x = in[i];
-      auto v3 = [](const float* f) { return ref::Vec3<ref::F32>(f[0], f[1], f[2]); };
-      const ref::Inputs<ref::F32> inputs{v3(x.n), v3(x.v), v3(x.l), v3(x.albedo), x.roughness, x.metalness, v3(x.f0)};
-      const auto c = ref::brdf_direct(plan, key, inputs);
+      const auto c = ref::brdf_direct(plan, key, ref::toF32(in[i]));
       out[3 * i] = c.x.v;
       out[3 * i + 1] = c.y.v;
       out[3 * i + 2] = c.z.v;

@@ -293,31 +293,25 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
   s.result.judgeCpuSeconds += parallelForCpu((n + kBlock - 1) / kBlock, [&](size_t b) {
     const size_t first = b * kBlock, count = std::min(kBlock, n - first);
     for (size_t i = first; i < first + count; ++i) s.inContract[i] = inContract(inputs[i], s.format);
-    if (!filter) {
-      judgeBatch(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats],
-                 vectors::kOutputFloats, &s.judgements[first]);
-      return;
-    }
-    for (size_t i = first; i < first + count; ++i) {
-      const CategoryTally& t = s.tallies[2 * category[i] + !s.inContract[i]];
-      s.marginCap[i] = s.resolutionSample[i] || t.marginVectors == 0 ? -1.0 : t.maxMargin;
+    const double* cap = nullptr;  // no caps: every vector judged in full
+    if (filter) {
+      for (size_t i = first; i < first + count; ++i) {
+        const CategoryTally& t = s.tallies[2 * category[i] + !s.inContract[i]];
+        s.marginCap[i] = s.resolutionSample[i] || t.marginVectors == 0 ? -1.0 : t.maxMargin;
+      }
+      cap = &s.marginCap[first];
     }
     judgeBatchFiltered(s.setup, inputs.subspan(first, count), &outputs[first * vectors::kOutputFloats],
-                       vectors::kOutputFloats, &s.marginCap[first], &s.judgements[first]);
+                       vectors::kOutputFloats, cap, &s.judgements[first]);
   });
-  if (filter) {
-    for (size_t i = 0; i < n; ++i) {
-      s.filterAsked += s.marginCap[i] >= 0;
-      s.filterDecided += s.judgements[i].certified;
-    }
-    // The filter costs about three quarters of the full judge per vector it is asked about
-    // (docs/performance.md, "The filtered judge"): below 85 % decided it does not pay.
-    if (s.filterAsked >= kFilterTrial && s.filterDecided < s.filterAsked / 100 * 85) s.filterOff = true;
-  }
   s.result.judgeSeconds += secondsSince(judgeStart);
   for (size_t i = 0; i < n; ++i) {
     const uint8_t c = category[i];
     Judgement& j = s.judgements[i];
+    if (filter) {
+      s.filterAsked += s.marginCap[i] >= 0;
+      s.filterDecided += j.certified;
+    }
     const bool stress = !s.inContract[i];
     // Include mode: the preset's own include ran without a warning, so a warning within the
     // key's own spelling is the include's. A warning admitted only by another spelling stays
@@ -351,6 +345,9 @@ void PathRun::judgeAll(std::span<const vectors::BrdfInput> inputs, std::span<con
     if (counts && j.verdict == Verdict::fail && s.result.failures.size() < s.req.keepFailures)
       s.result.failures.push_back({t.category, index, inputs[i], j});
   }
+  // The filter costs about three quarters of the full judge per vector it is asked about
+  // (docs/performance.md, "The filtered judge"): below 85 % decided it does not pay.
+  if (filter && s.filterAsked >= kFilterTrial && s.filterDecided < s.filterAsked / 100 * 85) s.filterOff = true;
 }
 
 CheckResult PathRun::finish() {

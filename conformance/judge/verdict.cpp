@@ -266,6 +266,12 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
       for (size_t c = 0; c < used; ++c)
         judgeGivenInto<F>(out[index[c]], s, at[c], dev + c * dstride, iv[c], model[c], &summary[c]);
     };
+    // the full judge of the k vectors from in[i], in place
+    auto fullAt = [&](size_t i) {
+      size_t index[judge_lanes::kMaxLanes];
+      for (size_t c = 0; c < k; ++c) index[c] = i + c;
+      full(in + i, device + i * stride, stride, index, k);
+    };
     if (marginCap && s.what == Output::direct) {
       judge_lanes::Certificate cert[judge_lanes::kMaxLanes];
       vectors::BrdfInput pendingIn[judge_lanes::kMaxLanes];
@@ -284,9 +290,7 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
         bool any = false;  // a batch none of whose vectors may be filtered goes to the full judge
         for (size_t c = 0; c < k; ++c) any = any || marginCap[i + c] >= 0;
         if (!any) {
-          size_t index[judge_lanes::kMaxLanes];
-          for (size_t c = 0; c < k; ++c) index[c] = i + c;
-          full(in + i, device + i * stride, stride, index, k);
+          fullAt(i);
           continue;
         }
         judge_lanes::certify<F>(s.plan, s.key, in + i, s.workflowF0, device + i * stride, stride, cert);
@@ -321,11 +325,7 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
       if (pending > 0) flush(pending);
       if (certified) *certified += decided;
     } else {
-      size_t index[judge_lanes::kMaxLanes];
-      for (; i + k <= n; i += k) {
-        for (size_t c = 0; c < k; ++c) index[c] = i + c;
-        full(in + i, device + i * stride, stride, index, k);
-      }
+      for (; i + k <= n; i += k) fullAt(i);
     }
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
@@ -467,11 +467,7 @@ Judgement judge(const JudgeSetup& s, const vectors::BrdfInput& input, const floa
 
 void judgeBatch(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs, const float* device, size_t stride,
                 Judgement* out) {
-  const SetupView view{Output::direct, s.plan, s.key, s.workflowF0, &s.alternatives};
-  if (s.format == ref::Format::fp32)
-    judgeAllIn<ref::Format::fp32>(view, inputs.data(), device, stride, inputs.size(), out);
-  else
-    judgeAllIn<ref::Format::fp16>(view, inputs.data(), device, stride, inputs.size(), out);
+  judgeBatchFiltered(s, inputs, device, stride, nullptr, out);  // (no caps: no filter)
 }
 
 void judgeBatchFiltered(const JudgeSetup& s, std::span<const vectors::BrdfInput> inputs, const float* device,

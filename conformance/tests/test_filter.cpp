@@ -199,6 +199,8 @@ TEST(FilteredJudge, SameVerdictsAndFiguresAsTheFullJudgeFp32) { expectSameVerdic
 TEST(FilteredJudge, SameVerdictsAndFiguresAsTheFullJudgeFp16) { expectSameVerdicts<Format::fp16>(20000); }
 
 // ---- at full size (CTest label full) ------------------------------------------------------
+// DISABLED_ so that the suite's own entry (FilterFull, a minute or more per format) stays out of
+// a plain run of the test binary; CTest Filter1e6 runs them with --gtest_also_run_disabled_tests.
 TEST(FilterFull, DISABLED_BracketsHoldTheirClaimsOn1e6VectorsFp32) { expectContainment<Format::fp32>(1000000); }
 TEST(FilterFull, DISABLED_BracketsHoldTheirClaimsOn1e6VectorsFp16) { expectContainment<Format::fp16>(1000000); }
 TEST(FilterFull, DISABLED_SameVerdictsOn1e6VectorsFp32) { expectSameVerdicts<Format::fp32>(1000000); }

@@ -138,6 +138,20 @@ struct Interval {
   }
   // Any value at all (the spec bounds nothing here), and NaN if maybeNan.
   BRDFGEN_INLINE static Interval unbounded(bool maybeNan) { return exact(-kInf, kInf, maybeNan); }
+  // roundedSigned's and withinUlps' NaN bounds: a NaN lower (upper) bound becomes -inf (+inf),
+  // exact; returns whether either was NaN (the interval may then be NaN).
+  BRDFGEN_INLINE static bool nanBoundsToInfinities(double& a, int& aErr, double& b, int& bErr) {
+    const bool aNan = std::isnan(a), bNan = std::isnan(b);
+    if (aNan) [[unlikely]] {
+      a = -kInf;
+      aErr = 0;
+    }
+    if (bNan) [[unlikely]] {
+      b = kInf;
+      bErr = 0;
+    }
+    return aNan || bNan;
+  }
   // [a, b] rounded outward into the format, then widened for flush-to-zero. A bound that
   // the double computation may have rounded (inexact) is first nudged one double ULP
   // outward, so double rounding can never pull it inward.
@@ -150,16 +164,8 @@ struct Interval {
   // on format values admits exactly the two format neighbours of its exact result.
   BRDFGEN_INLINE static Interval roundedSigned(double a, int aErr, double b, int bErr, bool maybeNan) {
     Interval r;
-    const bool aNan = std::isnan(a), bNan = std::isnan(b);
-    r.nan = maybeNan || aNan || bNan;
-    if (aNan) [[unlikely]] {
-      a = -kInf;
-      aErr = 0;
-    }
-    if (bNan) [[unlikely]] {
-      b = kInf;
-      bErr = 0;
-    }
+    const bool nanBound = nanBoundsToInfinities(a, aErr, b, bErr);  // (always: it replaces them)
+    r.nan = maybeNan || nanBound;
     r.lo = roundDown(aErr < 0 ? nextDown(a) : a, F);
     r.hi = roundUp(bErr > 0 ? nextUp(b) : b, F);
     if (const double k = tLooseness; k > 0) [[unlikely]] {
@@ -179,16 +185,8 @@ struct Interval {
   // infinity and stays one.
   BRDFGEN_INLINE static Interval withinUlps(double a, int aErr, double b, int bErr, double k, bool maybeNan) {
     Interval r;
-    const bool aNan = std::isnan(a), bNan = std::isnan(b);
-    r.nan = maybeNan || aNan || bNan;
-    if (aNan) [[unlikely]] {
-      a = -kInf;
-      aErr = 0;
-    }
-    if (bNan) [[unlikely]] {
-      b = kInf;
-      bErr = 0;
-    }
+    const bool nanBound = nanBoundsToInfinities(a, aErr, b, bErr);  // (always: it replaces them)
+    r.nan = maybeNan || nanBound;
     const double L = tLooseness;
     const double kk = k * (1.0 + L) + L;
     r.lo = lowerWithin(a, aErr < 0, kk);

@@ -65,23 +65,13 @@ struct Bracket {
   }
   // An input, rounded to the format as Interval<F>(double) rounds it.
   BRDFGEN_INLINE static Bracket of(lanes::D x) {
-    // (settle() without the model's rounding, which an input has not: r is 0, R exact)
-    using namespace lanes;
-    Bracket b;
-    b.m = x;
-    b.r = splat(0.0);
-    b.R = roundingOf(x);
-    const D am = fabs(x);
-    b.R = select(am < b.R + splat(traits(F).minNormal()), b.R + am + splat(traits(F).minNormal()), b.R);
-    b.bad = ~(am + b.R < splat(traits(F).maxFinite));
+    // (without settle()'s slack for the model's rounding, which an input has not: r is 0, R exact)
+    Bracket b = exact(x, lanes::splat(0.0), roundingOf(x), lanes::splatM(0));
+    b.flushAndRange();
     return b;
   }
   BRDFGEN_INLINE static Bracket make(lanes::D m, lanes::D r, lanes::D R, lanes::M bad) {
-    Bracket b;
-    b.m = m;
-    b.r = r;
-    b.R = R;
-    b.bad = bad;
+    Bracket b = exact(m, r, R, bad);
     b.settle();
     return b;
   }
@@ -141,8 +131,15 @@ struct Bracket {
     const D am = fabs(m);
     r = stdMax(splat(0.0), r * splat((1 - 0x1p-40) * tBracketInnerScale) - am * splat(0x1p-44));
     R = R * splat(1 + 0x1p-40) + am * splat(0x1p-44);
+    flushAndRange();
+  }
+  // Interval<F>::flushable's widening to 0 where the interval may reach the subnormal range (by at
+  // most |m| + R), and `bad` where a bound may round to infinity (NaN or infinite m or R fail the
+  // comparison too).
+  BRDFGEN_INLINE void flushAndRange() {
+    using namespace lanes;
+    const D am = fabs(m);
     R = select(am < R + splat(traits(F).minNormal()), R + am + splat(traits(F).minNormal()), R);
-    // (NaN or infinite m or R fail the comparison too)
     bad |= ~(am + R < splat(traits(F).maxFinite));
   }
 };
