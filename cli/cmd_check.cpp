@@ -220,12 +220,18 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
                 : fmt::format("filter {:.1f} % ({} of {} vectors decided without their interval{})",
                               all ? 100.0 * static_cast<double>(certified) / static_cast<double>(all) : 0.0, certified,
                               all, result.filterTurnedOff ? "; then turned off: it decided too few to pay" : "");
+        // the wall in two: the setup (kernel and pipeline, a fixed cost) and the vectors' part,
+        // which the overlapped stages should bring near the device's own time
+        const double vectorsWall = result.wallSeconds - result.setupSeconds;
         fmt::print(
             "  timing: generation {:.3f} s, device {:.3f} s, judge {:.3f} s ({:.3f} s CPU, {:.1f}x the device, {}), "
-            "report {:.3f} s; wall {:.3f} s; {}\n",
+            "report {:.3f} s; wall {:.3f} s (setup {:.3f} s: the include compiled and loaded; the vectors {:.3f} s{}); "
+            "{}\n",
             result.generationSeconds, result.deviceSeconds, result.judgeSeconds, result.judgeCpuSeconds,
             result.deviceSeconds > 0 ? result.judgeCpuSeconds / result.deviceSeconds : 0.0, how, report,
-            result.wallSeconds + report, filter);
+            result.wallSeconds + report, result.setupSeconds, vectorsWall,
+            result.deviceSeconds > 0 ? fmt::format(", {:.1f}x the device", vectorsWall / result.deviceSeconds) : "",
+            filter);
       }
       fmt::print("\n");
       allPassed = allPassed && result.passed();

@@ -237,6 +237,7 @@ PathRun::PathRun(const CheckRequest& req, backends::Backend& backend) : s_(std::
   s.indexInCategory.assign(cats.size(), 0);
   s.sampledFail.assign(cats.size(), 0);
   s.sampledPass.assign(cats.size(), 0);
+  s.result.setupSeconds = secondsSince(s.t0);
 }
 
 PathRun::~PathRun() = default;

@@ -141,6 +141,10 @@ struct CheckResult {
   // them (wall, and the judging threads' own CPU time: not that of the generation and device
   // threads, which run beside the judge).
   double generationSeconds = 0, judgeSeconds = 0, judgeCpuSeconds = 0;
+  // Of wallSeconds, the part before the first vector: the include emitted, the kernel compiled
+  // and loaded onto the device (its pipeline), the judge set up. It does not grow with the
+  // vectors; the rest of the wall is theirs (generated, run and judged, overlapped).
+  double setupSeconds = 0;
   // The filter decided too few of the vectors it was asked about to pay for itself, and the
   // rest were judged in full (the same results: only the time changes).
   bool filterTurnedOff = false;

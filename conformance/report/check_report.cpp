@@ -249,6 +249,7 @@ nlohmann::json toJson(const CheckResult& r) {
             {"stability_regressions_fail", !r.lenientStability}}},
           {"passed", r.passed()},
           {"wall_seconds", r.wallSeconds},
+          {"setup_seconds", r.setupSeconds},
           {"device_seconds", r.deviceSeconds}};
 }
 
