@@ -164,18 +164,21 @@ judge_lanes::Summary summaryOf(const Iv3<F>& iv, const std::array<double, 3>& mo
   return r;
 }
 
-// The judgement given the key's own interval `iv` of this input and the double model's value
-// (evaluate<double>, or the lanes'), and where the lanes computed it, their summary of the
-// device values against both (the same bits as summaryOf's: judge_lanes.h).
+// The key's own part of the judgement given its own interval `iv` of this input and the double
+// model's value (evaluate<double>, or the lanes'), and where the lanes computed it, their summary
+// of the device values against both (the same bits as summaryOf's: judge_lanes.h): every field
+// of j, and whether that decides it (the device values inside: a pass). Where it does not, the
+// key's other spellings and the warn tier decide (judgeMissInto, or judgeMissesOnLanes for a
+// batch of such vectors).
 // (Written into j, the caller's: judgeAllIn's output, which a returned Judgement would reach
 // through one more copy per vector. Every field of j is assigned below, and none is cleared
 // first: value-initializing the whole Judgement compiled to a `rep stos`, whose start-up cost
 // was half of this function's time. A field added to Judgement must be assigned here.)
 template <ref::Format F>
-void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
-                    const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
+bool judgeOwnInto(Judgement& j, const float d[3], const Iv3<F>& iv, const std::array<double, 3>& model,
+                  const judge_lanes::Summary* lanes = nullptr) {
   const judge_lanes::Summary own = lanes ? *lanes : summaryOf<F>(iv, model, d);
-  j.verdict = Verdict::fail;  // (each path below sets it)
+  j.verdict = own.inside ? Verdict::pass : Verdict::fail;  // (a miss's is set by the caller's next step)
   j.spelling = -1;
   j.certified = false;
   j.marginBound = std::numeric_limits<double>::quiet_NaN();
@@ -192,35 +195,39 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   j.relError = own.relError;
   j.ulpError = own.ulpError;
   j.resolution = own.resolution;
-  auto intervalOfAlternative = [&](size_t a) {
-    const Spelling& sp = (*s.alternatives)[a];
-    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
-    return sp.blends && s.what == Output::direct ? blendHullOf<F>(sp.plan, sp.key, in, spelling, s.workflowF0)
-                                                 : intervalOf<F>(s.what, sp.plan, sp.key, in, spelling, s.workflowF0);
-  };
+  j.margin = own.margin;  // (an other spelling that admits the values has its own)
+  return own.inside;
+}
+
+// The other spelling a's interval of this input (the hull of its blends' forms where it blends).
+template <ref::Format F>
+Iv3<F> intervalOfAlternative(const SetupView& s, size_t a, const vectors::BrdfInput& in) {
+  const Spelling& sp = (*s.alternatives)[a];
+  const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
+  return sp.blends && s.what == Output::direct ? blendHullOf<F>(sp.plan, sp.key, in, spelling, s.workflowF0)
+                                               : intervalOf<F>(s.what, sp.plan, sp.key, in, spelling, s.workflowF0);
+}
+
+// A vector the key's own interval does not admit, one at a time: the key's other spellings
+// (include mode), the hull of their intervals, tried in turn, each only where it is the key's
+// function; then the warn tier, the key's own and then each admissible other spelling's.
+template <ref::Format F>
+void judgeMissInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3],
+                   const Iv3<F>& iv) {
   const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
-  if (own.inside) {
-    j.verdict = Verdict::pass;
-    j.margin = own.margin;
-    return;
-  }
-  // The key's other spellings (include mode): the hull of their intervals, tried in turn,
-  // each only where it is the key's function.
-  std::vector<Iv3<F>> alt(alternatives);
   std::vector<bool> ok(alternatives);
   for (size_t a = 0; a < alternatives; ++a) {
     const Spelling& sp = (*s.alternatives)[a];
     if (!holdsOn(sp, in)) continue;
-    alt[a] = intervalOfAlternative(a);
-    ok[a] = admissible<F>(alt[a], iv, sp.blends);
-    if (ok[a] && inside(alt[a], d)) {
+    const Iv3<F> alt = intervalOfAlternative<F>(s, a, in);
+    ok[a] = admissible<F>(alt, iv, sp.blends);
+    if (ok[a] && inside(alt, d)) {
       j.verdict = Verdict::pass;
       j.spelling = static_cast<int>(a);
-      j.margin = marginOf<F>(alt[a], d);
+      j.margin = marginOf<F>(alt, d);
       return;
     }
   }
-  j.margin = own.margin;
   ref::LoosenessScope loose(warnLooseness(F));
   if (inside(intervalOf<F>(s.what, s.plan, s.key, in, {}, s.workflowF0), d)) {
     j.verdict = Verdict::warn;
@@ -228,13 +235,76 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
   }
   for (size_t a = 0; a < alternatives; ++a) {
     if (!ok[a]) continue;
-    if (inside(intervalOfAlternative(a), d)) {
+    if (inside(intervalOfAlternative<F>(s, a, in), d)) {
       j.verdict = Verdict::warn;
       j.spelling = static_cast<int>(a);
       return;
     }
   }
   j.verdict = Verdict::fail;
+}
+
+template <ref::Format F>
+void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv,
+                    const std::array<double, 3>& model, const judge_lanes::Summary* lanes = nullptr) {
+  if (!judgeOwnInto<F>(j, d, iv, model, lanes)) judgeMissInto<F>(j, s, in, d, iv);
+}
+
+// judgeMissInto for judge_lanes::lanes() vectors at once, of which the first `used` count (the
+// rest pad the batch: copies, whose results are dropped): in[c], their device values at
+// dev[3 c], their own intervals own[c], their judgements *out[c], whose own part judgeOwnInto
+// wrote. The same decisions in the same order, lane by lane: each other spelling's intervals on
+// the lanes (the same bits: judge_lanes.h) where it is no blend, for every lane at once; a lane
+// takes the first spelling that holds on it, is admissible and admits its values. The warn tier
+// as judgeMissInto's, one vector at a time.
+template <ref::Format F>
+void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const float* dev, const Iv3<F>* own,
+                        size_t used, Judgement* const* out) {
+  const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
+  bool decided[judge_lanes::kMaxLanes] = {};
+  std::vector<std::array<bool, judge_lanes::kMaxLanes>> ok(alternatives);
+  Iv3<F> alt[judge_lanes::kMaxLanes];
+  for (size_t a = 0; a < alternatives; ++a) {
+    const Spelling& sp = (*s.alternatives)[a];
+    bool holds[judge_lanes::kMaxLanes] = {}, any = false;
+    for (size_t c = 0; c < used; ++c) any |= holds[c] = !decided[c] && holdsOn(sp, in[c]);
+    ok[a].fill(false);
+    if (!any) continue;
+    const bool blends = sp.blends && s.what == Output::direct;
+    if (!blends)
+      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms,
+                                ref::Spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero}, s.workflowF0, alt);
+    for (size_t c = 0; c < used; ++c) {
+      if (!holds[c]) continue;
+      if (blends) alt[c] = intervalOfAlternative<F>(s, a, in[c]);
+      const float* d = dev + 3 * c;
+      ok[a][c] = admissible<F>(alt[c], own[c], sp.blends);
+      if (ok[a][c] && inside(alt[c], d)) {
+        Judgement& j = *out[c];
+        j.verdict = Verdict::pass;
+        j.spelling = static_cast<int>(a);
+        j.margin = marginOf<F>(alt[c], d);
+        decided[c] = true;
+      }
+    }
+  }
+  for (size_t c = 0; c < used; ++c) {
+    if (decided[c]) continue;
+    Judgement& j = *out[c];
+    const float* d = dev + 3 * c;
+    ref::LoosenessScope loose(warnLooseness(F));
+    j.verdict = Verdict::fail;
+    if (inside(intervalOf<F>(s.what, s.plan, s.key, in[c], {}, s.workflowF0), d)) {
+      j.verdict = Verdict::warn;
+      continue;
+    }
+    for (size_t a = 0; a < alternatives; ++a)
+      if (ok[a][c] && inside(intervalOfAlternative<F>(s, a, in[c]), d)) {
+        j.verdict = Verdict::warn;
+        j.spelling = static_cast<int>(a);
+        break;
+      }
+  }
 }
 
 template <ref::Format F>
@@ -259,12 +329,36 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
     Iv3<F> iv[judge_lanes::kMaxLanes];
     std::array<double, 3> model[judge_lanes::kMaxLanes];
     judge_lanes::Summary summary[judge_lanes::kMaxLanes];
+    // The vectors the key's own interval does not admit, gathered lanes() at a time for the
+    // other spellings and the warn tier (judgeMissesOnLanes; a last partial batch padded with
+    // copies of its last vector, whose results are dropped).
+    vectors::BrdfInput missIn[judge_lanes::kMaxLanes];
+    float missDev[judge_lanes::kMaxLanes * 3];
+    Iv3<F> missOwn[judge_lanes::kMaxLanes];
+    Judgement* missOut[judge_lanes::kMaxLanes];
+    size_t misses = 0;
+    auto judgeMisses = [&] {
+      for (size_t c = misses; c < k; ++c) {
+        missIn[c] = missIn[misses - 1];
+        missOwn[c] = missOwn[misses - 1];
+        for (int ch = 0; ch < 3; ++ch) missDev[3 * c + ch] = missDev[3 * (misses - 1) + ch];
+      }
+      judgeMissesOnLanes<F>(s, missIn, missDev, missOwn, misses, missOut);
+      misses = 0;
+    };
     // the full judge of lanes() vectors at in[0..k), device values at dev[c * dstride]
     auto full = [&](const vectors::BrdfInput* at, const float* dev, size_t dstride, const size_t* index, size_t used) {
       judge_lanes::intervals<F>(s.plan, s.key, at, s.what == Output::terms, {}, s.workflowF0, iv, model, dev, dstride,
                                 summary);
-      for (size_t c = 0; c < used; ++c)
-        judgeGivenInto<F>(out[index[c]], s, at[c], dev + c * dstride, iv[c], model[c], &summary[c]);
+      for (size_t c = 0; c < used; ++c) {
+        const float* d = dev + c * dstride;
+        if (judgeOwnInto<F>(out[index[c]], d, iv[c], model[c], &summary[c])) continue;
+        missIn[misses] = at[c];
+        for (int ch = 0; ch < 3; ++ch) missDev[3 * misses + ch] = d[ch];
+        missOwn[misses] = iv[c];
+        missOut[misses++] = &out[index[c]];
+        if (misses == k) judgeMisses();
+      }
     };
     // the full judge of the k vectors from in[i], in place
     auto fullAt = [&](size_t i) {
@@ -327,6 +421,7 @@ void judgeAllIn(const SetupView& s, const vectors::BrdfInput* in, const float* d
     } else {
       for (; i + k <= n; i += k) fullAt(i);
     }
+    if (misses > 0) judgeMisses();
   }
   for (; i < n; ++i) out[i] = judgeIn<F>(s, in[i], device + i * stride);
 }

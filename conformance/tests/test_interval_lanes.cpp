@@ -520,11 +520,13 @@ uint64_t judgeBatchCase(int width, uint64_t perCategory) {
   for (const auto& p : presets())
     for (Precision precision : {Precision::fp32, Precision::fp16})
       // the key alone; include mode (spellings); workflow inputs; the term probe's output
-      // (judgeTermsBatch against judgeTerms); the plan-and-key form (judgeBatch against judge)
-      for (int mode = 0; mode < 5; ++mode) {
+      // (judgeTermsBatch against judgeTerms); the plan-and-key form (judgeBatch against judge);
+      // include mode as check --include runs it (spellings and the blends' spellings)
+      for (int mode = 0; mode < 6; ++mode) {
         const ref::Format format = ref::formatOf(precision);
         const VariantKey key = resolvedFor(presetKey(p.name), precision);
-        const conformance::JudgeSetup setup = conformance::judgeSetup(key, format, mode == 1, mode == 2);
+        const conformance::JudgeSetup setup =
+            conformance::judgeSetup(key, format, mode == 1 || mode == 5, mode == 2, mode == 5);
         std::vector<vectors::BrdfInput> in;
         for (const auto& c : vectors::categories()) {
           const uint64_t n = c.fixedCount ? std::min<uint64_t>(c.fixedCount, perCategory) : perCategory;
