@@ -5,8 +5,10 @@
 // apart: x + (y - x) a, one legal lowering of mix(x, y, a), is x - x a, which with a near 1
 // loses 2^-11 / (1 - a) of x - x a. `check --include` admits the hull of the forms' intervals
 // (conformance/judge/verdict.cpp; docs/tolerance.md, "Spellings of a blend"); a driver running
-// brdfgen's own include is held to the include's own spelling, and the lanes judge never
-// evaluates these.
+// brdfgen's own include is held to the include's own spelling. The lanes judge evaluates the
+// forms on Lanes<F> too (model/lanes/blend.h's roundingOf; judge_lanes.h's blendHull), so the
+// plain functions here are forced inline: the lanes' units must define no code of their own
+// outside their width's namespace.
 #pragma once
 #include <cmath>
 #include <vector>
@@ -20,7 +22,7 @@ namespace brdfgen::ref {
 // exact arithmetic), and for an interval of the format's values at most one ULP at its largest
 // magnitude (faithful rounding; 1 + tLooseness ULPs in the warn tier; below the smallest normal,
 // what flushing to zero loses), as an exact interval [-u, u].
-inline double roundingOf(double) { return 0.0; }
+BRDFGEN_INLINE double roundingOf(double) { return 0.0; }
 template <Format F>
 Interval<F> roundingOf(const Interval<F>& x) {
   const double m = std::fmax(std::fabs(x.lo), std::fabs(x.hi));
@@ -38,19 +40,19 @@ Vec3<T> roundingOf(const Vec3<T>& v) {
 // The split rows that multiply the diffuse lobe by 1 - metalness last, with no other row reading
 // metalness (BlendSpellings' test checks it bit for bit): the forms below start from that. A split
 // value not listed gets no split or lobe forms (its own spelling only) until it is checked.
-inline bool splitMultipliesLast(const VariantKey& key) {
+BRDFGEN_INLINE bool splitMultipliesLast(const VariantKey& key) {
   return key.is(Axis::split, "metalness") || key.is(Axis::split, "lecture") || key.is(Axis::split, "gltf");
 }
 
 // Whether the specular is the plain product D V F n.l: the plan's spec row is denom=visibility's
 // own template (not a multiscatter row, which multiplies the product by a factor of its own, nor
 // another V-form assembly with a guard of its own).
-inline bool specIsProduct(const TermPlan& plan) {
+BRDFGEN_INLINE bool specIsProduct(const TermPlan& plan) {
   return plan[Slot::spec] && plan[Slot::spec]->templateName == "Spec_Visibility";
 }
 
 // Whether the key has a blend to spell: a metalness split of a diffuse lobe, or D V F n.l.
-inline bool hasBlendSpellings(const TermPlan& plan, const VariantKey& key) {
+BRDFGEN_INLINE bool hasBlendSpellings(const TermPlan& plan, const VariantKey& key) {
   return (plan.has(Slot::diffuse) && splitMultipliesLast(key)) || specIsProduct(plan);
 }
 
@@ -65,20 +67,25 @@ inline bool hasBlendSpellings(const TermPlan& plan, const VariantKey& key) {
 //   as A - (c albedo + the rounding of A) m;
 // - the specular's product D V F n.l (denom=visibility) as (D V) F n.l (the template's),
 //   (D F) V n.l and D (V F) n.l (F (D V) is the first: a product rounds the same either way round).
-template <class T>
-std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in,
-                                Spelling spelling = {}) {
+// visit(form) for each form, the key's own first (no heap: the lanes' values are over-aligned,
+// which a std::vector of them need not respect).
+template <class T, class Visit>
+void forEachBlendForm(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in, Spelling spelling,
+                      Visit&& visit) {
   const Locals<T> L = brdf_locals(plan, key, in, spelling);
-  std::vector<Vec3<T>> specs = {L.spec};
+  Vec3<T> specs[3] = {L.spec, L.spec, L.spec};
+  int nspecs = 1;
   if (specIsProduct(plan)) {
-    specs.push_back((L.D * L.F) * L.V * L.NdotL);
-    specs.push_back(L.D * (L.F * L.V) * L.NdotL);
+    specs[nspecs++] = (L.D * L.F) * L.V * L.NdotL;
+    specs[nspecs++] = L.D * (L.F * L.V) * L.NdotL;
   }
-  if (!plan.has(Slot::diffuse)) return specs;
-  std::vector<Vec3<T>> out;
+  if (!plan.has(Slot::diffuse)) {
+    for (int k = 0; k < nspecs; ++k) visit(specs[k]);
+    return;
+  }
   if (!splitMultipliesLast(key)) {
-    for (const auto& s : specs) out.push_back(L.diffuse * in.albedo + s);
-    return out;
+    for (int k = 0; k < nspecs; ++k) visit(L.diffuse * in.albedo + specs[k]);
+    return;
   }
   Inputs<T> dielectric = in;
   dielectric.metalness = T(0.0);
@@ -89,14 +96,21 @@ std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, con
   // spreads by (1 - m) of it): c' - fl(c' m) is exactly c' (1 - m) less the rounding of c' m,
   // and with a = fl(x + s) the dielectric lobe, s - a is exactly -(x + the rounding of a).
   const Vec3<T> splitWritten = c * (1.0 - m) - roundingOf(c * m);
-  for (const auto& s : specs) {
-    out.push_back(L.diffuse * in.albedo + s);
-    out.push_back(splitWritten * in.albedo + s);
+  for (int k = 0; k < nspecs; ++k) {
+    const Vec3<T>& s = specs[k];
+    visit(L.diffuse * in.albedo + s);
+    visit(splitWritten * in.albedo + s);
     const Vec3<T> x = c * in.albedo;
     const Vec3<T> a = x + s;
-    out.push_back(a * (1.0 - m) + s * m);
-    out.push_back(a - (x + roundingOf(a)) * m);
+    visit(a * (1.0 - m) + s * m);
+    visit(a - (x + roundingOf(a)) * m);
   }
+}
+template <class T>
+std::vector<Vec3<T>> blendForms(const TermPlan& plan, const VariantKey& key, const Inputs<T>& in,
+                                Spelling spelling = {}) {
+  std::vector<Vec3<T>> out;
+  forEachBlendForm(plan, key, in, spelling, [&](const Vec3<T>& f) { out.push_back(f); });
   return out;
 }
 

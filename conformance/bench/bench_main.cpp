@@ -22,6 +22,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -281,7 +282,11 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     for (int c = 0; c < 3; ++c) device[3 * i + c] = static_cast<float>(ref::roundNearest(m[c], format));
   }
   std::vector<conformance::Judgement> judged(in.size());
-  double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0, batch4Seconds = 0;
+  // the filter's caps: every vector may be decided by the filter, whatever its margin bound (what
+  // check asks once a category's margin has reached 1)
+  const std::vector<double> caps(in.size(), std::numeric_limits<double>::infinity());
+  uint64_t certified = 0;
+  double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0, batch4Seconds = 0, filterSeconds = 0, filter4Seconds = 0;
   const auto widths = conformance::judge_lanes::widthsForTest();
   size_t passed = 0;
   for (auto _ : state) {
@@ -305,10 +310,27 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
       conformance::judge_lanes::useLanesForTest(saved);
       for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
     }
+    // and as check judges most vectors: the filter first (judgeBatchFiltered), the full judge only
+    // where it cannot decide; on both widths
+    const double t6 = threadCpuSeconds();
+    conformance::judgeBatchFiltered(setup, in, device.data(), 3, caps.data(), judged.data(), &certified);
+    const double t7 = threadCpuSeconds();
+    for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
+    double t8 = t7, t9 = t7;
+    if (widths[1] == 4) {
+      const int saved = conformance::judge_lanes::useLanesForTest(4);
+      t8 = threadCpuSeconds();
+      conformance::judgeBatchFiltered(setup, in, device.data(), 3, caps.data(), judged.data());
+      t9 = threadCpuSeconds();
+      conformance::judge_lanes::useLanesForTest(saved);
+      for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
+    }
     modelSeconds += t1 - t0;
     judgeSeconds += t2 - t1;
     batchSeconds += t3 - t2;
     batch4Seconds += t5 - t4;
+    filterSeconds += t7 - t6;
+    filter4Seconds += t9 - t8;
   }
   benchmark::DoNotOptimize(passed);
   const double n = double(in.size()) * double(state.iterations());
@@ -318,9 +340,14 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
   state.counters["batch_ns"] = batchSeconds / n * 1e9;
   state.counters["batch_over_model"] = batchSeconds / modelSeconds;
   state.counters["lanes"] = std::max(conformance::judge_lanes::lanes(), 1);
+  state.counters["filtered_ns"] = filterSeconds / n * 1e9;
+  state.counters["filtered_over_model"] = filterSeconds / modelSeconds;
+  state.counters["filter_decided"] = double(certified) / n;
   if (widths[1] == 4 && conformance::judge_lanes::lanes() == 8) {
     state.counters["batch4_ns"] = batch4Seconds / n * 1e9;
     state.counters["batch4_over_model"] = batch4Seconds / modelSeconds;
+    state.counters["filtered4_ns"] = filter4Seconds / n * 1e9;
+    state.counters["filtered4_over_model"] = filter4Seconds / modelSeconds;
   }
 }
 

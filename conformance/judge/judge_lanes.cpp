@@ -26,6 +26,9 @@ namespace brdfgen::conformance::judge_lanes {
   void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,             \
                         const float* device, Summary* out);                                                        \
   template <ref::Format F>                                                                                         \
+  void blendHull(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in,                        \
+                 const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out);            \
+  template <ref::Format F>                                                                                         \
   void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,         \
                const float* device, size_t stride, Certificate* out);                                              \
   template <ref::Format F>                                                                                         \
@@ -76,6 +79,21 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
   else
     w4::intervals<F>(plan, key, in, terms, spelling, workflowF0, out, model, device, stride, summary);
 }
+
+template <ref::Format F>
+void blendHull(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, const ref::Spelling& spelling,
+               bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
+  if (lanes() == 8)
+    w8::blendHull<F>(plan, key, in, spelling, workflowF0, out);
+  else
+    w4::blendHull<F>(plan, key, in, spelling, workflowF0, out);
+}
+template void blendHull<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*,
+                                           const ref::Spelling&, bool,
+                                           std::array<ref::Interval<ref::Format::fp32>, 3>*);
+template void blendHull<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*,
+                                           const ref::Spelling&, bool,
+                                           std::array<ref::Interval<ref::Format::fp16>, 3>*);
 
 template <ref::Format F>
 void certify(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,

@@ -35,7 +35,8 @@ bool available();
 // brdf_direct's result (terms = false) or the term probe's (D, G|V, F.x) as intervals, for
 // in[0..lanes()-1], with the key's own spelling or another (model/equivalence.h), in the spec tier;
 // and, where model is not null, the double model's value of each (the key's own spelling, as
-// verdict.cpp evaluates it), bit for bit. Requires available() and interval.h's looseness at 0.
+// verdict.cpp evaluates it), bit for bit. Requires available(); in the tier interval.h's tLooseness
+// names (the spec's at 0, the warn tier's above), as Interval<F>'s.
 // Where device is not null too, the summary of each vector's three device values
 // (device[k * stride + c]) against its intervals and model value: the fields of verdict.cpp's
 // Judgement that judgeGiven computes one vector at a time, computed on the lanes with the same
@@ -52,6 +53,12 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
                const ref::Spelling& spelling, bool workflowF0, std::array<ref::Interval<F>, 3>* out,
                std::array<double, 3>* model = nullptr, const float* device = nullptr, size_t stride = 3,
                Summary* summary = nullptr);
+
+// verdict.cpp's blendHullOf for in[0..lanes()-1]: the hull of every form of the key's blends
+// (model/blend_spellings.h) with the spelling, in the tier tLooseness names, bit for bit.
+template <ref::Format F>
+void blendHull(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, const ref::Spelling& spelling,
+               bool workflowF0, std::array<ref::Interval<F>, 3>* out);
 
 // The filter (model/lanes/bracket.h) for in[0..lanes()-1] and their device values
 // (device[k * stride + c]): whether the brackets certify, without computing the intervals, that

@@ -38,6 +38,7 @@ BRDFGEN_PRAGMA(GCC target(BRDFGEN_LANES_TARGET))
 // (GCC defines no __AVX2__ for a pragma's target: CTest LanesObjectIsSelfContained checks that
 // the units' code uses the target's registers)
 #include "model/brdf_direct.h"
+#include "model/lanes/blend.h"
 #include "model/lanes/bracket.h"
 #include "model/lanes/interval.h"
 #include "model/lanes/real.h"
@@ -188,6 +189,42 @@ void intervals(const TermPlan& plan, const VariantKey& key, const vectors::BrdfI
   for (int k = 0; k < ref::lanes::N; ++k) model[k] = {m.x.v[k], m.y.v[k], m.z.v[k]};
   if (device && summary) summarize<F>(r, m, device, stride, summary);
 }
+
+// judge_lanes.h's blendHull: verdict.cpp's blendHullOf on the lanes, the same forms
+// (model/blend_spellings.h's forEachBlendForm on Lanes<F>), hull and infinite ends.
+template <ref::Format F>
+void blendHull(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, const ref::Spelling& spelling,
+               bool workflowF0, std::array<ref::Interval<F>, 3>* out) {
+  const Transposed batch = transposed(in);
+  const auto inputs = inputsOf<ref::Lanes<F>>(
+      in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Lanes<F>::of(x); });
+  // (the forms visited one at a time, on the stack: see forEachBlendForm)
+  ref::Vec3<ref::Lanes<F>> own, h;
+  bool first = true;
+  ref::forEachBlendForm(plan, key, inputs, spelling, [&](const ref::Vec3<ref::Lanes<F>>& form) {
+    if (first) {
+      own = h = form;
+      first = false;
+    } else {
+      h = hull(h, form);
+    }
+  });
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    out[k] = {h.x.lane(k), h.y.lane(k), h.z.lane(k)};
+    const std::array<ref::Interval<F>, 3> o = {own.x.lane(k), own.y.lane(k), own.z.lane(k)};
+    // where the key's form already reaches an infinity, the others may make NaN of it (inf - inf):
+    // they add that NaN there and nothing else
+    for (int c = 0; c < 3; ++c)
+      if (std::isinf(o[c].lo) || std::isinf(o[c].hi)) {
+        out[k][c] = o[c];
+        out[k][c].nan = true;
+      }
+  }
+}
+template void blendHull<ref::Format::fp32>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*,
+                                           const ref::Spelling&, bool, std::array<ref::Interval32, 3>*);
+template void blendHull<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*,
+                                           const ref::Spelling&, bool, std::array<ref::Interval16, 3>*);
 
 // judge_lanes.h's certify: the brackets of brdf_direct (model/lanes/bracket.h), and per lane
 // whether every channel's device value lies within its inner radius of the model's value.

@@ -212,8 +212,7 @@ Iv3<F> intervalOfAlternative(const SetupView& s, size_t a, const vectors::BrdfIn
 // (include mode), the hull of their intervals, tried in turn, each only where it is the key's
 // function; then the warn tier, the key's own and then each admissible other spelling's.
 template <ref::Format F>
-void judgeMissInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3],
-                   const Iv3<F>& iv) {
+void judgeMissInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& in, const float d[3], const Iv3<F>& iv) {
   const size_t alternatives = s.alternatives ? s.alternatives->size() : 0;
   std::vector<bool> ok(alternatives);
   for (size_t a = 0; a < alternatives; ++a) {
@@ -253,10 +252,11 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
 // judgeMissInto for judge_lanes::lanes() vectors at once, of which the first `used` count (the
 // rest pad the batch: copies, whose results are dropped): in[c], their device values at
 // dev[3 c], their own intervals own[c], their judgements *out[c], whose own part judgeOwnInto
-// wrote. The same decisions in the same order, lane by lane: each other spelling's intervals on
-// the lanes (the same bits: judge_lanes.h) where it is no blend, for every lane at once; a lane
-// takes the first spelling that holds on it, is admissible and admits its values. The warn tier
-// as judgeMissInto's, one vector at a time.
+// wrote. The same decisions in the same order, lane by lane: each spelling's intervals on the
+// lanes (the same bits, in either tier: judge_lanes.h), a blend's hull of its forms too, for
+// every lane at once; a lane takes the first spelling that holds on
+// it, is admissible and admits its values; then, in the warn tier, the key's own, and then the
+// first admissible other spelling that admits them.
 template <ref::Format F>
 void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const float* dev, const Iv3<F>* own,
                         size_t used, Judgement* const* out) {
@@ -270,13 +270,13 @@ void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const 
     for (size_t c = 0; c < used; ++c) any |= holds[c] = !decided[c] && holdsOn(sp, in[c]);
     ok[a].fill(false);
     if (!any) continue;
-    const bool blends = sp.blends && s.what == Output::direct;
-    if (!blends)
-      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms,
-                                ref::Spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero}, s.workflowF0, alt);
+    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
+    if (sp.blends && s.what == Output::direct)
+      judge_lanes::blendHull<F>(sp.plan, sp.key, in, spelling, s.workflowF0, alt);
+    else
+      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms, spelling, s.workflowF0, alt);
     for (size_t c = 0; c < used; ++c) {
       if (!holds[c]) continue;
-      if (blends) alt[c] = intervalOfAlternative<F>(s, a, in[c]);
       const float* d = dev + 3 * c;
       ok[a][c] = admissible<F>(alt[c], own[c], sp.blends);
       if (ok[a][c] && inside(alt[c], d)) {
@@ -288,22 +288,38 @@ void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const 
       }
     }
   }
+  bool any = false;
   for (size_t c = 0; c < used; ++c) {
-    if (decided[c]) continue;
-    Judgement& j = *out[c];
-    const float* d = dev + 3 * c;
-    ref::LoosenessScope loose(warnLooseness(F));
-    j.verdict = Verdict::fail;
-    if (inside(intervalOf<F>(s.what, s.plan, s.key, in[c], {}, s.workflowF0), d)) {
-      j.verdict = Verdict::warn;
-      continue;
+    if (!decided[c]) out[c]->verdict = Verdict::fail;
+    any |= !decided[c];
+  }
+  if (!any) return;
+  ref::LoosenessScope loose(warnLooseness(F));
+  judge_lanes::intervals<F>(s.plan, s.key, in, s.what == Output::terms, {}, s.workflowF0, alt);
+  for (size_t c = 0; c < used; ++c)
+    if (!decided[c] && inside(alt[c], dev + 3 * c)) {
+      out[c]->verdict = Verdict::warn;
+      decided[c] = true;
     }
-    for (size_t a = 0; a < alternatives; ++a)
-      if (ok[a][c] && inside(intervalOfAlternative<F>(s, a, in[c]), d)) {
-        j.verdict = Verdict::warn;
-        j.spelling = static_cast<int>(a);
-        break;
+  for (size_t a = 0; a < alternatives; ++a) {
+    const Spelling& sp = (*s.alternatives)[a];
+    bool wanted[judge_lanes::kMaxLanes] = {};
+    any = false;
+    for (size_t c = 0; c < used; ++c) any |= wanted[c] = !decided[c] && ok[a][c];
+    if (!any) continue;
+    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
+    if (sp.blends && s.what == Output::direct)
+      judge_lanes::blendHull<F>(sp.plan, sp.key, in, spelling, s.workflowF0, alt);
+    else
+      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms, spelling, s.workflowF0, alt);
+    for (size_t c = 0; c < used; ++c) {
+      if (!wanted[c]) continue;
+      if (inside(alt[c], dev + 3 * c)) {
+        out[c]->verdict = Verdict::warn;
+        out[c]->spelling = static_cast<int>(a);
+        decided[c] = true;
       }
+    }
   }
 }
 

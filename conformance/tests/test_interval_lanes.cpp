@@ -120,8 +120,11 @@ ref::Interval<F> scalarOf(TestOp op, const ref::Interval<F>& a, const ref::Inter
   }
 }
 
+// (in the tier `looseness` names: 0 the spec's, warnLooseness(F) the warn tier's, both sides
+// under one LoosenessScope)
 template <Format F>
-void compareOperations(int width, uint64_t rounds) {
+void compareOperations(int width, uint64_t rounds, double looseness = 0) {
+  const ref::LoosenessScope tier(looseness);
   const std::pair<TestOp, const char*> ops[] = {{TestOp::add, "+"},
                                                 {TestOp::sub, "-"},
                                                 {TestOp::mul, "*"},
@@ -161,7 +164,8 @@ void compareOperations(int width, uint64_t rounds) {
           first = show(a[k]) + " " + name + " " + show(b[k]) + ": Interval " + show(s) + ", lanes " + show(out[k]);
       }
     }
-    EXPECT_EQ(mismatches, 0u) << (F == Format::fp32 ? "fp32 " : "fp16 ") << name << ", first: " << first;
+    EXPECT_EQ(mismatches, 0u) << (F == Format::fp32 ? "fp32 " : "fp16 ") << name << " at looseness " << looseness
+                              << ", first: " << first;
     EXPECT_EQ(checked, width * rounds);
   }
 }
@@ -200,7 +204,8 @@ ref::Interval<F> signDefinite(uint64_t i, uint64_t stream, bool positive) {
   return ref::Interval<F>::exact(lo, hi, false);
 }
 template <Format F>
-void compareSignDefinite(int width, uint64_t rounds) {
+void compareSignDefinite(int width, uint64_t rounds, double looseness = 0) {
+  const ref::LoosenessScope tier(looseness);
   for (const auto op : {TestOp::mul, TestOp::div}) {
     uint64_t mismatches = 0;
     std::string first;
@@ -227,6 +232,19 @@ TEST(IntervalLanes, SignDefiniteProductsAndQuotientsAreIntervals) {
   forEachWidth([](int width) {
     compareSignDefinite<Format::fp32>(width, 40000 / width);
     compareSignDefinite<Format::fp16>(width, 40000 / width);
+  });
+}
+
+// The warn tier's operations (the judge's misses: verdict.cpp's judgeMissesOnLanes): every
+// operation's looseness (roundedSigned's quanta, withinUlps' ULPs, logSpec's absolute error,
+// dot's error term) as Interval<F>'s, bit for bit.
+TEST(IntervalLanes, EveryOperationIsIntervalsLaneByLaneInTheWarnTier) {
+  SKIP_WITHOUT_LANES();
+  forEachWidth([](int width) {
+    compareOperations<Format::fp32>(width, 40000 / width, ref::warnLooseness(Format::fp32));
+    compareOperations<Format::fp16>(width, 40000 / width, ref::warnLooseness(Format::fp16));
+    compareSignDefinite<Format::fp32>(width, 20000 / width, ref::warnLooseness(Format::fp32));
+    compareSignDefinite<Format::fp16>(width, 20000 / width, ref::warnLooseness(Format::fp16));
   });
 }
 

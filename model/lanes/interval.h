@@ -73,8 +73,9 @@ BRDFGEN_INLINE D productUp(D x, D y) { return productOutward<true>(x, y); }
 // the scalar operation itself. test_interval_lanes.cpp compares the two, lane by lane.
 // The operations here are forced inline; the vocabulary's vector operations and the term
 // functions are left to the compiler's inlining heuristics (some stay out of line:
-// docs/performance.md). They assume the spec tier (looseness 0, interval/interval.h's
-// tLooseness): the caller checks it.
+// docs/performance.md). In the warn tier (interval/interval.h's tLooseness above 0) they widen
+// as Interval<F>'s do: roundedSigned's quanta (loosen), withinUlps' ULPs (loosened), logSpec's
+// absolute error and dot's error term; test_interval_lanes.cpp compares both tiers.
 template <Format F>
 struct Lanes {
   lanes::D lo{}, hi{};
@@ -123,6 +124,7 @@ struct Lanes {
     r.nan = maybeNan;
     r.lo = lanes::roundDown<F>(lanes::select(aErr < 0, lanes::nextDown(a), a));
     r.hi = lanes::roundUp<F>(lanes::select(bErr > 0, lanes::nextUp(b), b));
+    r.loosen();
     r.flushable();
     return r;
   }
@@ -132,8 +134,26 @@ struct Lanes {
     r.nan = maybeNan;
     r.lo = lanes::roundDown<F>(down);
     r.hi = lanes::roundUp<F>(up);
+    r.loosen();
     r.flushable();
     return r;
+  }
+  // roundedSigned's warn tier (tLooseness k > 0): each finite bound k quanta of its own outward,
+  // before the flush. (Nothing at the spec tier, k = 0.)
+  BRDFGEN_INLINE void loosen() {
+    if (const double k = tLooseness; k > 0) [[unlikely]] {
+      lo = lanes::select(lanes::isfinite(lo), lo - lanes::splat(k) * lanes::quantum<F>(lo), lo);
+      hi = lanes::select(lanes::isfinite(hi), hi + lanes::splat(k) * lanes::quantum<F>(hi), hi);
+    }
+  }
+  // withinUlps' allowance in the warn tier: k (1 + L) + L ULPs (k itself at the spec tier).
+  BRDFGEN_INLINE static double loosened(double k) {
+    const double L = tLooseness;
+    return L > 0 ? k * (1.0 + L) + L : k;
+  }
+  BRDFGEN_INLINE static lanes::D loosened(lanes::D k) {
+    const double L = tLooseness;
+    return L > 0 ? k * lanes::splat(1.0 + L) + lanes::splat(L) : k;
   }
   // Interval<F>::withinUlps's lowerWithin/upperWithin where the nudge stays away from the
   // ends of the double range (interval_detail::nextDownTimes' bit step); `far` marks the
@@ -171,8 +191,9 @@ struct Lanes {
                                          lanes::M& far) {
     Lanes r;
     r.nan = maybeNan;
-    r.lo = lowerWithin(a, aErr < 0, k, far);
-    r.hi = upperWithin(b, bErr > 0, k, far);
+    const K kk = loosened(k);
+    r.lo = lowerWithin(a, aErr < 0, kk, far);
+    r.hi = upperWithin(b, bErr > 0, kk, far);
     r.flushable();
     return r;
   }

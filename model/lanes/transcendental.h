@@ -89,7 +89,7 @@ BRDFGEN_INLINE Lanes<F> withinUlpsAt(D ft, K k, M& far) {
   return Lanes<F>::withinUlps(ft, splatM(-1), ft, splatM(1), k, splatM(0), far);
 }
 
-// interval_detail::expSpec (looseness 0)
+// interval_detail::expSpec, in either tier (withinUlps loosens the allowance)
 template <Format F, class Fn>
 BRDFGEN_INLINE Lanes<F> expSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f) {
   constexpr Allowance p = precision(Op::exp, F);
@@ -113,26 +113,29 @@ BRDFGEN_INLINE Lanes<F> expSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f)
   return r;
 }
 
-// interval_detail::logSpec (looseness 0); f(0.5) and f(2), where the allowance changes, are
-// taken once per call.
+// interval_detail::logSpec, in either tier (tLooseness); f(0.5) and f(2), where the allowance
+// changes, are taken once per call.
 template <Format F, class Fn>
 BRDFGEN_INLINE Lanes<F> logSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f, double scale) {
   constexpr Allowance p = precision(Op::log, F);
   const D inf = splat(kInf), zero = splat(0.0), from = splat(p.absoluteFrom), to = splat(p.absoluteTo);
-  const D absErr = splat(p.absolute() * scale);
+  const double L = tLooseness;
+  const D absErr = splat(p.absolute() * scale * (1.0 + L));
+  // the warn tier's L more quanta of the moved bound, before its rounding back inward
+  auto loosen = [&](D y, double sign) BRDFGEN_LAMBDA_INLINE { return L > 0 ? y + splat(sign * L) * quantum<F>(y) : y; };
   M far = splatM(0);
   auto inside = [&](D t) BRDFGEN_LAMBDA_INLINE { return (t >= from) & (t <= to); };
   // nextDownTimes(ft, 2) is nextDown twice, wherever ft lies
   // (the ULP allowance's far nudges matter only where it applies, outside [from, to])
   auto lowerOf = [&](D t, D ft) BRDFGEN_LAMBDA_INLINE {
-    const D near = roundUp<F>(nextDown(nextDown(ft)) - absErr);
+    const D near = roundUp<F>(loosen(nextDown(nextDown(ft)) - absErr, -1.0));
     M ulpFar = splatM(0);
     const D ulp = withinUlpsAt<F>(ft, p.ulps, ulpFar).lo;
     far |= ulpFar & ~inside(t);
     return select(inside(t), near, ulp);
   };
   auto upperOf = [&](D t, D ft) BRDFGEN_LAMBDA_INLINE {
-    const D near = roundDown<F>(nextUp(nextUp(ft)) + absErr);
+    const D near = roundDown<F>(loosen(nextUp(nextUp(ft)) + absErr, 1.0));
     M ulpFar = splatM(0);
     const D ulp = withinUlpsAt<F>(ft, p.ulps, ulpFar).hi;
     far |= ulpFar & ~inside(t);
@@ -158,11 +161,13 @@ BRDFGEN_INLINE Lanes<F> logSpec(const Lanes<F>& x, Memo& atLo, Memo& atHi, Fn f,
 }
 }  // namespace lanes
 // The last call's operand and result, all lanes (raw arrays: see Memo): the same operand again
-// (pow(x, 2) for n.v and then n.l, or the same x in every vector) gives the same result.
+// (pow(x, 2) for n.v and then n.l, or the same x in every vector) in the same tier gives the same
+// result.
 namespace lanes {
 struct LastCall {
   double lo[N], hi[N], rlo[N], rhi[N];
   int64_t nan[N], rnan[N];
+  double looseness;  // the tier the result is of (tLooseness)
   bool valid;
 };
 template <class V, class T>
@@ -178,10 +183,13 @@ BRDFGEN_INLINE void store(T (&a)[N], V v) {
 // (compared as vectors of bits: memcmp expanded to eight-byte compares)
 template <Format F, class Fn>
 BRDFGEN_INLINE Lanes<F> remembered(const Lanes<F>& x, LastCall& last, Fn compute) {
-  if (last.valid && all((asM(loaded<D>(last.lo)) == asM(x.lo)) & (asM(loaded<D>(last.hi)) == asM(x.hi)) &
-                        (loaded<M>(last.nan) == x.nan)))
+  const double looseness = tLooseness;
+  if (last.valid && last.looseness == looseness &&
+      all((asM(loaded<D>(last.lo)) == asM(x.lo)) & (asM(loaded<D>(last.hi)) == asM(x.hi)) &
+          (loaded<M>(last.nan) == x.nan)))
     return Lanes<F>::exact(loaded<D>(last.rlo), loaded<D>(last.rhi), loaded<M>(last.rnan));
   const Lanes<F> r = compute();
+  last.looseness = looseness;
   store(last.lo, x.lo);
   store(last.hi, x.hi);
   store(last.nan, x.nan);

@@ -74,7 +74,7 @@ BRDFGEN_INLINE Lanes<F> dot(const Vec3<Lanes<F>>& a, const Vec3<Lanes<F>>& b) {
     pair = stdMax(pair, flushLoss(plo[i] + plo[(i + 1) % 3], phi[i] + phi[(i + 1) % 3]));
   }
   const double u = ref::pow2(1 - traits(F).digits);
-  const D err = (splat(3.0 * u) * mag + flush + pair + splat(5.0 * traits(F).minSubnormal())) * splat(1.0 + 0.0);
+  const D err = (splat(3.0 * u) * mag + flush + pair + splat(5.0 * traits(F).minSubnormal())) * splat(1.0 + tLooseness);
   // a NaN sum takes the scalar path (unbounded)
   const D a0 = lo - err, b0 = hi + err;
   const M slow = lanes::isnan(lo) | lanes::isnan(hi) | lanes::isnan(a0) | lanes::isnan(b0);
