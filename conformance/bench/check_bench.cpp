@@ -111,6 +111,10 @@ void CheckCpu(benchmark::State& state, std::string preset) {
   state.counters["native_ns"] = native;
   state.counters["cpu_over_native"] = perVector / native;
   state.counters["wall_over_device"] = wallOverDevice;
+  // the vectors' part of the wall (without the setup: the include compiled and loaded) against the device
+  state.counters["vectors_wall_over_device"] =
+      large.deviceSeconds > 0 ? (large.wallSeconds - large.setupSeconds) / large.deviceSeconds : 0;
+  state.counters["setup_s"] = large.setupSeconds;
   state.counters["generation_s"] = large.generationSeconds;
   state.counters["device_s"] = large.deviceSeconds;
   state.counters["judge_s"] = large.judgeSeconds;
