@@ -254,9 +254,9 @@ void judgeGivenInto(Judgement& j, const SetupView& s, const vectors::BrdfInput& 
 // dev[3 c], their own intervals own[c], their judgements *out[c], whose own part judgeOwnInto
 // wrote. The same decisions in the same order, lane by lane: each spelling's intervals on the
 // lanes (the same bits, in either tier: judge_lanes.h), a blend's hull of its forms too, for
-// every lane at once; a lane takes the first spelling that holds on
-// it, is admissible and admits its values; then, in the warn tier, the key's own, and then the
-// first admissible other spelling that admits them.
+// every lane at once; a lane takes the first spelling that holds on it, is admissible and admits
+// its values; then, in the warn tier, the key's own, and then the first admissible other spelling
+// that admits them.
 template <ref::Format F>
 void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const float* dev, const Iv3<F>* own,
                         size_t used, Judgement* const* out) {
@@ -264,17 +264,22 @@ void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const 
   bool decided[judge_lanes::kMaxLanes] = {};
   std::vector<std::array<bool, judge_lanes::kMaxLanes>> ok(alternatives);
   Iv3<F> alt[judge_lanes::kMaxLanes];
+  // intervalOfAlternative on the lanes, in the current tier, into alt
+  auto alternativeOnLanes = [&](size_t a) {
+    const Spelling& sp = (*s.alternatives)[a];
+    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
+    if (sp.blends && s.what == Output::direct)
+      judge_lanes::blendHull<F>(sp.plan, sp.key, in, spelling, s.workflowF0, alt);
+    else
+      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms, spelling, s.workflowF0, alt);
+  };
   for (size_t a = 0; a < alternatives; ++a) {
     const Spelling& sp = (*s.alternatives)[a];
     bool holds[judge_lanes::kMaxLanes] = {}, any = false;
     for (size_t c = 0; c < used; ++c) any |= holds[c] = !decided[c] && holdsOn(sp, in[c]);
     ok[a].fill(false);
     if (!any) continue;
-    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
-    if (sp.blends && s.what == Output::direct)
-      judge_lanes::blendHull<F>(sp.plan, sp.key, in, spelling, s.workflowF0, alt);
-    else
-      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms, spelling, s.workflowF0, alt);
+    alternativeOnLanes(a);
     for (size_t c = 0; c < used; ++c) {
       if (!holds[c]) continue;
       const float* d = dev + 3 * c;
@@ -302,16 +307,11 @@ void judgeMissesOnLanes(const SetupView& s, const vectors::BrdfInput* in, const 
       decided[c] = true;
     }
   for (size_t a = 0; a < alternatives; ++a) {
-    const Spelling& sp = (*s.alternatives)[a];
     bool wanted[judge_lanes::kMaxLanes] = {};
     any = false;
     for (size_t c = 0; c < used; ++c) any |= wanted[c] = !decided[c] && ok[a][c];
     if (!any) continue;
-    const ref::Spelling spelling{sp.halfAngleFromL, sp.hammonMix, sp.cosineMaxZero};
-    if (sp.blends && s.what == Output::direct)
-      judge_lanes::blendHull<F>(sp.plan, sp.key, in, spelling, s.workflowF0, alt);
-    else
-      judge_lanes::intervals<F>(sp.plan, sp.key, in, s.what == Output::terms, spelling, s.workflowF0, alt);
+    alternativeOnLanes(a);
     for (size_t c = 0; c < used; ++c) {
       if (!wanted[c]) continue;
       if (inside(alt[c], dev + 3 * c)) {

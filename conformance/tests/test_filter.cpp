@@ -267,12 +267,15 @@ TEST_F(FilteredCheck, EveryFigureButTheResolutionIsTheFullJudges) {
       EXPECT_GT(random.certified, outside / 10 * 9) << at;
       EXPECT_FALSE(filtered.filterTurnedOff) << at;
     }
-    if (filtered.filterTurnedOff) EXPECT_LT(random.certified, outside / 100 * 85) << at;
+    if (filtered.filterTurnedOff) {
+      EXPECT_LT(random.certified, outside / 100 * 85) << at;
+    }
     // the enumerated categories lie within the prefix: their resolution is every vector's
-    for (size_t c = 0; c < filtered.categories.size(); ++c)
-      if (c != r)
-        EXPECT_EQ(filtered.categories[c].resolution.count, full.categories[c].resolution.count)
-            << filtered.categories[c].category;
+    for (size_t c = 0; c < filtered.categories.size(); ++c) {
+      if (c == r) continue;
+      EXPECT_EQ(filtered.categories[c].resolution.count, full.categories[c].resolution.count)
+          << filtered.categories[c].category;
+    }
   }
 }
 
