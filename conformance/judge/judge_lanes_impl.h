@@ -228,9 +228,18 @@ template void blendHull<ref::Format::fp16>(const TermPlan&, const VariantKey&, c
 
 // judge_lanes.h's certify: the brackets of brdf_direct (model/lanes/bracket.h), and per lane
 // whether every channel's device value lies within its inner radius of the model's value.
+// On four lanes the whole evaluation is inlined into brackets() (flatten): a Bracket is four
+// registers, and passed between the out-of-line term functions it went through memory; inlined,
+// the filter costs 18 % less there (docs/performance.md). On eight lanes the inlined function is
+// slower (by 4 %: its size), so the term functions stay out of line.
+#if BRDFGEN_LANES == 4
+#define BRDFGEN_BRACKETS_INLINED [[gnu::flatten]]
+#else
+#define BRDFGEN_BRACKETS_INLINED
+#endif
 template <ref::Format F>
-void brackets(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
-              ref::Vec3<ref::Bracket<F>>& out) {
+BRDFGEN_BRACKETS_INLINED void brackets(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in,
+                                       bool workflowF0, ref::Vec3<ref::Bracket<F>>& out) {
   const Transposed batch = transposed(in);
   const auto inputs = inputsOf<ref::Bracket<F>>(
       in, batch, workflowF0, [](ref::lanes::D x) BRDFGEN_LAMBDA_INLINE { return ref::Bracket<F>::of(x); });
@@ -379,4 +388,5 @@ template void intervals<ref::Format::fp16>(const TermPlan&, const VariantKey&, c
                                            std::array<double, 3>*, const float*, size_t, Summary*);
 
 }  // namespace brdfgen::conformance::judge_lanes::BRDFGEN_LANES_NS
+#undef BRDFGEN_BRACKETS_INLINED
 #pragma GCC pop_options
