@@ -146,14 +146,12 @@ struct Lanes {
       hi = lanes::select(lanes::isfinite(hi), hi + lanes::splat(k) * lanes::quantum<F>(hi), hi);
     }
   }
-  // withinUlps' allowance in the warn tier: k (1 + L) + L ULPs (k itself at the spec tier).
-  BRDFGEN_INLINE static double loosened(double k) {
+  // withinUlps' allowance in the warn tier: k (1 + L) + L ULPs (k itself at the spec tier), for
+  // one k (a double) or one per lane (lanes::D: the scalars broadcast).
+  template <class K>
+  BRDFGEN_INLINE static K loosened(K k) {
     const double L = tLooseness;
     return L > 0 ? k * (1.0 + L) + L : k;
-  }
-  BRDFGEN_INLINE static lanes::D loosened(lanes::D k) {
-    const double L = tLooseness;
-    return L > 0 ? k * lanes::splat(1.0 + L) + lanes::splat(L) : k;
   }
   // Interval<F>::withinUlps's lowerWithin/upperWithin where the nudge stays away from the
   // ends of the double range (interval_detail::nextDownTimes' bit step); `far` marks the
