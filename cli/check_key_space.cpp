@@ -16,6 +16,7 @@
 #include "conformance/report/check_report.h"
 #include "conformance/report/junit.h"
 #include "conformance/report/key_space.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "model/error.h"
 
@@ -70,6 +71,7 @@ int checkKeySpace(const CheckOptions& o) {
   conformance::SweepRequest req;
   req.keys = shard ? shardKeys(selected, *shard) : selected;  // before any device work: bad input first
   PipelineCacheDir cache(o.pipelineCache);                    // before the Vulkan instance exists
+  const CompilerWarmUp warmUp(o.variants.languageList());     // glslang's tables built while the device opens
   auto backend = backends::openBackend(o.backend, o.device);
   cache.load(backend->device());
   req.api = conformance::apiOf(o.backend);

@@ -23,6 +23,7 @@
 #include "conformance/report/check_report.h"
 #include "conformance/report/junit.h"
 #include "conformance/report/key_space.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "model/error.h"
 
@@ -153,6 +154,11 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
   nlohmann::json report = nlohmann::json::array();
   conformance::junit::Report junit("check");
   std::vector<std::string> skipped;
+  // glslang's tables for the kernels' languages are built while the first device opens.
+  std::vector<Language> languages;
+  for (const BackendRun& run : runs)
+    for (const auto& s : run.selections) languages.push_back(s.lang);
+  const CompilerWarmUp warmUp(languages);
   for (const BackendRun& run : runs) {
     CheckOptions o = options;
     o.backend = run.backend;
@@ -277,6 +283,9 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<VariantUnderTes
   for (const Path& p : allPaths)
     if ((p.lang == Language::wgsl ? wgsl : p.lang == Language::glsl_es ? glslEs : others) || p.backend == "cpu")
       paths.push_back(p);
+  std::vector<Language> languages;
+  for (const auto& s : selections) languages.push_back(s.lang);
+  const CompilerWarmUp warmUp(languages);  // glslang's tables built while the devices open
   std::map<std::string, std::unique_ptr<backends::Backend>> opened;
   std::map<std::string, std::string> unavailable;
   for (const auto& p : paths) {

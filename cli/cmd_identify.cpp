@@ -9,6 +9,7 @@
 #include "cli/options.h"
 #include "conformance/backends/select.h"
 #include "conformance/check/identify.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "model/error.h"
 #include "model/presets.h"
@@ -40,6 +41,7 @@ int runIdentify(const IdentifyOptions& o) {
   req.inputs = o.inputs == "given"      ? conformance::F0Inputs::given
                : o.inputs == "workflow" ? conformance::F0Inputs::workflow
                                         : conformance::F0Inputs::automatic;
+  const CompilerWarmUp warmUp({sel.lang});  // glslang's tables built while the device opens
   auto backend = backends::openBackend("vulkan", o.device);
   if (sel.precision == Precision::fp16 && !backend->device().shaderFloat16)
     throw UserError(backend->device().name + " has no shaderFloat16: identify an fp16 include on another device");

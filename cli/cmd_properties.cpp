@@ -11,6 +11,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/properties/properties.h"
 #include "conformance/report/junit.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "model/error.h"
 
@@ -105,6 +106,9 @@ int runProperties(const PropertiesOptions& o) {
       throw UserError("--include measures one include: give one --preset or --variant, one --lang and one --precision");
     include = o.include.load(selections.front()).text;
   }
+  std::vector<Language> languages;
+  for (const auto& s : selections) languages.push_back(s.lang);
+  const CompilerWarmUp warmUp(languages);  // glslang's tables built while the device opens
   auto backend = backends::openBackend(o.backend, o.device);
   const auto api = conformance::apiOf(o.backend);
   conformance::PropertyPoints points;

@@ -11,6 +11,7 @@
 #include "conformance/backends/select.h"
 #include "conformance/kernel/kernel.h"
 #include "conformance/render/render.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "gen/scene.h"
 #include "model/error.h"
@@ -118,6 +119,7 @@ int runRender(const RenderOptions& o) {
     includeStem = std::filesystem::path(o.include.file).stem().string();
     target.label += " (" + std::filesystem::path(o.include.file).filename().string() + ")";
   }
+  const CompilerWarmUp warmUp({target.lang});  // glslang's tables built while the device opens
   auto backend = backends::openBackend("vulkan", o.device);
   const std::string device = backend->device().name;
   const std::string who =

@@ -179,6 +179,48 @@ SpirvModule compile(const CompileRequest& req) {
   return out;
 }
 
+namespace {
+
+// The smallest compute shader of each language, compiled as compile() compiles every kernel (the
+// same version, client and target, so glslang files its tables under the same index).
+std::optional<CompileRequest> warmUpRequest(Language lang) {
+  CompileRequest req;
+  req.lang = lang;
+  req.label = "warm-up";
+  switch (lang) {
+    case Language::glsl: req.source = "#version 450\nlayout(local_size_x = 1) in;\nvoid main() {}\n"; return req;
+    case Language::glsl_es: req.source = "#version 310 es\nlayout(local_size_x = 1) in;\nvoid main() {}\n"; return req;
+    case Language::hlsl: req.source = "[numthreads(1, 1, 1)] void main() {}\n"; return req;
+    case Language::wgsl: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+CompilerWarmUp::CompilerWarmUp(std::vector<Language> languages) {
+  std::vector<CompileRequest> requests;
+  for (Language lang : languages)
+    if (auto req = warmUpRequest(lang);
+        req && std::none_of(requests.begin(), requests.end(), [&](const auto& r) { return r.lang == lang; }))
+      requests.push_back(std::move(*req));
+  if (requests.empty()) return;
+  ensureGlslangInitialized();  // before the thread: InitializeProcess is not for two threads at once
+  thread_ = std::thread([requests = std::move(requests)] {
+    for (const CompileRequest& req : requests) {
+      try {
+        compile(req);
+      } catch (...) {
+        // the caller's own compile reports what went wrong
+      }
+    }
+  });
+}
+
+CompilerWarmUp::~CompilerWarmUp() {
+  if (thread_.joinable()) thread_.join();
+}
+
 void validate(const std::vector<uint32_t>& words, const std::string& label) {
   spvtools::SpirvTools tools(kTargetEnv);
   std::string first;

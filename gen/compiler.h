@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "model/error.h"
@@ -58,6 +59,26 @@ struct SpirvModule {
 // Vulkan 1.1 / SPIR-V 1.3 for both languages: glslang's HLSL front end emits
 // BufferBlock decorations, which SPIR-V 1.4 and later reject.
 SpirvModule compile(const CompileRequest& request);
+
+// glslang builds a language's built-in symbol tables (every built-in function of its version,
+// for every stage) on that language's first compile in a process: about 0.1 s of CPU on one
+// thread, most of a first check's setup. A CompilerWarmUp builds them for `languages` (WGSL is
+// skipped: glslang does not read it) on a thread of its own while the caller does something
+// else, such as opening its device. A compile that starts before they are built waits for them
+// (glslang builds them under its own lock), one that starts later finds them built; the SPIR-V
+// is the same either way. A failure there is dropped: the caller's own compile reports it.
+// Start one after any fork (cli/compile_first.h): a child forked while this thread holds
+// glslang's lock would wait on it for ever. The destructor waits for the thread.
+class CompilerWarmUp {
+ public:
+  explicit CompilerWarmUp(std::vector<Language> languages);
+  ~CompilerWarmUp();
+  CompilerWarmUp(const CompilerWarmUp&) = delete;
+  CompilerWarmUp& operator=(const CompilerWarmUp&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 // SPIRV-Tools validation for the Vulkan 1.1 environment; throws UserError with the
 // validator's first message.
