@@ -170,6 +170,7 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
                       " runs on the vulkan backend (GLSL ES's also on opengl); use --backend vulkan or --stage "
                       "compute");
     std::unique_ptr<backends::Backend> backend;
+    const auto openStart = std::chrono::steady_clock::now();
     try {
       backend = backends::openBackend(o.backend, o.device);
     } catch (const UserError& e) {
@@ -181,6 +182,9 @@ int checkOnBackends(const CheckOptions& options, const std::vector<BackendRun>& 
       fmt::print("{} runs skipped on {}: {}\n\n", run.selections.size(), o.backend, e.what());
       continue;
     }
+    if (o.timing)  // a cost of the command, outside every check's own wall below
+      fmt::print("timing: {} opened in {:.3f} s (once, before its checks)\n\n", o.backend,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - openStart).count());
     const auto api = conformance::apiOf(o.backend);
     for (const auto& s : run.selections) {
       if (const std::string why = whyCannotRun(o.backend, *backend, s.lang, s.precision); !why.empty()) {
@@ -440,7 +444,8 @@ void addCheck(CLI::App& app, Runner& run) {
       ->type_name("DIR");
   addTimeout(*cmd);
   cmd->add_flag("--timing", o->timing,
-                "print where each check's time went: vector generation, device, judge (wall and CPU), report");
+                "print where each check's time went: vector generation, device, judge (wall and CPU), report, and "
+                "how long the device took to open");
   cmd->add_flag("--full-judge", o->fullJudge,
                 "compute every vector's interval: no filter, and the resolution over every vector (default: the "
                 "filter decides most vectors without their interval, and the resolution is over the first "

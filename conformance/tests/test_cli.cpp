@@ -79,6 +79,9 @@ TEST(Cli, CheckTimingNamesTheJudgesWidth) {
                                : widest == 4 ? "4 lanes (AVX2)"
                                              : "one vector at a time";
   EXPECT_NE(r.out.find("x the device, " + expected + "), report"), std::string::npos) << r.out;
+  // the command's own cost before its checks, once
+  EXPECT_EQ(r.out.find("timing: vulkan opened in "), 0u) << r.out;
+  EXPECT_EQ(r.out.find("timing: vulkan opened in ", 1), std::string::npos) << r.out;
   if (widest == 8) {
     const auto four = runCli(args, "BRDFGEN_LANES=4");
     ASSERT_EQ(four.status, 0) << four.err;
