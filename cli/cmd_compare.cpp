@@ -17,6 +17,7 @@
 #include "conformance/compare/report.h"
 #include "conformance/kernel/scene_kernel.h"
 #include "conformance/render/compare_pictures.h"
+#include "gen/compiler.h"
 #include "gen/io.h"
 #include "model/error.h"
 #include "model/presets.h"
@@ -148,6 +149,7 @@ void addCompare(CLI::App& app, Runner& run) {
     run = [o, scene] {
       if (!scene->empty()) {
         const Scene s = loadScene(*scene);
+        const CompilerWarmUp warmUp({parseLanguage(o->lang)});  // glslang's tables built while the device opens
         auto backend = backends::openVulkan(o->device);
         const auto c = conformance::compareScene(*backend, s, parseLanguage(o->lang), parsePrecision(o->precision),
                                                  o->vectors, o->seed);
@@ -181,6 +183,7 @@ void addCompare(CLI::App& app, Runner& run) {
                   : o->clock == "device" ? compare::RankClock::device
                                          : compare::RankClock::automatic;
       checkOutputDirectory(o->out);
+      const CompilerWarmUp warmUp({req.lang});  // glslang's tables built while the device opens
       auto backend = backends::openVulkan(o->device);
       PhaseProgress progress;
       const auto result = compare::runCompare(req, *backend, std::ref(progress));

@@ -14,6 +14,7 @@
 #include "conformance/recommend/recommend.h"
 #include "conformance/recommend/report.h"
 #include "conformance/vectors/vectors.h"
+#include "gen/compiler.h"
 #include "gen/emitter.h"
 #include "gen/io.h"
 #include "gen/scene.h"
@@ -88,6 +89,7 @@ int runRecommend(const RecommendOptions& o) {
     if (req.scene) requireOutputFile(manifestPath(o.emit));
   }
 
+  const CompilerWarmUp warmUp({req.lang});  // glslang's tables built while the device opens
   auto backend = backends::openVulkan(o.device);
   std::unique_ptr<Progress> bar;
   std::string phase;
