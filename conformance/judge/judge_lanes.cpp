@@ -34,6 +34,8 @@ namespace brdfgen::conformance::judge_lanes {
   template <ref::Format F>                                                                                         \
   void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0, \
                        double innerScale, BracketForTest* out);                                                    \
+  template <ref::Format F>                                                                                         \
+  void bracketPowForTest(const ref::Interval<F>* x, const double* mx, double y, BracketForTest* out);              \
   }
 BRDFGEN_DECLARE_WIDTH(w4)
 BRDFGEN_DECLARE_WIDTH(w8)
@@ -120,6 +122,18 @@ template void bracketsForTest<ref::Format::fp32>(const TermPlan&, const VariantK
                                                  double, BracketForTest*);
 template void bracketsForTest<ref::Format::fp16>(const TermPlan&, const VariantKey&, const vectors::BrdfInput*, bool,
                                                  double, BracketForTest*);
+
+template <ref::Format F>
+void bracketPowForTest(const ref::Interval<F>* x, const double* mx, double y, BracketForTest* out) {
+  if (lanes() == 8)
+    w8::bracketPowForTest<F>(x, mx, y, out);
+  else
+    w4::bracketPowForTest<F>(x, mx, y, out);
+}
+template void bracketPowForTest<ref::Format::fp32>(const ref::Interval<ref::Format::fp32>*, const double*, double,
+                                                   BracketForTest*);
+template void bracketPowForTest<ref::Format::fp16>(const ref::Interval<ref::Format::fp16>*, const double*, double,
+                                                   BracketForTest*);
 
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,

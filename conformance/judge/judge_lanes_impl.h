@@ -300,6 +300,31 @@ template void certify<ref::Format::fp16>(const TermPlan&, const VariantKey&, con
                                          const float*, size_t, Certificate*);
 
 template <ref::Format F>
+void bracketPowForTest(const ref::Interval<F>* x, const double* mx, double y, BracketForTest* out) {
+  using namespace ref::lanes;
+  D m, r, R;
+  M bad;
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    m[k] = mx[k];
+    r[k] = std::min(mx[k] - x[k].lo, x[k].hi - mx[k]);
+    R[k] = std::max(mx[k] - x[k].lo, x[k].hi - mx[k]);
+    bad[k] = x[k].nan || !std::isfinite(x[k].lo) || !std::isfinite(x[k].hi) ? -1 : 0;
+  }
+  const ref::Bracket<F> p = pow(ref::Bracket<F>::exact(m, r, R, bad), y);
+  for (int k = 0; k < ref::lanes::N; ++k) {
+    out[k] = {};
+    out[k].m[0] = p.m[k];
+    out[k].r[0] = p.r[k];
+    out[k].R[0] = p.R[k];
+    out[k].bad[0] = p.bad[k] != 0;
+  }
+}
+template void bracketPowForTest<ref::Format::fp32>(const ref::Interval<ref::Format::fp32>*, const double*, double,
+                                                   BracketForTest*);
+template void bracketPowForTest<ref::Format::fp16>(const ref::Interval<ref::Format::fp16>*, const double*, double,
+                                                   BracketForTest*);
+
+template <ref::Format F>
 void summarizeForTest(const std::array<ref::Interval<F>, 3>* iv, const std::array<double, 3>* model,
                       const float* device, Summary* out) {
   ref::Vec3<ref::Lanes<F>> x;

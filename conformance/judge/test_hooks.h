@@ -69,6 +69,11 @@ struct BracketForTest {
 template <ref::Format F>
 void bracketsForTest(const TermPlan& plan, const VariantKey& key, const vectors::BrdfInput* in, bool workflowF0,
                      double innerScale, BracketForTest* out);
+// pow(x, y) on brackets (model/lanes/bracket.h), lanes() at a time: lane k's base is the bracket
+// of the interval x[k] about the model value mx[k] (r and R its distances to the nearer and the
+// farther bound), y a literal; out[k]'s first channel holds the result.
+template <ref::Format F>
+void bracketPowForTest(const ref::Interval<F>* x, const double* mx, double y, BracketForTest* out);
 template <ref::Format F>
 void operationForTest(int width, TestOp op, const ref::Interval<F>* a, const ref::Interval<F>* b,
                       ref::Interval<F>* out);

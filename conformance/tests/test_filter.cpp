@@ -2,7 +2,8 @@
 //  - FilterBrackets: on every preset, both formats and every vector category, each bracket the
 //    filter certifies lies as it claims about the full judge's interval: [m - r, m + r] inside
 //    [lo, hi], [lo, hi] inside [m - R, m + R], m the model's value bit for bit; and a mutant whose
-//    inner radius is 4 times too wide is caught;
+//    inner radius is 4 times too wide is caught; pow's rule for a small base (powFromTheTop) holds
+//    bound by bound against Interval<F>'s pow where the base's interval reaches 0 or spans binades;
 //  - FilteredJudge: device values at, inside and just outside the intervals get the same verdict,
 //    spelling, flags, error figures, reference and device values from the filtered judge as from
 //    the full one, every other field too where the filter left the vector to the full judge, and
@@ -11,6 +12,7 @@
 //    sample's prefix: every figure the same but the resolution, which is over the sample.
 // Sizes: 20 000 random vectors and every enumerated one per preset and format here; FilterFull.*
 // (CTest label `full`: Filter1e6) 10^6 random vectors per preset and format.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -26,6 +28,7 @@
 #include "conformance/parallel.h"
 #include "conformance/tests/device_test.h"
 #include "conformance/vectors/vectors.h"
+#include "model/interval.h"
 #include "model/presets.h"
 #include "model/terms.h"
 
@@ -112,6 +115,59 @@ TEST(FilterBrackets, AnInnerRadiusFourTimesTooWideIsCaught) {
   const Containment c = containment<Format::fp32>("lecture", in, 4.0);
   EXPECT_GT(c.innerOutside, 0u);
 }
+
+// pow's bracket where its own rule gives up (model/lanes/bracket.h, powFromTheTop): a base
+// below 1/2 whose interval reaches 0 or below, or spans so many binades that exp2's rule
+// does not hold (1 - v.h near v.h = 1 in fp16), to a literal exponent. Against Interval<F>'s pow
+// of the same base, bound by bound, on bases drawn across those cases; and the bracket must
+// claim them (the rule decides them), not leave them to the full judge.
+template <Format F>
+void expectPowFromTheTop() {
+  if (!conformance::judge_lanes::available()) GTEST_SKIP() << "this CPU has no lanes (AVX2): the filter is off";
+  const size_t k = static_cast<size_t>(conformance::judge_lanes::lanes());
+  uint64_t state = 0x9e3779b97f4a7c15ull;
+  auto uniform = [&] {  // in [0, 1)
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  uint64_t lanesTried = 0, reachingZero = 0, claimedReachingZero = 0, outside = 0;
+  std::string first;
+  for (double y : {5.0, 2.0, 1.0, 0.5, 2.2}) {
+    for (int batch = 0; batch < 4000; ++batch) {
+      ref::Interval<F> x[conformance::judge_lanes::kMaxLanes];
+      double mx[conformance::judge_lanes::kMaxLanes];
+      for (size_t l = 0; l < k; ++l) {
+        // a model value in (0, 0.12) from 2^-21 up (uniform in its exponent), and bounds either
+        // side of it: below by up to twice it (so three in ten bases reach 0 or below), above by up
+        // to a quarter of it (so the bracket's top, m + R <= 4m, stays below 1/2)
+        const double m = std::ldexp(0.12, -static_cast<int>(20 * uniform())) * (0.5 + 0.5 * uniform());
+        const double lo = ref::roundDown(m - 2 * m * uniform() * uniform() * 1.5, F);
+        const double hi = std::min(ref::roundUp(m + 0.25 * m * uniform(), F), std::nextafter(0.5, 0.0));
+        x[l] = ref::Interval<F>::exact(std::min(lo, m), std::max(hi, m));
+        mx[l] = m;
+      }
+      conformance::judge_lanes::BracketForTest b[conformance::judge_lanes::kMaxLanes];
+      conformance::judge_lanes::bracketPowForTest<F>(x, mx, y, b);
+      for (size_t l = 0; l < k; ++l) {
+        ++lanesTried;
+        const ref::Interval<F> p = ref::pow(x[l], y);
+        const bool reaches = x[l].lo <= 0;
+        reachingZero += reaches;
+        if (b[l].bad[0]) continue;
+        claimedReachingZero += reaches;
+        const double m = b[l].m[0], r = b[l].r[0], R = b[l].R[0];
+        if (!(p.lo <= m - r && m + r <= p.hi && m - R <= p.lo && p.hi <= m + R) && outside++ == 0)
+          first = fmt::format("pow([{:a}, {:a}] about {:a}, {}): [{:a}, {:a}], bracket m {:a} r {:a} R {:a}", x[l].lo,
+                              x[l].hi, mx[l], y, p.lo, p.hi, m, r, R);
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0u) << first;
+  EXPECT_GT(reachingZero, lanesTried / 5);
+  EXPECT_EQ(claimedReachingZero, reachingZero) << "the rule must decide the bases that reach 0";
+}
+TEST(FilterBrackets, PowOfASmallBaseFromTheTopOfItsIntervalFp32) { expectPowFromTheTop<Format::fp32>(); }
+TEST(FilterBrackets, PowOfASmallBaseFromTheTopOfItsIntervalFp16) { expectPowFromTheTop<Format::fp16>(); }
 
 // Device values at and around each vector's interval: the model, the interval's ends, the
 // floats just outside them, points a quarter and three quarters across, in turn per channel.

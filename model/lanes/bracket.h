@@ -384,6 +384,55 @@ template <Format F>
 BRDFGEN_INLINE Bracket<F> log(const Bracket<F>& x) {
   return logBracket(x, log(x.real()).v, 1.0);
 }
+// pow(x, y) from the top of x's interval, X = mx + Rx, where pow's own rule (below) does not hold
+// (x's interval may reach 0 or below, or y log2(x) is too wide for exp2's rule): for mx >= 0, y's
+// interval positive (its least value y_lo >= my - Ry not so small that y log2(x) could be
+// subnormal) and X below 1/2 (log2's allowance in ULPs up to it) and normal. Interval<F>'s log2 has the lower
+// bound -inf (where x's interval reaches 0: log2(0) = -inf; below 0 it also admits NaN, which the
+// bracket does not speak of: the filter decides finite device values only) or a finite one (x's
+// lower bound in (0, X]), so y log2(x) is [t_lo, t_hi] with t_lo >= -inf and exp2 of it is
+// [lo', hi'] with lo' >= 0 and hi' = max(u(t_hi), u(t_lo) or u(-max)), u(t) exp2's upper bound at
+// t, the exact value plus (ulps + ulpsPerAbsX |t|) quanta. u is quasi-convex for t <= 0 (in the
+// subnormal range 2^t + k(t) q falls, then rises; from the least normal up, 2^t outgrows the
+// allowance's fall within each binade and the quantum doubles at each power of two), so over
+// [-max, T], T >= t_hi, hi' <= max(u(-max), u(T)). So the inner radius is 0 (lo' may be m
+// itself) and the outer radius bounds hi' (powFromTheTopOuter).
+template <Format F>
+BRDFGEN_INLINE lanes::M powFromTheTop(const Bracket<F>& x, const Bracket<F>& y) {
+  using namespace lanes;
+  const D X = x.m + x.R;
+  return ~x.bad & ~y.bad & (x.m >= splat(0.0)) & (X >= splat(0x1p-1022)) &
+         (X < splat(precision(Op::log, F).absoluteFrom)) & (y.m - y.R >= splat(0x1p-8));
+}
+// The bound of hi' above (the rule's lanes only). Each step is an upper bound of the interval's:
+// - log2(X) <= L from X's bits (as pow's rule below); log2 at any b <= X is <= L < 0, and its
+//   upper bound, within ulps + 1 quanta of |log2 b| >= 1 (the allowance, then rounding down to the
+//   format), is <= L (1 - (ulps + 1) u) =: Lu, the double roundings within 2^-40;
+// - the product's upper bound (at y's least value, log2's being negative), rounded up to the
+//   format: <= y_lo Lu (1 - u) =: T < 0;
+// - u(T) <= 2^T (1 + (k + 1) u) + (k + 1) qmin, k = ulps + ulpsPerAbsX |T|, with 2^T <= 2^trunc(T);
+// - u(-max) <= (kmax + 1) qmin, kmax = ulps + ulpsPerAbsX max.
+template <Format F>
+BRDFGEN_INLINE lanes::D powFromTheTopOuter(const Bracket<F>& x, const Bracket<F>& y, lanes::D m) {
+  using namespace lanes;
+  constexpr Allowance lg = precision(Op::log, F), ex = precision(Op::exp, F);
+  constexpr double u = Bracket<F>::unit(), qmin = traits(F).minSubnormal();
+  const D X = x.m + x.R;
+  const M xb = asM(X);
+  const D e = __builtin_convertvector(((xb >> 52) & splatM(0x7ff)) - splatM(1023), D);
+  const D s1 = asD((xb & splatM((int64_t{1} << 52) - 1)) | splatM(int64_t{1023} << 52)) - splat(1.0);
+  const D L = e + stdMin(splat(1.0), s1 * splat(1.4426950408889634 * (1 + 0x1p-50)));
+  const D Lu = L * splat((1 - (lg.ulps + 1) * u) * (1 - 0x1p-40));
+  const D T = (y.m - y.R) * Lu * splat((1 - u) * (1 - 0x1p-40));
+  // 2^trunc(T) >= 2^T (T < 0), the exponent kept >= -1022 (where 2^T is below every quantum)
+  const M n = __builtin_convertvector(T, M);
+  const D p2 = asD((select(n < splatM(-1022), splatM(-1022), n) + splatM(1023)) << 52);
+  const D k = splat(ex.ulps + 1) + splat(ex.ulpsPerAbsX) * fabs(T);
+  const D atT = p2 * (splat(1.0) + k * splat(u)) + k * splat(qmin);
+  const D atMax = splat((ex.ulps + ex.ulpsPerAbsX * traits(F).maxFinite + 1) * qmin);
+  return stdMax(stdMax(atT, atMax) * splat(1 + 0x1p-30), m);
+}
+
 // pow: Interval<F>'s is exp2(y * log2(x)), so the bracket is that expression's: log2's rule, the
 // product's and exp2's, each about the exact value (so the model's pow, within an ULP of it, is
 // the centre), with log2(mx) bounded from mx's bits rather than computed.
@@ -420,6 +469,17 @@ BRDFGEN_INLINE Bracket<F> pow(const Bracket<F>& x, const Bracket<F>& y) {
   // (mx not normal and positive: log2's rule leaves it, or the exponent bits mislead: bad)
   const M xNormal = x.m >= splat(0x1p-1022);
   result = expRule<F>(ay * amLo, ay * amHi, rt, Rt, l.bad | y.bad | ~xNormal, m, 0.6931471805599453);
+  // Where that rule does not hold for a small base (1 - v.h with v.h near 1: in fp16 a quarter of
+  // the random vectors, whose h carries a few fp16 roundings, have an interval reaching 0 or a
+  // logarithm too wide for exp2's rule) and a positive constant exponent, the bound from the top
+  // of the base's interval (powFromTheTop).
+  const M top = result.bad & powFromTheTop(x, y);
+  if (any(top)) {
+    const Bracket<F> z = Bracket<F>::make(m, splat(0.0), powFromTheTopOuter(x, y, m), splatM(0));
+    result.r = select(top, z.r, result.r);
+    result.R = select(top, z.R, result.R);
+    result.bad = select(top, z.bad, result.bad);
+  }
   for (int i = 0; i < 8; ++i) last[i] = now[i];
   valid = true;
   return result;
