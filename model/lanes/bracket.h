@@ -57,7 +57,7 @@ struct Bracket {
     const double mn = traits(F).minNormal(), av = v < 0 ? -v : v;
     double e = v - roundDown(v, F);
     if (const double up = roundUp(v, F) - v; up > e) e = up;
-    if (av < e + mn) e += av + mn;
+    if (av < e + mn && av > e) e = av;  // flushable's widening to 0 (flushAndRange)
     m = lanes::splat(v);
     r = lanes::splat(0.0);
     R = lanes::splat(e);
@@ -124,8 +124,8 @@ struct Bracket {
     return r;
   }
   // The slack of every rule (see the header), the flush of a result that may reach the
-  // subnormal range (Interval<F>::flushable widens such an interval to 0: by at most |m| + R),
-  // and the lanes no rule covers (a bound that may round to infinity: beyond the largest finite).
+  // subnormal range (Interval<F>::flushable widens such an interval to 0), and the lanes no rule
+  // covers (a bound that may round to infinity: beyond the largest finite).
   BRDFGEN_INLINE void settle() {
     using namespace lanes;
     const D am = fabs(m);
@@ -133,13 +133,15 @@ struct Bracket {
     R = R * splat(1 + 0x1p-40) + am * splat(0x1p-44);
     flushAndRange();
   }
-  // Interval<F>::flushable's widening to 0 where the interval may reach the subnormal range (by at
-  // most |m| + R), and `bad` where a bound may round to infinity (NaN or infinite m or R fail the
-  // comparison too).
+  // Interval<F>::flushable's widening to 0 where the interval may reach the subnormal range: the
+  // interval, within [m - R, m + R], is then within [min(m - R, 0), max(m + R, 0)], so within
+  // max(R, |m|) of m (0 lies |m| from it; this was R + |m| + the least normal, which doubled the
+  // radius of a positive value whose interval may reach near 0: fp16's D at its peak); and `bad`
+  // where a bound may round to infinity (NaN or infinite m or R fail the comparison too).
   BRDFGEN_INLINE void flushAndRange() {
     using namespace lanes;
     const D am = fabs(m);
-    R = select(am < R + splat(traits(F).minNormal()), R + am + splat(traits(F).minNormal()), R);
+    R = select(am < R + splat(traits(F).minNormal()), stdMax(R, am), R);
     bad |= ~(am + R < splat(traits(F).maxFinite));
   }
 };
