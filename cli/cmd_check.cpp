@@ -287,9 +287,7 @@ int checkAcrossBackends(const CheckOptions& o, const std::vector<VariantUnderTes
   for (const Path& p : allPaths)
     if ((p.lang == Language::wgsl ? wgsl : p.lang == Language::glsl_es ? glslEs : others) || p.backend == "cpu")
       paths.push_back(p);
-  std::vector<Language> languages;
-  for (const auto& s : selections) languages.push_back(s.lang);
-  const CompilerWarmUp warmUp(languages);  // glslang's tables built while the devices open
+  const CompilerWarmUp warmUp(languagesOf(selections));  // glslang's tables built while the devices open
   std::map<std::string, std::unique_ptr<backends::Backend>> opened;
   std::map<std::string, std::string> unavailable;
   for (const auto& p : paths) {

@@ -106,9 +106,7 @@ int runProperties(const PropertiesOptions& o) {
       throw UserError("--include measures one include: give one --preset or --variant, one --lang and one --precision");
     include = o.include.load(selections.front()).text;
   }
-  std::vector<Language> languages;
-  for (const auto& s : selections) languages.push_back(s.lang);
-  const CompilerWarmUp warmUp(languages);  // glslang's tables built while the device opens
+  const CompilerWarmUp warmUp(languagesOf(selections));  // glslang's tables built while the device opens
   auto backend = backends::openBackend(o.backend, o.device);
   const auto api = conformance::apiOf(o.backend);
   conformance::PropertyPoints points;

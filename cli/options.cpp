@@ -100,6 +100,12 @@ std::vector<VariantUnderTest> VariantOptions::expand() const {
   return out;
 }
 
+std::vector<Language> languagesOf(const std::vector<VariantUnderTest>& selections) {
+  std::vector<Language> out;
+  for (const auto& s : selections) out.push_back(s.lang);
+  return out;
+}
+
 std::vector<Language> VariantOptions::languageList() const { return languages(langs, true); }
 std::vector<Precision> VariantOptions::precisionList() const { return precisionsOf(precisions, true); }
 

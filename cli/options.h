@@ -19,6 +19,8 @@ namespace brdfgen::cli {
 // precision: conformance/variant_under_test.h's type, the one every stage tests.
 using conformance::VariantUnderTest;
 VariantUnderTest variantUnderTest(const VariantKey& key, const std::string& label, Language lang, Precision precision);
+// The selections' languages, in their order (repeats kept: CompilerWarmUp drops them).
+std::vector<Language> languagesOf(const std::vector<VariantUnderTest>& selections);
 
 struct VariantOptions {
   std::vector<std::string> presetNames, variants, langs, precisions;

@@ -289,6 +289,18 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
   double modelSeconds = 0, judgeSeconds = 0, batchSeconds = 0, batch4Seconds = 0, filterSeconds = 0, filter4Seconds = 0;
   const auto widths = conformance::judge_lanes::widthsForTest();
   size_t passed = 0;
+  // run() on four lanes where the CPU has eight too (what an AVX2-only CPU runs): its thread CPU
+  // seconds, 0 where there are no two widths; its verdicts counted as the others'
+  auto onFourLanes = [&](auto&& run) {
+    if (widths[1] != 4) return 0.0;
+    const int saved = conformance::judge_lanes::useLanesForTest(4);
+    const double t0 = threadCpuSeconds();
+    run();
+    const double seconds = threadCpuSeconds() - t0;
+    conformance::judge_lanes::useLanesForTest(saved);
+    for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
+    return seconds;
+  };
   for (auto _ : state) {
     const double t0 = threadCpuSeconds();
     for (const auto& v : in) benchmark::DoNotOptimize(conformance::referenceValue(plan, key, v));
@@ -301,36 +313,19 @@ void ModelVsJudge(benchmark::State& state, std::string preset, Precision precisi
     const double t3 = threadCpuSeconds();
     for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
     // and, where the CPU has AVX-512, four at a time too (what an AVX2-only CPU runs)
-    double t4 = t3, t5 = t3;
-    if (widths[1] == 4) {
-      const int saved = conformance::judge_lanes::useLanesForTest(4);
-      t4 = threadCpuSeconds();
-      conformance::judgeBatch(setup, in, device.data(), 3, judged.data());
-      t5 = threadCpuSeconds();
-      conformance::judge_lanes::useLanesForTest(saved);
-      for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
-    }
+    batch4Seconds += onFourLanes([&] { conformance::judgeBatch(setup, in, device.data(), 3, judged.data()); });
     // and as check judges most vectors: the filter first (judgeBatchFiltered), the full judge only
     // where it cannot decide; on both widths
     const double t6 = threadCpuSeconds();
     conformance::judgeBatchFiltered(setup, in, device.data(), 3, caps.data(), judged.data(), &certified);
     const double t7 = threadCpuSeconds();
     for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
-    double t8 = t7, t9 = t7;
-    if (widths[1] == 4) {
-      const int saved = conformance::judge_lanes::useLanesForTest(4);
-      t8 = threadCpuSeconds();
-      conformance::judgeBatchFiltered(setup, in, device.data(), 3, caps.data(), judged.data());
-      t9 = threadCpuSeconds();
-      conformance::judge_lanes::useLanesForTest(saved);
-      for (const auto& j : judged) passed += j.verdict == conformance::Verdict::pass;
-    }
+    filter4Seconds +=
+        onFourLanes([&] { conformance::judgeBatchFiltered(setup, in, device.data(), 3, caps.data(), judged.data()); });
     modelSeconds += t1 - t0;
     judgeSeconds += t2 - t1;
     batchSeconds += t3 - t2;
-    batch4Seconds += t5 - t4;
     filterSeconds += t7 - t6;
-    filter4Seconds += t9 - t8;
   }
   benchmark::DoNotOptimize(passed);
   const double n = double(in.size()) * double(state.iterations());
